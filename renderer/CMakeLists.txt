@@ -13,7 +13,6 @@ add_library(tessera_renderer
   render/environment_light.cpp
   render/light_sampler.cpp
   render/embree_scene.cpp
-  render/surface_hit.cpp
   render/differentials.cpp
   render/shading.cpp
   render/path_integrator.cpp

@@ -106,17 +106,11 @@ float pdfBsdf(const Bsdf& bsdf, const glm::vec3& wo, const glm::vec3& wi) {
   return pdfSetup(s, lobeProbabilities(s, wo), wo, wi);
 }
 
-bool sampleBsdf(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm::vec2& u,
-                BsdfSample& out) {
-  if (lambertOnly(bsdf)) {
-    const glm::vec3 color = glm::clamp(bsdf.baseColor, glm::vec3(0.0f), glm::vec3(1.0f));
-    if (wo.z <= 0.0f || !(luminance(color) > 0.0f)) return false;
-    out.wi = sampleCosineHemisphere(u);
-    out.f = color * kInvPi;
-    out.pdf = out.wi.z * kInvPi;
-    out.delta = false;
-    return out.pdf > 0.0f;
-  }
+namespace {
+
+// sampleBsdf for the general lobe mixture (everything but the weight).
+bool sampleMixture(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm::vec2& u,
+                   BsdfSample& out) {
   const LobeSetup s = detail::makeSetup(bsdf);
   const LobeProbabilities p = lobeProbabilities(s, wo);
   if (p.specular + p.cosine + p.glass <= 0.0f) return false;
@@ -150,6 +144,25 @@ bool sampleBsdf(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm::v
   out.f = evalSetup(s, wo, wi);
   out.pdf = pdfSetup(s, p, wo, wi);
   return out.pdf > 0.0f;
+}
+
+}  // namespace
+
+bool sampleBsdf(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm::vec2& u,
+                BsdfSample& out) {
+  if (lambertOnly(bsdf)) {  // f cos / pdf = (color / pi) cos / (cos / pi) = color
+    const glm::vec3 color = glm::clamp(bsdf.baseColor, glm::vec3(0.0f), glm::vec3(1.0f));
+    if (wo.z <= 0.0f || !(luminance(color) > 0.0f)) return false;
+    out.wi = sampleCosineHemisphere(u);
+    out.f = color * kInvPi;
+    out.pdf = out.wi.z * kInvPi;
+    out.weight = color;
+    out.delta = false;
+    return out.pdf > 0.0f;
+  }
+  if (!sampleMixture(bsdf, wo, uLobe, u, out)) return false;
+  out.weight = out.f * (std::abs(out.wi.z) / out.pdf);
+  return true;
 }
 
 bool isPurelySpecular(const Bsdf& bsdf) {

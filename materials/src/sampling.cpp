@@ -1,4 +1,4 @@
-// Shading frame and cosine-weighted hemisphere sampling (see bsdf.h).
+// Cosine-weighted hemisphere sampling (see bsdf.h).
 #include "tessera/materials/bsdf.h"
 #include "tessera/materials/microfacet.h"
 
@@ -6,15 +6,6 @@
 #include <cmath>
 
 namespace tessera::mat {
-
-Frame Frame::fromNormal(const glm::vec3& n) {
-  // Duff et al. 2017, "Building an Orthonormal Basis, Revisited" (JCGT 6(1)), listing 3.
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float b = n.x * n.y * a;
-  return {glm::vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x),
-          glm::vec3(b, sign + n.y * n.y * a, -n.y), n};
-}
 
 namespace {
 
@@ -30,20 +21,16 @@ void sinCosQuarterPi(float t, float& s, float& c) {
 
 glm::vec3 sampleCosineHemisphere(const glm::vec2& u) {
   // Malley's method: uniform disk (concentric map, Shirley & Chiu 1997) lifted to the hemisphere.
-  // In both wedges of the map the angle is pi/4 * (b / a) in [-pi/4, pi/4] (the second wedge
-  // adds pi/2, which swaps sin and cos).
+  // In both wedges of the map the angle is pi/4 * (b / a) in [-pi/4, pi/4] with a the larger
+  // coordinate; the second wedge adds pi/2, which swaps sin and cos. The wedge choice is a
+  // coin flip per sample, so it is made with selects rather than a (mispredicted) branch.
   const float ox = 2.0f * u.x - 1.0f, oy = 2.0f * u.y - 1.0f;
   if (ox == 0.0f && oy == 0.0f) return {0.0f, 0.0f, 1.0f};
-  float x, y, s, c;
-  if (std::abs(ox) > std::abs(oy)) {
-    sinCosQuarterPi((kPi / 4.0f) * (oy / ox), s, c);
-    x = ox * c;
-    y = ox * s;
-  } else {
-    sinCosQuarterPi((kPi / 4.0f) * (ox / oy), s, c);
-    x = oy * s;
-    y = oy * c;
-  }
+  const bool xWedge = std::abs(ox) > std::abs(oy);
+  const float r = xWedge ? ox : oy, other = xWedge ? oy : ox;
+  float s, c;
+  sinCosQuarterPi((kPi / 4.0f) * (other / r), s, c);
+  const float x = r * (xWedge ? c : s), y = r * (xWedge ? s : c);
   return {x, y, std::sqrt(std::max(0.0f, 1.0f - x * x - y * y))};
 }
 

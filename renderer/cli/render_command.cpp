@@ -122,6 +122,8 @@ std::string outputPath(const RenderOptions& o, const SceneDesc& d) {
 void writeStats(const std::string& path, const RenderStats& s) {
   nlohmann::json j = {{"seconds", s.seconds},
                       {"build_seconds", s.buildSeconds},
+                      {"cpu_seconds", s.cpuSeconds},
+                      {"paths_per_cpu_s", s.cpuSeconds > 0 ? s.paths / s.cpuSeconds : 0.0},
                       {"paths", s.paths},
                       {"rays", s.rays},
                       {"paths_per_s", s.seconds > 0 ? s.paths / s.seconds : 0.0},

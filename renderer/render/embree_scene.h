@@ -1,4 +1,7 @@
-// The Embree 3 device and scene: one triangle geometry per shape (geometry ID = shape index).
+// The Embree 3 device and scene: one geometry per shape (geometry ID = shape index). Shapes whose
+// triangles come mostly in consecutive quad halves are given to Embree as quads (a smaller BVH,
+// built faster); hits are still reported per original triangle. Embree and the quad maps read
+// the Scene's arrays in place: the Scene must outlive this object, unchanged.
 #pragma once
 
 #include <embree3/rtcore.h>
@@ -6,6 +9,8 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "render/ray.h"
 #include "scene/scene.h"
@@ -15,27 +20,67 @@ namespace tessera {
 struct RayHit {
   float t = 0.0f;
   int shape = -1;
-  int triangle = -1;
+  int triangle = -1;           // index into scene.shapes[shape].mesh.triangles
   float b1 = 0.0f, b2 = 0.0f;  // barycentrics of vertices 1 and 2
 };
 
 // Scenes with more triangles than this get a compact, medium-quality BVH (see embree_scene.cpp).
 constexpr std::size_t kLargeSceneTriangles = 1'000'000;
+// Shapes with fewer triangles stay triangle geometries (quads only pay off on big meshes).
+constexpr std::size_t kMinQuadShapeTriangles = 16'384;
+
+namespace embree_detail {
+
+// Where the original triangles of a shape's Embree quads are (see embree_scene.cpp).
+// triangles == nullptr: the shape is a triangle geometry. No blocks: quad q is the triangles
+// 2q, 2q+1. Else per block of 32 quads (8 bytes) the first triangle of its first quad and which
+// of its quads are lone triangles (degenerate quads).
+struct QuadBlock {
+  uint32_t firstTriangle = 0;
+  uint32_t lone = 0;  // bit j: quad j of the block is a lone triangle
+};
+constexpr std::size_t kQuadsPerBlock = 32;
+
+struct QuadMap {
+  const glm::uvec3* triangles = nullptr;  // the shape's own (Scene-owned) index buffer
+  std::vector<QuadBlock> blocks;
+  std::size_t quads = 0;
+};
+
+}  // namespace embree_detail
 
 class EmbreeScene {
  public:
   // threads: 0 = all cores (Embree shares TBB's arena with the renderer).
-  EmbreeScene(const Scene& scene, int threads);
+  // minQuadShapeTriangles: smallest shape given to Embree as quads (tests lower it).
+  EmbreeScene(const Scene& scene, int threads,
+              std::size_t minQuadShapeTriangles = kMinQuadShapeTriangles);
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
   bool intersect(const Ray& ray, RayHit& hit) const;
+  bool occluded(const Ray& ray) const;
   bool occluded(const glm::vec3& origin, const glm::vec3& direction, float tMax) const;
+
+  // count <= kPacketSize rays traced as one Embree packet: found[i] / hits[i] as intersect()
+  // gives them, blocked[i] as occluded() does, up to rounding in the last bits. `coherent`
+  // hints Embree that the rays share origin and direction (camera rays of one pixel).
+  static constexpr int kPacketSize = 16;
+  void intersectPacket(const Ray* rays, int count, bool coherent, RayHit* hits, bool* found) const;
+  void occludedPacket(const Ray* rays, int count, bool coherent, bool* blocked) const;
+
+  // Number of Embree quads of a shape (paired triangles + lone ones), 0 if it is a triangle
+  // geometry. For tests and statistics.
+  std::size_t quadCount(std::size_t shape) const { return quadMaps_[shape].quads; }
 
  private:
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
+  // Per shape: Embree quad -> original triangles (no triangles: given to Embree as triangles).
+  std::vector<embree_detail::QuadMap> quadMaps_;
+
+  void resolveHit(unsigned geomID, unsigned primID, float u, float v, float t, RayHit& hit) const;
 };
 
 }  // namespace tessera

@@ -59,28 +59,29 @@ bool PathIntegrator::surfaceDifferentials(const Ray& ray, const RayDifferential&
   return true;
 }
 
-glm::vec3 PathIntegrator::directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf,
-                                      const mat::Frame& frame, const glm::vec3& woLocal,
-                                      PathSampler& sampler, uint32_t& rays) const {
-  // Next-event estimation: one light chosen by power, one point/direction on it.
+void PathIntegrator::directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf,
+                                 const mat::Frame& frame, const glm::vec3& woLocal,
+                                 PathSampler& sampler, ShadowQuery& shadow) const {
+  // Next-event estimation: one light chosen by power, one point/direction on it. The shadow
+  // ray is left to the caller (one by one, or as a packet), which keeps `contribution` only
+  // when the segment is unoccluded.
   const float uSelect = sampler.uniform();
   const glm::vec2 u = sampler.uniform2();
   LightSample ls;
-  if (!lights_.sample(hit.position, uSelect, u, ls)) return glm::vec3(0.0f);
+  if (!lights_.sample(hit.position, uSelect, u, ls)) return;
   const glm::vec3 wiLocal = frame.toLocal(ls.direction);
   const glm::vec3 f = mat::evalBsdf(bsdf, woLocal, wiLocal);
-  if (maxComponent(f) <= 0.0f) return glm::vec3(0.0f);
-  if (settings_.shadows) {
-    // Shadow ray, shortened at the light end by a relative epsilon.
-    const glm::vec3 origin = offsetRayOrigin(hit.position, hit.geometricNormal, ls.direction);
-    const float tMax = std::isinf(ls.distance) ? ls.distance : ls.distance * (1.0f - 1e-4f);
-    ++rays;
-    if (embree_.occluded(origin, ls.direction, tMax)) return glm::vec3(0.0f);
-  }
+  if (maxComponent(f) <= 0.0f) return;
   const float cosTheta = std::abs(wiLocal.z);
   const float weight =
       ls.delta ? 1.0f : powerHeuristic(ls.pdf, mat::pdfBsdf(bsdf, woLocal, wiLocal));
-  return f * ls.radiance * (cosTheta * weight / ls.pdf);
+  shadow.contribution = f * ls.radiance * (cosTheta * weight / ls.pdf);
+  shadow.test = settings_.shadows;
+  if (!shadow.test) return;
+  // Shadow ray, shortened at the light end by a relative epsilon.
+  shadow.ray.origin = offsetRayOrigin(hit.position, hit.geometricNormal, ls.direction);
+  shadow.ray.direction = ls.direction;
+  shadow.ray.tMax = std::isinf(ls.distance) ? ls.distance : ls.distance * (1.0f - 1e-4f);
 }
 
 void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& s, const Ray& ray,
@@ -110,95 +111,144 @@ void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& 
 
 PathResult PathIntegrator::trace(Ray ray, RayDifferential rd, PathSampler& sampler) const {
   PathResult result;
-  EmbreeQuery query(embree_, result.rays);
-  glm::vec3 beta(1.0f);
-  float bsdfPdf = 0.0f;       // pdf of the BSDF sample that produced `ray`
-  bool specular = true;       // camera ray or delta bounce: emission counts fully
-  bool followRay = rd.valid;  // differentials still follow the path (only delta bounces so far)
-  glm::vec3 previous = ray.origin;
-  for (int depth = 0;; ++depth) {
-    RayHit rh;
-    ++result.rays;
-    if (!embree_.intersect(ray, rh)) {
-      // Escaped: environment emission, MIS-weighted against environment sampling.
-      if (const EnvironmentLight* env = lights_.environment()) {
-        const float w =
-            specular ? 1.0f : powerHeuristic(bsdfPdf, lights_.pdfEnvironment(ray.direction));
-        result.radiance += beta * env->radiance(ray.direction) * w;
-      }
-      break;
-    }
-    const SurfaceHit hit = makeSurfaceHit(scene_, ray, rh);
-    const glm::vec3 wo = -ray.direction;
-    // Emission from an area light hit by the path.
-    if (hit.emitter >= 0) {
-      const glm::vec3 le = lights_.areaRadiance(hit.emitter, hit.geometricNormal, wo);
-      const float w =
-          specular ? 1.0f
-                   : powerHeuristic(bsdfPdf, lights_.pdfArea(hit.emitter, previous, hit.position,
-                                                             hit.geometricNormal));
-      result.radiance += beta * le * w;
-    }
-    const Material& material = scene_.materials[hit.material];
-    // Two-sided shading: flip both normals towards the viewer -- except for transmissive
-    // materials, whose frame keeps the outward orientation so that wo.z < 0 means "inside".
-    const bool front = glm::dot(hit.geometricNormal, wo) >= 0.0f;
-    const bool flip = !front && !material.transmissive;
-    const glm::vec3 ng = flip ? -hit.geometricNormal : hit.geometricNormal;
-    const glm::vec3 nsFacing = flip ? -hit.shadingNormal : hit.shadingNormal;
-    // Footprint for texture lookups (and dn/dx for specular transfer) from ray differentials.
-    SurfaceDifferentials sd;
-    bool haveDifferentials =
-        material.usesTextures && surfaceDifferentials(ray, rd, followRay, hit, sd);
-    const ShadingContext ctx{scene_, hit,     nsFacing, ng, haveDifferentials ? &sd : nullptr,
-                             &query, &sampler};
-    const ShadedSurface shaded = shadeSurface(material, ctx);
-    const mat::Frame frame = mat::Frame::fromNormal(shaded.normal);
-    const glm::vec3 woLocal = frame.toLocal(wo);
-    if (depth == 0) recordFirstHit(hit, shaded, ray, haveDifferentials ? &sd : nullptr, result);
-    // pbrt-v4 convention: max_depth bounces. Emission at vertex max_depth + 1 still counts (above),
-    // so NEE at vertex max_depth and its MIS partner (the BSDF hit) are always paired.
-    if (depth == settings_.maxDepth || material.kind == MaterialKind::Emissive) break;
-    if (!mat::isPurelySpecular(shaded.bsdf)) {
-      result.radiance += beta * directLight(hit, shaded.bsdf, frame, woLocal, sampler, result.rays);
-    }
-    // Continue the path by sampling the BSDF.
-    mat::BsdfSample bs;
-    const float uLobe = sampler.uniform();
-    if (!mat::sampleBsdf(shaded.bsdf, woLocal, uLobe, sampler.uniform2(), bs) || bs.pdf <= 0.0f)
-      break;
-    beta *= bs.f * (std::abs(bs.wi.z) / bs.pdf);
-    specular = bs.delta;
-    bsdfPdf = bs.pdf;
-    const glm::vec3 wi = glm::normalize(frame.toWorld(bs.wi));
-    // Differentials through a perfectly specular bounce (Igehy 1999); any other lobe hands the
-    // footprint over to the camera approximation for the rest of the path.
-    if (bs.delta && followRay && !haveDifferentials)
-      haveDifferentials = surfaceDifferentials(ray, rd, true, hit, sd);
-    if (bs.delta && followRay && haveDifferentials) {
-      const glm::vec3 facing = woLocal.z >= 0.0f ? shaded.normal : -shaded.normal;
-      if (bs.wi.z * woLocal.z > 0.0f) {
-        rd = reflectDifferential(ray.direction, facing, sd, rd);
-      } else {
-        const float eta = front ? 1.0f / shaded.bsdf.ior : shaded.bsdf.ior;
-        rd = refractDifferential(ray.direction, facing, eta, wi, sd, rd);
-      }
-    } else {
-      followRay = false;
-    }
-    previous = hit.position;
-    ray.origin = offsetRayOrigin(hit.position, hit.geometricNormal, wi);
-    ray.direction = wi;
-    ray.tMax = std::numeric_limits<float>::infinity();
-    // Russian roulette after three bounces (survival probability from the throughput).
-    if (depth >= 3) {
-      const float q = std::min(0.95f, maxComponent(beta));
-      if (q <= 0.0f || sampler.uniform() >= q) break;
-      beta /= q;
-    }
-    if (maxComponent(beta) <= 0.0f) break;
-  }
+  tracePacket(&ray, &rd, &sampler, 1, &result);
   return result;
+}
+
+void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, PathSampler* samplers,
+                                 int count, PathResult* results) const {
+  std::array<PathState, kPacketSize> paths;
+  std::array<int, kPacketSize> live;  // indices of the paths still going, in order
+  for (int i = 0; i < count; ++i) {
+    paths[i] = PathState(rays[i], rds[i]);
+    results[i] = PathResult{};
+    live[i] = i;
+  }
+  std::array<Ray, kPacketSize> segments, shadowRays;
+  std::array<RayHit, kPacketSize> hits;
+  std::array<bool, kPacketSize> found, blocked;
+  std::array<int, kPacketSize> shadowOwner;
+  std::array<glm::vec3, kPacketSize> shadowContribution;
+  // One round per path vertex: the next segment of every live path as one Embree packet, each
+  // vertex shaded on its own, then the vertices' shadow rays as one packet (both compacted to
+  // the live paths). The camera rays of the first round are coherent (one pixel); later rounds
+  // leave from nearby points in random directions, which Embree's packet traversal still
+  // handles faster than single rays (it falls back to single-ray traversal inside).
+  int liveCount = count;
+  for (bool coherent = true; liveCount > 0; coherent = false) {
+    for (int j = 0; j < liveCount; ++j) segments[j] = paths[live[j]].ray;
+    embree_.intersectPacket(segments.data(), liveCount, coherent, hits.data(), found.data());
+    int shadowCount = 0, next = 0;
+    for (int j = 0; j < liveCount; ++j) {
+      const int i = live[j];
+      ++results[i].rays;
+      ShadowQuery shadow;
+      const bool more = scatter(paths[i], found[j], hits[j], samplers[i], results[i], shadow);
+      if (shadow.test) {
+        shadowRays[shadowCount] = shadow.ray;
+        shadowOwner[shadowCount] = i;
+        shadowContribution[shadowCount++] = shadow.contribution;
+      } else {
+        results[i].radiance += shadow.contribution;
+      }
+      if (more) live[next++] = i;
+    }
+    liveCount = next;
+    embree_.occludedPacket(shadowRays.data(), shadowCount, coherent, blocked.data());
+    for (int k = 0; k < shadowCount; ++k) {
+      PathResult& r = results[shadowOwner[k]];
+      ++r.rays;
+      if (!blocked[k]) r.radiance += shadowContribution[k];
+    }
+  }
+}
+
+bool PathIntegrator::scatter(PathState& path, bool found, const RayHit& rh, PathSampler& sampler,
+                             PathResult& result, ShadowQuery& shadow) const {
+  Ray& ray = path.ray;
+  if (!found) {
+    // Escaped: environment emission, MIS-weighted against environment sampling.
+    if (const EnvironmentLight* env = lights_.environment()) {
+      const float w = path.specular
+                          ? 1.0f
+                          : powerHeuristic(path.bsdfPdf, lights_.pdfEnvironment(ray.direction));
+      result.radiance += path.beta * env->radiance(ray.direction) * w;
+    }
+    return false;
+  }
+  const SurfaceHit hit = makeSurfaceHit(scene_, rh);
+  const glm::vec3 wo = -ray.direction;
+  // Emission from an area light hit by the path.
+  if (hit.emitter >= 0) {
+    const glm::vec3 le = lights_.areaRadiance(hit.emitter, hit.geometricNormal, wo);
+    const float w =
+        path.specular
+            ? 1.0f
+            : powerHeuristic(path.bsdfPdf, lights_.pdfArea(hit.emitter, path.previous, hit.position,
+                                                           hit.geometricNormal));
+    result.radiance += path.beta * le * w;
+  }
+  const Material& material = scene_.materials[hit.material];
+  // Two-sided shading: flip both normals towards the viewer -- except for transmissive
+  // materials, whose frame keeps the outward orientation so that wo.z < 0 means "inside".
+  const bool front = glm::dot(hit.geometricNormal, wo) >= 0.0f;
+  const bool flip = !front && !material.transmissive;
+  const glm::vec3 ng = flip ? -hit.geometricNormal : hit.geometricNormal;
+  const glm::vec3 nsFacing = flip ? -hit.shadingNormal : hit.shadingNormal;
+  // Footprint for texture lookups (and dn/dx for specular transfer) from ray differentials.
+  SurfaceDifferentials sd;
+  bool haveDifferentials =
+      material.usesTextures && surfaceDifferentials(ray, path.rd, path.followRay, hit, sd);
+  EmbreeQuery query(embree_, result.rays);
+  const ShadingContext ctx{scene_, hit,     nsFacing, ng, haveDifferentials ? &sd : nullptr,
+                           &query, &sampler};
+  const ShadedSurface shaded = shadeSurface(material, ctx);
+  const mat::Frame frame = mat::Frame::fromNormal(shaded.normal);
+  const glm::vec3 woLocal = frame.toLocal(wo);
+  if (path.depth == 0) recordFirstHit(hit, shaded, ray, haveDifferentials ? &sd : nullptr, result);
+  // pbrt-v4 convention: max_depth bounces. Emission at vertex max_depth + 1 still counts (above),
+  // so NEE at vertex max_depth and its MIS partner (the BSDF hit) are always paired.
+  if (path.depth == settings_.maxDepth || material.kind == MaterialKind::Emissive) return false;
+  if (!mat::isPurelySpecular(shaded.bsdf)) {
+    directLight(hit, shaded.bsdf, frame, woLocal, sampler, shadow);
+    shadow.contribution *= path.beta;
+  }
+  // Continue the path by sampling the BSDF.
+  mat::BsdfSample bs;
+  const float uLobe = sampler.uniform();
+  if (!mat::sampleBsdf(shaded.bsdf, woLocal, uLobe, sampler.uniform2(), bs) || bs.pdf <= 0.0f)
+    return false;
+  path.beta *= bs.weight;
+  path.specular = bs.delta;
+  path.bsdfPdf = bs.pdf;
+  const glm::vec3 wi = frame.toWorld(bs.wi);  // unit: orthonormal frame, unit bs.wi
+  // Differentials through a perfectly specular bounce (Igehy 1999); any other lobe hands the
+  // footprint over to the camera approximation for the rest of the path.
+  if (bs.delta && path.followRay && !haveDifferentials)
+    haveDifferentials = surfaceDifferentials(ray, path.rd, true, hit, sd);
+  if (bs.delta && path.followRay && haveDifferentials) {
+    const glm::vec3 facing = woLocal.z >= 0.0f ? shaded.normal : -shaded.normal;
+    if (bs.wi.z * woLocal.z > 0.0f) {
+      path.rd = reflectDifferential(ray.direction, facing, sd, path.rd);
+    } else {
+      const float eta = front ? 1.0f / shaded.bsdf.ior : shaded.bsdf.ior;
+      path.rd = refractDifferential(ray.direction, facing, eta, wi, sd, path.rd);
+    }
+  } else {
+    path.followRay = false;
+  }
+  path.previous = hit.position;
+  ray.origin = offsetRayOrigin(hit.position, hit.geometricNormal, wi);
+  ray.direction = wi;
+  ray.tMax = std::numeric_limits<float>::infinity();
+  ++path.depth;
+  // Russian roulette after three bounces (survival probability from the throughput).
+  if (path.depth > 3) {
+    const float q = std::min(0.95f, maxComponent(path.beta));
+    if (q <= 0.0f || sampler.uniform() >= q) return false;
+    path.beta /= q;
+  }
+  return maxComponent(path.beta) > 0.0f;
 }
 
 }  // namespace tessera

@@ -37,6 +37,30 @@ struct PathResult {
   uint32_t rays = 0;        // intersection + shadow + AO rays traced
 };
 
+// A path between vertices: the ray to trace next and what the estimator carries along.
+struct PathState {
+  Ray ray;
+  RayDifferential rd;
+  glm::vec3 beta{1.0f};      // throughput
+  float bsdfPdf = 0.0f;      // pdf of the BSDF sample that produced `ray`
+  bool specular = true;      // camera ray or delta bounce: emission counts fully
+  bool followRay = false;    // differentials still follow the path (only delta bounces so far)
+  glm::vec3 previous{0.0f};  // the vertex `ray` leaves from
+  int depth = 0;             // index of the vertex `ray` will hit (0 = first hit)
+
+  PathState() = default;
+  PathState(const Ray& r, const RayDifferential& d)
+      : ray(r), rd(d), followRay(d.valid), previous(r.origin) {}
+};
+
+// Next-event estimation at one vertex: `contribution` counts if `ray` is unoccluded (or
+// without a test when shadows are off).
+struct ShadowQuery {
+  Ray ray;
+  glm::vec3 contribution{0.0f};
+  bool test = false;
+};
+
 struct IntegratorSettings {
   int maxDepth = 8;
   bool shadows = true;  // false: look-development mode, shadow rays always unoccluded
@@ -50,11 +74,23 @@ class PathIntegrator {
 
   PathResult trace(Ray ray, RayDifferential rd, PathSampler& sampler) const;
 
+  // Up to kPacketSize paths traced side by side, vertex by vertex, so that every round of
+  // segments and of shadow rays goes to Embree as one packet; best when the camera rays are
+  // coherent (the samples of one pixel). Each result is the one trace() gives for the same ray
+  // and sampler, up to rounding in Embree's packet kernels.
+  static constexpr int kPacketSize = EmbreeScene::kPacketSize;
+  void tracePacket(const Ray* rays, const RayDifferential* rds, PathSampler* samplers, int count,
+                   PathResult* results) const;
+
  private:
+  // One path vertex: emission found there, shading, next-event estimation (left in `shadow`),
+  // BSDF sampling and Russian roulette. Returns whether the path goes on along path.ray.
+  bool scatter(PathState& path, bool found, const RayHit& hit, PathSampler& sampler,
+               PathResult& result, ShadowQuery& shadow) const;
   bool surfaceDifferentials(const Ray& ray, const RayDifferential& rd, bool followRay,
                             const SurfaceHit& hit, SurfaceDifferentials& sd) const;
-  glm::vec3 directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf, const mat::Frame& frame,
-                        const glm::vec3& woLocal, PathSampler& sampler, uint32_t& rays) const;
+  void directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf, const mat::Frame& frame,
+                   const glm::vec3& woLocal, PathSampler& sampler, ShadowQuery& shadow) const;
   void recordFirstHit(const SurfaceHit& hit, const ShadedSurface& s, const Ray& ray,
                       const SurfaceDifferentials* sd, PathResult& result) const;
 

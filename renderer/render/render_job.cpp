@@ -8,10 +8,12 @@
 #include <pmmintrin.h>
 #include <xmmintrin.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <mutex>
 
 #include "render/camera.h"
@@ -24,6 +26,14 @@ namespace tessera {
 namespace {
 
 constexpr int kTileSize = 16;
+
+// CPU time of the whole process: unlike wall time it does not grow when other programs share
+// the cores, which makes it the steadier figure for comparing builds on a busy machine.
+double processCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 // Embree recommends flush-to-zero and denormals-are-zero on every thread that traces rays.
 class DenormalsOff : public tbb::task_scheduler_observer {
@@ -42,46 +52,31 @@ bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-struct TileRenderer {
-  const Scene& scene;
-  const Camera& camera;
-  const PathIntegrator& integrator;
-  Film& film;
-  int spp;
-  float differentialScale;
-  std::atomic<uint64_t>& rays;
-  std::atomic<uint64_t>& invalid;
+// Running sums of one pixel's samples (beauty and AOVs), in sample order.
+struct PixelSums {
+  glm::dvec3 beauty{0.0}, albedo{0.0}, normal{0.0};
+  double depth = 0.0, ao = 0.0, cavity = 0.0, mip = 0.0, aniso = 0.0;
+  std::array<double, 5> masks{};
+  uint64_t rays = 0, invalid = 0;
 
-  void renderPixel(int x, int y) const {
-    glm::dvec3 beauty(0.0), albedo(0.0), normal(0.0);
-    double depth = 0.0, ao = 0.0, cavity = 0.0, mip = 0.0, aniso = 0.0;
-    std::array<double, 5> masks{};
-    uint64_t pixelRays = 0, pixelInvalid = 0;
-    const uint64_t pixelIndex = static_cast<uint64_t>(y) * film.width + x;
-    for (int s = 0; s < spp; ++s) {
-      PathSampler sampler(scene.render.seed, pixelIndex, static_cast<uint64_t>(s));
-      const glm::vec2 jitter = sampler.uniform2();
-      const glm::vec2 lens = sampler.uniform2();
-      RayDifferential rd;
-      const Ray ray =
-          camera.generateRayDifferential(glm::vec2(x, y) + jitter, lens, differentialScale, rd);
-      const PathResult r = integrator.trace(ray, rd, sampler);
-      pixelRays += r.rays;
-      if (!finite(r.radiance)) {
-        ++pixelInvalid;
-        continue;
-      }
-      beauty += glm::dvec3(r.radiance);
-      albedo += glm::dvec3(r.albedo);
-      normal += glm::dvec3(r.normal);
-      depth += r.depth;
-      ao += r.ambientOcclusion;
-      cavity += r.cavity;
-      mip += r.mipLevel;
-      aniso += r.anisotropy;
-      for (int k = 0; k < 5; ++k) masks[k] += r.masks[k];
+  void add(const PathResult& r) {
+    rays += r.rays;
+    if (!finite(r.radiance)) {  // dropped and counted (stats.invalidSamples)
+      ++invalid;
+      return;
     }
-    const std::size_t i = film.index(x, y);
+    beauty += glm::dvec3(r.radiance);
+    albedo += glm::dvec3(r.albedo);
+    normal += glm::dvec3(r.normal);
+    depth += r.depth;
+    ao += r.ambientOcclusion;
+    cavity += r.cavity;
+    mip += r.mipLevel;
+    aniso += r.anisotropy;
+    for (int k = 0; k < 5; ++k) masks[k] += r.masks[k];
+  }
+
+  void store(Film& film, std::size_t i, int spp) const {
     const double inv = 1.0 / spp;
     film.beauty[i] = glm::vec3(beauty * inv);
     film.albedo[i] = glm::vec3(albedo * inv);
@@ -93,8 +88,47 @@ struct TileRenderer {
     film.mipLevel[i] = static_cast<float>(mip * inv);
     film.anisotropy[i] = static_cast<float>(aniso * inv);
     for (int k = 0; k < 5; ++k) film.masks[k][i] = static_cast<float>(masks[k] * inv);
-    rays.fetch_add(pixelRays, std::memory_order_relaxed);
-    invalid.fetch_add(pixelInvalid, std::memory_order_relaxed);
+  }
+};
+
+struct TileRenderer {
+  const Scene& scene;
+  const Camera& camera;
+  const PathIntegrator& integrator;
+  Film& film;
+  int spp;
+  float differentialScale;
+  bool needsDifferentials;  // false: no texture needs footprints, camera rays skip them
+  std::atomic<uint64_t>& rays;
+  std::atomic<uint64_t>& invalid;
+
+  void renderPixel(int x, int y) const {
+    PixelSums sums;
+    const uint64_t pixelIndex = static_cast<uint64_t>(y) * film.width + x;
+    // The pixel's samples go in packets of coherent camera rays, accumulated in sample order.
+    constexpr int kPacket = PathIntegrator::kPacketSize;
+    std::array<Ray, kPacket> cameraRays;
+    std::array<RayDifferential, kPacket> rds;
+    std::array<PathSampler, kPacket> samplers;
+    std::array<PathResult, kPacket> results;
+    for (int first = 0; first < spp; first += kPacket) {
+      const int count = std::min(kPacket, spp - first);
+      for (int k = 0; k < count; ++k) {
+        samplers[k] = PathSampler(scene.render.seed, pixelIndex, static_cast<uint64_t>(first + k));
+        const glm::vec2 jitter = samplers[k].uniform2();
+        const glm::vec2 lens = samplers[k].uniform2();
+        const glm::vec2 raster = glm::vec2(x, y) + jitter;
+        rds[k] = RayDifferential{};
+        cameraRays[k] = needsDifferentials ? camera.generateRayDifferential(
+                                                 raster, lens, differentialScale, rds[k])
+                                           : camera.generateRay(raster, lens);
+      }
+      integrator.tracePacket(cameraRays.data(), rds.data(), samplers.data(), count, results.data());
+      for (int k = 0; k < count; ++k) sums.add(results[k]);
+    }
+    sums.store(film, film.index(x, y), spp);
+    rays.fetch_add(sums.rays, std::memory_order_relaxed);
+    invalid.fetch_add(sums.invalid, std::memory_order_relaxed);
   }
 
   void renderTile(int tile, int tilesX) const {
@@ -121,6 +155,7 @@ Film renderScene(Scene& scene, RenderStats& stats, const ProgressCallback& progr
   std::unique_ptr<EmbreeScene> embree;
   arena.execute([&] { embree = std::make_unique<EmbreeScene>(scene, threads); });
   const auto t1 = std::chrono::steady_clock::now();
+  const double cpu1 = processCpuSeconds();
 
   const Camera camera(scene.camera);
   IntegratorSettings settings;
@@ -130,8 +165,17 @@ Film renderScene(Scene& scene, RenderStats& stats, const ProgressCallback& progr
   const PathIntegrator integrator(scene, *embree, lights, camera, settings);
   Film film(scene.camera.width, scene.camera.height);
   std::atomic<uint64_t> rays{0}, invalid{0};
-  const TileRenderer tiles{
-      scene, camera, integrator, film, scene.render.spp, settings.differentialScale, rays, invalid};
+  const bool needsDifferentials = std::any_of(scene.materials.begin(), scene.materials.end(),
+                                              [](const Material& m) { return m.usesTextures; });
+  const TileRenderer tiles{scene,
+                           camera,
+                           integrator,
+                           film,
+                           scene.render.spp,
+                           settings.differentialScale,
+                           needsDifferentials,
+                           rays,
+                           invalid};
   const int tilesX = (film.width + kTileSize - 1) / kTileSize;
   const int tilesY = (film.height + kTileSize - 1) / kTileSize;
   const int tileCount = tilesX * tilesY;
@@ -151,6 +195,7 @@ Film renderScene(Scene& scene, RenderStats& stats, const ProgressCallback& progr
                       });
   });
   const auto t2 = std::chrono::steady_clock::now();
+  stats.cpuSeconds = processCpuSeconds() - cpu1;
   stats.buildSeconds = std::chrono::duration<double>(t1 - t0).count();
   stats.seconds = std::chrono::duration<double>(t2 - t1).count();
   stats.paths = static_cast<uint64_t>(film.width) * film.height * scene.render.spp;

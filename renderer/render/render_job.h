@@ -13,6 +13,7 @@ namespace tessera {
 struct RenderStats {
   double seconds = 0.0;  // rendering only (after the BVH build)
   double buildSeconds = 0.0;
+  double cpuSeconds = 0.0;  // process CPU time while rendering (all threads)
   uint64_t paths = 0;
   uint64_t rays = 0;
   uint64_t invalidSamples = 0;  // NaN/Inf path results, dropped

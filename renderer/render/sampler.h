@@ -24,6 +24,7 @@ inline uint64_t mix64(uint64_t z) {
 // PCG32 (O'Neill 2014): 64-bit LCG state, XSH-RR output.
 class PathSampler {
  public:
+  PathSampler() = default;
   PathSampler(uint64_t seed, uint64_t pixelIndex, uint64_t sampleIndex) {
     const uint64_t key = mix64(seed ^ mix64(pixelIndex ^ mix64(sampleIndex + 0x51ed27)));
     inc_ = (mix64(key + 1) << 1) | 1u;

@@ -4,6 +4,9 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include "render/embree_scene.h"
 #include "render/ray.h"
 #include "scene/scene.h"
@@ -22,11 +25,50 @@ struct SurfaceHit {
   int emitter = -1;
 };
 
-SurfaceHit makeSurfaceHit(const Scene& scene, const Ray& ray, const RayHit& hit);
+// The hit's attributes from Embree's (shape, triangle, barycentrics). Inline: it runs at every
+// path vertex.
+inline SurfaceHit makeSurfaceHit(const Scene& scene, const RayHit& hit) {
+  const Shape& shape = scene.shapes[hit.shape];
+  const TriangleMesh& m = shape.mesh;
+  const glm::uvec3 tri = m.triangles[hit.triangle];
+  const float b0 = 1.0f - hit.b1 - hit.b2;
+  SurfaceHit s;
+  const glm::vec3 &p0 = m.positions[tri.x], &p1 = m.positions[tri.y], &p2 = m.positions[tri.z];
+  // Barycentric interpolation is more accurate than origin + t * direction far from the camera.
+  s.position = b0 * p0 + hit.b1 * p1 + hit.b2 * p2;
+  const glm::vec3 c = glm::cross(p1 - p0, p2 - p0);
+  const float len = glm::length(c);
+  s.geometricNormal = len > 0.0f ? c / len : glm::vec3(0.0f, 0.0f, 1.0f);
+  s.shadingNormal = s.geometricNormal;
+  if (!m.normals.empty()) {
+    const glm::vec3 n =
+        b0 * m.normals[tri.x] + hit.b1 * m.normals[tri.y] + hit.b2 * m.normals[tri.z];
+    const float nl = glm::length(n);
+    if (nl > 0.0f && std::isfinite(nl)) {
+      s.shadingNormal = n / nl;
+      // Keep the shading normal on the geometric normal's side.
+      if (glm::dot(s.shadingNormal, s.geometricNormal) < 0.0f) s.shadingNormal = -s.shadingNormal;
+    }
+  }
+  if (!m.uvs.empty()) s.uv = b0 * m.uvs[tri.x] + hit.b1 * m.uvs[tri.y] + hit.b2 * m.uvs[tri.z];
+  if (!m.colors.empty()) {
+    s.vertexColor = b0 * m.colors[tri.x] + hit.b1 * m.colors[tri.y] + hit.b2 * m.colors[tri.z];
+  }
+  s.barycentrics = {hit.b1, hit.b2};
+  s.shape = hit.shape;
+  s.triangle = hit.triangle;
+  s.material = shape.triangleMaterial[hit.triangle];
+  if (!shape.triangleEmitter.empty()) s.emitter = shape.triangleEmitter[hit.triangle];
+  return s;
+}
 
 // Origin for a ray leaving `p` towards `direction`, offset off the surface along the geometric
 // normal to avoid self-intersection (scale-aware epsilon).
-glm::vec3 offsetRayOrigin(const glm::vec3& p, const glm::vec3& geometricNormal,
-                          const glm::vec3& direction);
+inline glm::vec3 offsetRayOrigin(const glm::vec3& p, const glm::vec3& ng,
+                                 const glm::vec3& direction) {
+  const float magnitude = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z), 1.0f});
+  const float eps = 1e-4f * magnitude;
+  return p + (glm::dot(ng, direction) >= 0.0f ? eps : -eps) * ng;
+}
 
 }  // namespace tessera

@@ -47,9 +47,10 @@ inline Bsdf makeDiffuse(const glm::vec3& albedo) {
 // weight is f |wi.z| / pdf in both cases. evalBsdf/pdfBsdf never include delta lobes.
 struct BsdfSample {
   glm::vec3 wi{0.0f};
-  glm::vec3 f{0.0f};   // f(wo, wi), no cosine
-  float pdf = 0.0f;    // solid-angle pdf (for a delta lobe: the discrete lobe probability)
-  bool delta = false;  // true for perfectly specular lobes (no MIS with lights)
+  glm::vec3 f{0.0f};       // f(wo, wi), no cosine
+  float pdf = 0.0f;        // solid-angle pdf (for a delta lobe: the discrete lobe probability)
+  glm::vec3 weight{0.0f};  // f |wi.z| / pdf: the factor the path throughput takes
+  bool delta = false;      // true for perfectly specular lobes (no MIS with lights)
 };
 
 glm::vec3 evalBsdf(const Bsdf& bsdf, const glm::vec3& wo, const glm::vec3& wi);
@@ -68,7 +69,14 @@ void prepareBsdfTables();
 // Orthonormal shading frame around a unit normal (Duff et al. 2017 branchless construction).
 struct Frame {
   glm::vec3 t, b, n;
-  static Frame fromNormal(const glm::vec3& n);
+  static Frame fromNormal(const glm::vec3& n) {
+    // Duff et al. 2017, "Building an Orthonormal Basis, Revisited" (JCGT 6(1)), listing 3.
+    const float sign = n.z >= 0.0f ? 1.0f : -1.0f;
+    const float a = -1.0f / (sign + n.z);
+    const float b = n.x * n.y * a;
+    return {glm::vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x),
+            glm::vec3(b, sign + n.y * n.y * a, -n.y), n};
+  }
   glm::vec3 toLocal(const glm::vec3& v) const {
     return {glm::dot(v, t), glm::dot(v, b), glm::dot(v, n)};
   }
