@@ -20,18 +20,22 @@ void sinCosQuarterPi(float t, float& s, float& c) {
 }  // namespace
 
 glm::vec3 sampleCosineHemisphere(const glm::vec2& u) {
-  // Malley's method: uniform disk (concentric map, Shirley & Chiu 1997) lifted to the hemisphere.
-  // In both wedges of the map the angle is pi/4 * (b / a) in [-pi/4, pi/4] with a the larger
-  // coordinate; the second wedge adds pi/2, which swaps sin and cos. The wedge choice is a
-  // coin flip per sample, so it is made with selects rather than a (mispredicted) branch.
-  const float ox = 2.0f * u.x - 1.0f, oy = 2.0f * u.y - 1.0f;
-  if (ox == 0.0f && oy == 0.0f) return {0.0f, 0.0f, 1.0f};
-  const bool xWedge = std::abs(ox) > std::abs(oy);
-  const float r = xWedge ? ox : oy, other = xWedge ? oy : ox;
+  // Malley's method: a uniform point on the unit disk lifted to the hemisphere, z = sqrt(1 - r^2).
+  // The disk point in polar form, r = sqrt(u.x), phi uniform: phi is a quadrant q (from u.y)
+  // plus an angle a in [-pi/4, pi/4), whose sin and cos come from the polynomials above; the
+  // quadrant turns (cos a, sin a) by q * 90 degrees with selects. (phi covers [-pi/4, 7pi/4),
+  // a turned copy of [0, 2pi): still uniform.) z does not wait for phi: short dependency chains,
+  // no division, no libm call.
+  const float r = std::sqrt(u.x);
+  const float z = std::sqrt(std::max(0.0f, 1.0f - u.x));
+  const float scaled = 4.0f * u.y;
+  const int q = std::min(static_cast<int>(scaled), 3);
   float s, c;
-  sinCosQuarterPi((kPi / 4.0f) * (other / r), s, c);
-  const float x = r * (xWedge ? c : s), y = r * (xWedge ? s : c);
-  return {x, y, std::sqrt(std::max(0.0f, 1.0f - x * x - y * y))};
+  sinCosQuarterPi((kPi / 2.0f) * (scaled - static_cast<float>(q) - 0.5f), s, c);
+  const bool swap = (q & 1) != 0;  // q = 1, 3: (cos, sin) -> (-sin, cos), (sin, -cos)
+  const float cx = swap ? s : c, cy = swap ? c : s;
+  const float sx = (q == 1 || q == 2) ? -1.0f : 1.0f, sy = q >= 2 ? -1.0f : 1.0f;
+  return {r * sx * cx, r * sy * cy, z};
 }
 
 }  // namespace tessera::mat

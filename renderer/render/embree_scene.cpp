@@ -307,9 +307,10 @@ void EmbreeScene::intersectPacket(const Ray* rays, int count, bool coherent, Ray
   RTCIntersectContext context = packetContext(coherent);
   alignas(64) RTCRayHit16 packet;
   alignas(64) int valid[kPacketSize];
-  for (int i = 0; i < kPacketSize; ++i) {
-    valid[i] = i < count ? -1 : 0;  // lanes past count are off (Embree ignores their data)
-    setLane(packet.ray, i, rays[i < count ? i : 0]);
+  // Lanes past count are off: Embree neither reads nor writes their rays.
+  for (int i = 0; i < kPacketSize; ++i) valid[i] = i < count ? -1 : 0;
+  for (int i = 0; i < count; ++i) {
+    setLane(packet.ray, i, rays[i]);
     packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
     packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
   }
@@ -328,10 +329,8 @@ void EmbreeScene::occludedPacket(const Ray* rays, int count, bool coherent, bool
   RTCIntersectContext context = packetContext(coherent);
   alignas(64) RTCRay16 packet;
   alignas(64) int valid[kPacketSize];
-  for (int i = 0; i < kPacketSize; ++i) {
-    valid[i] = i < count ? -1 : 0;
-    setLane(packet, i, rays[i < count ? i : 0]);
-  }
+  for (int i = 0; i < kPacketSize; ++i) valid[i] = i < count ? -1 : 0;
+  for (int i = 0; i < count; ++i) setLane(packet, i, rays[i]);
   rtcOccluded16(valid, scene_, &context, &packet);
   for (int i = 0; i < count; ++i) blocked[i] = packet.tfar[i] < 0.0f;  // Embree: -inf when hit
 }

@@ -83,7 +83,7 @@ bool LightSampler::sampleTriangle(const Light& l, const glm::vec3& p, const glm:
   const float dist2 = glm::dot(d, d);
   if (dist2 <= 0.0f) return false;
   const float dist = std::sqrt(dist2);
-  out.direction = d / dist;
+  out.direction = d * (1.0f / dist);
   const float cosLight = -glm::dot(out.direction, l.normal);
   if (cosLight <= 0.0f) return false;  // back side of a one-sided emitter
   out.distance = dist;
@@ -129,9 +129,11 @@ bool LightSampler::sample(const glm::vec3& p, float uSelect, const glm::vec2& u,
       const glm::vec3 d = l.position - p;
       const float dist2 = glm::dot(d, d);
       if (dist2 <= 0.0f) return false;
+      // One division instead of six (vector / scalar divides each component).
       out.distance = std::sqrt(dist2);
-      out.direction = d / out.distance;
-      out.radiance = l.power / dist2;
+      const float invDistance = 1.0f / out.distance;
+      out.direction = d * invDistance;
+      out.radiance = l.power * (invDistance * invDistance);
       out.pdf = 1.0f;
       out.delta = true;
       ok = true;

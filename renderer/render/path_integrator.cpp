@@ -246,7 +246,7 @@ bool PathIntegrator::scatter(PathState& path, bool found, const RayHit& rh, Path
   if (path.depth > 3) {
     const float q = std::min(0.95f, maxComponent(path.beta));
     if (q <= 0.0f || sampler.uniform() >= q) return false;
-    path.beta /= q;
+    path.beta *= 1.0f / q;
   }
   return maxComponent(path.beta) > 0.0f;
 }
