@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <iterator>
 #include <limits>
 #include <string>
 
@@ -283,20 +284,24 @@ RTCIntersectContext packetContext(bool coherent) {
   return context;
 }
 
-// Lane i of a 16-wide packet (Embree's structure-of-arrays layout).
-void setLane(RTCRay16& packet, int i, const Ray& r) {
-  packet.org_x[i] = r.origin.x;
-  packet.org_y[i] = r.origin.y;
-  packet.org_z[i] = r.origin.z;
-  packet.dir_x[i] = r.direction.x;
-  packet.dir_y[i] = r.direction.y;
-  packet.dir_z[i] = r.direction.z;
-  packet.tnear[i] = 0.0f;
-  packet.tfar[i] = r.tMax;
-  packet.time[i] = 0.0f;
-  packet.mask[i] = 0xFFFFFFFFu;
-  packet.id[i] = 0;
-  packet.flags[i] = 0;
+// A 16-wide packet (Embree's structure-of-arrays layout): the fields every ray shares, whole
+// arrays at once, then the rays of lanes 0..count-1.
+void fillPacket(RTCRay16& packet, const Ray* rays, int count) {
+  std::fill(std::begin(packet.tnear), std::end(packet.tnear), 0.0f);
+  std::fill(std::begin(packet.time), std::end(packet.time), 0.0f);
+  std::fill(std::begin(packet.mask), std::end(packet.mask), 0xFFFFFFFFu);
+  std::fill(std::begin(packet.id), std::end(packet.id), 0u);
+  std::fill(std::begin(packet.flags), std::end(packet.flags), 0u);
+  for (int i = 0; i < count; ++i) {
+    const Ray& r = rays[i];
+    packet.org_x[i] = r.origin.x;
+    packet.org_y[i] = r.origin.y;
+    packet.org_z[i] = r.origin.z;
+    packet.dir_x[i] = r.direction.x;
+    packet.dir_y[i] = r.direction.y;
+    packet.dir_z[i] = r.direction.z;
+    packet.tfar[i] = r.tMax;
+  }
 }
 
 }  // namespace
@@ -307,13 +312,12 @@ void EmbreeScene::intersectPacket(const Ray* rays, int count, bool coherent, Ray
   RTCIntersectContext context = packetContext(coherent);
   alignas(64) RTCRayHit16 packet;
   alignas(64) int valid[kPacketSize];
-  // Lanes past count are off: Embree neither reads nor writes their rays.
+  // Lanes past count are off: Embree neither traces nor writes them.
   for (int i = 0; i < kPacketSize; ++i) valid[i] = i < count ? -1 : 0;
-  for (int i = 0; i < count; ++i) {
-    setLane(packet.ray, i, rays[i]);
-    packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-  }
+  fillPacket(packet.ray, rays, count);
+  std::fill(std::begin(packet.hit.geomID), std::end(packet.hit.geomID), RTC_INVALID_GEOMETRY_ID);
+  std::fill(std::begin(packet.hit.instID[0]), std::end(packet.hit.instID[0]),
+            RTC_INVALID_GEOMETRY_ID);
   rtcIntersect16(valid, scene_, &context, &packet);
   for (int i = 0; i < count; ++i) {
     found[i] = packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
@@ -330,7 +334,7 @@ void EmbreeScene::occludedPacket(const Ray* rays, int count, bool coherent, bool
   alignas(64) RTCRay16 packet;
   alignas(64) int valid[kPacketSize];
   for (int i = 0; i < kPacketSize; ++i) valid[i] = i < count ? -1 : 0;
-  for (int i = 0; i < count; ++i) setLane(packet, i, rays[i]);
+  fillPacket(packet, rays, count);
   rtcOccluded16(valid, scene_, &context, &packet);
   for (int i = 0; i < count; ++i) blocked[i] = packet.tfar[i] < 0.0f;  // Embree: -inf when hit
 }
