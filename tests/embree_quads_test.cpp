@@ -459,7 +459,7 @@ TEST(EmbreePackets, PacketsAgreeWithSingleRays) {
       RayHit single;
       const bool singleFound = embree.intersect(rays[i], single);
       ASSERT_EQ(found[i], singleFound);
-      EXPECT_EQ(blocked[i], embree.occluded(shadow[i]));
+      EXPECT_EQ(blocked[i], embree.occluded(shadow[i].origin, shadow[i].direction, shadow[i].tMax));
       occludedCount += blocked[i];
       ++segments;
       if (!found[i]) continue;

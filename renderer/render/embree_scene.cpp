@@ -250,10 +250,6 @@ void EmbreeScene::resolveHit(unsigned geomID, unsigned primID, float u, float v,
   }
 }
 
-bool EmbreeScene::occluded(const Ray& ray) const {
-  return occluded(ray.origin, ray.direction, ray.tMax);
-}
-
 bool EmbreeScene::occluded(const glm::vec3& origin, const glm::vec3& direction, float tMax) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);

@@ -60,7 +60,6 @@ class EmbreeScene {
   EmbreeScene& operator=(const EmbreeScene&) = delete;
 
   bool intersect(const Ray& ray, RayHit& hit) const;
-  bool occluded(const Ray& ray) const;
   bool occluded(const glm::vec3& origin, const glm::vec3& direction, float tMax) const;
 
   // count <= kPacketSize rays traced as one Embree packet: found[i] / hits[i] as intersect()

@@ -118,9 +118,9 @@ bool LightSampler::sampleDirectional(const Light& l, const glm::vec2& u, LightSa
 bool LightSampler::sample(const glm::vec3& p, float uSelect, const glm::vec2& u,
                           LightSample& out) const {
   if (lights_.empty()) return false;
-  // Step 1: choose a light by power (a single light needs no search).
-  float pmf = 1.0f;
-  const int index = lights_.size() == 1 ? 0 : selection_.sampleDiscrete(uSelect, &pmf);
+  // Step 1: choose a light by power.
+  float pmf = 0.0f;
+  const int index = selection_.sampleDiscrete(uSelect, &pmf);
   if (index < 0 || pmf <= 0.0f) return false;
   const Light& l = lights_[index];
   bool ok = false;
