@@ -5,6 +5,7 @@
 #include "tessera/materials/microfacet.h"
 
 #include "tessera/materials/bsdf.h"
+#include "tessera/materials/fast_math.h"
 
 namespace tessera {
 
@@ -129,9 +130,8 @@ bool LightSampler::sample(const glm::vec3& p, float uSelect, const glm::vec2& u,
       const glm::vec3 d = l.position - p;
       const float dist2 = glm::dot(d, d);
       if (dist2 <= 0.0f) return false;
-      // One division instead of six (vector / scalar divides each component).
-      out.distance = std::sqrt(dist2);
-      const float invDistance = 1.0f / out.distance;
+      const float invDistance = mat::fastRsqrt(dist2);
+      out.distance = dist2 * invDistance;
       out.direction = d * invDistance;
       out.radiance = l.power * (invDistance * invDistance);
       out.pdf = 1.0f;

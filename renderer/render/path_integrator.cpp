@@ -35,7 +35,12 @@ class EmbreeQuery : public mat::SceneQuery {
 PathIntegrator::PathIntegrator(const Scene& scene, const EmbreeScene& embree,
                                const LightSampler& lights, const Camera& camera,
                                const IntegratorSettings& settings)
-    : scene_(scene), embree_(embree), lights_(lights), camera_(camera), settings_(settings) {}
+    : scene_(scene), embree_(embree), lights_(lights), camera_(camera), settings_(settings) {
+  for (const Material& m : scene.materials) {
+    mat::Bsdf b;
+    constantBsdfs_.push_back(constantBsdf(m, b) ? std::optional<mat::Bsdf>(b) : std::nullopt);
+  }
+}
 
 bool PathIntegrator::surfaceDifferentials(const Ray& ray, const RayDifferential& rd, bool followRay,
                                           const SurfaceHit& hit, SurfaceDifferentials& sd) const {
@@ -163,6 +168,17 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
   }
 }
 
+ShadedSurface PathIntegrator::shade(const Material& material, const SurfaceHit& hit,
+                                    const glm::vec3& nsFacing, const glm::vec3& ng,
+                                    const SurfaceDifferentials* sd, PathSampler& sampler,
+                                    uint32_t& rays) const {
+  if (const auto& constant = constantBsdfs_[hit.material])
+    return shadeConstant(*constant, hit.vertexColor, nsFacing);
+  EmbreeQuery query(embree_, rays);
+  const ShadingContext ctx{scene_, hit, nsFacing, ng, sd, &query, &sampler};
+  return shadeSurface(material, ctx);
+}
+
 bool PathIntegrator::scatter(PathState& path, bool found, const RayHit& rh, PathSampler& sampler,
                              PathResult& result, ShadowQuery& shadow) const {
   Ray& ray = path.ray;
@@ -199,10 +215,8 @@ bool PathIntegrator::scatter(PathState& path, bool found, const RayHit& rh, Path
   SurfaceDifferentials sd;
   bool haveDifferentials =
       material.usesTextures && surfaceDifferentials(ray, path.rd, path.followRay, hit, sd);
-  EmbreeQuery query(embree_, result.rays);
-  const ShadingContext ctx{scene_, hit,     nsFacing, ng, haveDifferentials ? &sd : nullptr,
-                           &query, &sampler};
-  const ShadedSurface shaded = shadeSurface(material, ctx);
+  const ShadedSurface shaded = shade(material, hit, nsFacing, ng, haveDifferentials ? &sd : nullptr,
+                                     sampler, result.rays);
   const mat::Frame frame = mat::Frame::fromNormal(shaded.normal);
   const glm::vec3 woLocal = frame.toLocal(wo);
   if (path.depth == 0) recordFirstHit(hit, shaded, ray, haveDifferentials ? &sd : nullptr, result);

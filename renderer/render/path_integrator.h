@@ -10,6 +10,8 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <vector>
 
 #include "render/camera.h"
 #include "render/differentials.h"
@@ -87,6 +89,9 @@ class PathIntegrator {
   // BSDF sampling and Russian roulette. Returns whether the path goes on along path.ray.
   bool scatter(PathState& path, bool found, const RayHit& hit, PathSampler& sampler,
                PathResult& result, ShadowQuery& shadow) const;
+  ShadedSurface shade(const Material& material, const SurfaceHit& hit, const glm::vec3& nsFacing,
+                      const glm::vec3& ng, const SurfaceDifferentials* sd, PathSampler& sampler,
+                      uint32_t& rays) const;
   bool surfaceDifferentials(const Ray& ray, const RayDifferential& rd, bool followRay,
                             const SurfaceHit& hit, SurfaceDifferentials& sd) const;
   void directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf, const mat::Frame& frame,
@@ -99,6 +104,8 @@ class PathIntegrator {
   const LightSampler& lights_;
   const Camera& camera_;
   IntegratorSettings settings_;
+  // Per material: its BSDF when it is the same at every hit (render/shading.h, constantBsdf).
+  std::vector<std::optional<mat::Bsdf>> constantBsdfs_;
 };
 
 }  // namespace tessera

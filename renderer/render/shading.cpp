@@ -197,6 +197,25 @@ class SurfaceShader {
 
 }  // namespace
 
+bool constantBsdf(const Material& m, mat::Bsdf& out) {
+  if (m.kind == MaterialKind::Emissive || m.layers.size() != 1 || m.usesTextures) return false;
+  const SurfaceInputs& s = m.layers[0];
+  for (const TextureRef* r : {&s.baseColor.texture, &s.roughness.texture, &s.metallic.texture,
+                              &s.specular.texture, &s.normalMap.texture, &s.bump.texture}) {
+    if (r->index >= 0 || r->present()) return false;
+  }
+  // SurfaceShader::parameters without textures; the tint and clamp happen in shadeConstant.
+  out = mat::Bsdf{};
+  out.baseColor = s.baseColor.value;
+  out.roughness = s.roughness.value;
+  out.metallic = s.metallic.value;
+  out.specular = s.specular.value;
+  out.transmission = s.transmission;
+  out.ior = s.ior;
+  out.energyCompensation = m.energyCompensation;
+  return true;
+}
+
 ShadedSurface shadeSurface(const Material& material, const ShadingContext& ctx) {
   return SurfaceShader(ctx).shade(material);
 }

@@ -37,4 +37,18 @@ struct ShadedSurface {
 
 ShadedSurface shadeSurface(const Material& material, const ShadingContext& ctx);
 
+// Materials whose BSDF is the same at every hit but for the vertex-colour tint: one layer, no
+// texture input, not emissive. For them `constantBsdf` gives that BSDF (untinted) once, and
+// shadeConstant gives at a hit exactly what shadeSurface would, without evaluating inputs.
+bool constantBsdf(const Material& material, mat::Bsdf& out);
+inline ShadedSurface shadeConstant(const mat::Bsdf& bsdf, const glm::vec3& vertexColor,
+                                   const glm::vec3& facingNormal) {
+  ShadedSurface out;
+  out.bsdf = bsdf;
+  out.bsdf.baseColor = glm::clamp(bsdf.baseColor * vertexColor, 0.0f, 1.0f);
+  out.normal = facingNormal;
+  out.masks[0] = 1.0f;
+  return out;
+}
+
 }  // namespace tessera

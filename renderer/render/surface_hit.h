@@ -10,6 +10,7 @@
 #include "render/embree_scene.h"
 #include "render/ray.h"
 #include "scene/scene.h"
+#include "tessera/materials/fast_math.h"
 
 namespace tessera {
 
@@ -37,15 +38,15 @@ inline SurfaceHit makeSurfaceHit(const Scene& scene, const RayHit& hit) {
   // Barycentric interpolation is more accurate than origin + t * direction far from the camera.
   s.position = b0 * p0 + hit.b1 * p1 + hit.b2 * p2;
   const glm::vec3 c = glm::cross(p1 - p0, p2 - p0);
-  const float len = glm::length(c);
-  s.geometricNormal = len > 0.0f ? c * (1.0f / len) : glm::vec3(0.0f, 0.0f, 1.0f);
+  const float len2 = glm::dot(c, c);
+  s.geometricNormal = len2 > 0.0f ? c * mat::fastRsqrt(len2) : glm::vec3(0.0f, 0.0f, 1.0f);
   s.shadingNormal = s.geometricNormal;
   if (!m.normals.empty()) {
     const glm::vec3 n =
         b0 * m.normals[tri.x] + hit.b1 * m.normals[tri.y] + hit.b2 * m.normals[tri.z];
-    const float nl = glm::length(n);
-    if (nl > 0.0f && std::isfinite(nl)) {
-      s.shadingNormal = n * (1.0f / nl);
+    const float nl2 = glm::dot(n, n);
+    if (nl2 > 0.0f && std::isfinite(nl2)) {
+      s.shadingNormal = n * mat::fastRsqrt(nl2);
       // Keep the shading normal on the geometric normal's side.
       if (glm::dot(s.shadingNormal, s.geometricNormal) < 0.0f) s.shadingNormal = -s.shadingNormal;
     }
