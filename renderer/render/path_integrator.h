@@ -87,7 +87,8 @@ class PathIntegrator {
  private:
   // One path vertex: emission found there, shading, next-event estimation (left in `shadow`),
   // BSDF sampling and Russian roulette. Returns whether the path goes on along path.ray.
-  bool scatter(PathState& path, bool found, const RayHit& hit, PathSampler& sampler,
+  bool scatter(PathState& path, bool found, const SurfaceHit& hit, const LightSample* light,
+               PathSampler& sampler,
                PathResult& result, ShadowQuery& shadow) const;
   ShadedSurface shade(const Material& material, const SurfaceHit& hit, const glm::vec3& nsFacing,
                       const glm::vec3& ng, const SurfaceDifferentials* sd, PathSampler& sampler,
@@ -95,7 +96,7 @@ class PathIntegrator {
   bool surfaceDifferentials(const Ray& ray, const RayDifferential& rd, bool followRay,
                             const SurfaceHit& hit, SurfaceDifferentials& sd) const;
   void directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf, const mat::Frame& frame,
-                   const glm::vec3& woLocal, PathSampler& sampler, ShadowQuery& shadow) const;
+                   const glm::vec3& woLocal, const LightSample& ls, ShadowQuery& shadow) const;
   void recordFirstHit(const SurfaceHit& hit, const ShadedSurface& s, const Ray& ray,
                       const SurfaceDifferentials* sd, PathResult& result) const;
 
