@@ -6,7 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 REPEATS=${1:-3}
-TESSERA=build/bin/tessera
+TESSERA=${TESSERA:-build/bin/tessera}
 ECS=/usr/share/doc/embree3/models/cornell_box.ecs
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
@@ -17,8 +17,21 @@ PATHS=$((512 * 512 * 64))
 
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 
+# One-thread runs of both renderers are pinned to the same core (this VM's second core runs
+# about 20 % slower than its first; unpinned, a run lands on either). PIN_CORE= disables it.
+PIN_CORE=${PIN_CORE-0}
+pin() {  # $1 = threads, then the command
+  local threads=$1
+  shift
+  if [ "$threads" = 1 ] && [ -n "$PIN_CORE" ] && command -v taskset >/dev/null; then
+    taskset -c "$PIN_CORE" "$@"
+  else
+    "$@"
+  fi
+}
+
 tessera_pps() {  # $1 = threads
-  "$TESSERA" render scenes/cornell-box.json -o "$OUT/t.exr" --spp 64 --resolution 512x512 --max-depth 8 \
+  pin "$1" "$TESSERA" render scenes/cornell-box.json -o "$OUT/t.exr" --spp 64 --resolution 512x512 --max-depth 8 \
     --threads "$1" --stats-json "$OUT/s.json" --quiet
   python3 -c "import json; print(json.load(open('$OUT/s.json'))['paths_per_s'])"
 }
@@ -28,7 +41,7 @@ pathtracer_pps() {  # $1 = threads
   # frame and reports the average frame rate of the next three (render time only, like
   # Tessera's --stats-json, which excludes start-up, BVH build and output).
   local fps
-  fps=$(cd "$(dirname "$ECS")" && pathtracer -c "$ECS" --size 512 512 --spp 64 --max-path-length 8 \
+  fps=$(cd "$(dirname "$ECS")" && pin "$1" pathtracer -c "$ECS" --size 512 512 --spp 64 --max-path-length 8 \
       --threads "$1" --benchmark 1 3 2>&1 | awk '/BENCHMARK_RENDER_AVG /{print $2}')
   python3 -c "print($fps * $PATHS)"
 }

@@ -13,14 +13,9 @@ Distribution1D::Distribution1D(std::vector<float> weights) : weights_(std::move(
   total_ = static_cast<float>(cdf_.back());
 }
 
-int Distribution1D::sampleDiscrete(float u, float* pmfOut, float* remapped) const {
+int Distribution1D::sampleDiscreteSearch(float u, float* pmfOut, float* remapped) const {
   const int n = size();
   if (n == 0) return -1;
-  if (n == 1) {  // a single cell (e.g. one light): nothing to search
-    if (pmfOut) *pmfOut = pmf(0);
-    if (remapped) *remapped = weights_[0] > 0.0f ? std::min(u, 0.99999994f) : 0.0f;
-    return 0;
-  }
   const double target = static_cast<double>(u) * cdf_.back();
   // First cell whose upper CDF bound exceeds the target (cells of zero weight are never chosen).
   int index =

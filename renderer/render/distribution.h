@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <vector>
 
 namespace tessera {
@@ -16,13 +17,21 @@ class Distribution1D {
   int size() const { return static_cast<int>(weights_.size()); }
   float total() const { return total_; }
   // Chooses a cell with probability weight / total; `remapped` is u rescaled into the cell.
-  int sampleDiscrete(float u, float* pmf = nullptr, float* remapped = nullptr) const;
+  // Inline for a single cell (e.g. one light): nothing to search.
+  int sampleDiscrete(float u, float* pmf = nullptr, float* remapped = nullptr) const {
+    if (weights_.size() != 1) return sampleDiscreteSearch(u, pmf, remapped);
+    if (pmf) *pmf = this->pmf(0);
+    if (remapped) *remapped = weights_[0] > 0.0f ? std::min(u, 0.99999994f) : 0.0f;
+    return 0;
+  }
   float pmf(int index) const { return total_ > 0.0f ? weights_[index] / total_ : 0.0f; }
   // Continuous sample in [0, 1) with density pdf (relative to the unit interval).
   float sampleContinuous(float u, float* pdf, int* cell) const;
   float pdfContinuous(float x) const;
 
  private:
+  int sampleDiscreteSearch(float u, float* pmf, float* remapped) const;
+
   std::vector<float> weights_;
   std::vector<double> cdf_;  // size + 1 entries
   float total_ = 0.0f;

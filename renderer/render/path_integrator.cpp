@@ -172,7 +172,7 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
       if (more) live[next++] = i;
     }
     liveCount = next;
-    embree_.occludedPacket(shadowRays.data(), shadowCount, coherent, blocked.data());
+    embree_.occludedPacket(shadowRays.data(), shadowCount, false, blocked.data());
     for (int k = 0; k < shadowCount; ++k) {
       PathResult& r = results[shadowOwner[k]];
       ++r.rays;
