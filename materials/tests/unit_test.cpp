@@ -5,6 +5,7 @@
 #include "tessera/materials/ambient_occlusion.h"
 #include "tessera/materials/bsdf.h"
 #include "tessera/materials/energy_compensation.h"
+#include "tessera/materials/fast_math.h"
 #include "tessera/materials/layering.h"
 #include "tessera/materials/microfacet.h"
 #include "tessera/materials/normal_mapping.h"
@@ -96,6 +97,21 @@ TEST(MaterialsEnergy, ReflectionIsReciprocal) {
       ASSERT_NEAR(a[ch], r[ch], 2e-4f * std::max(a[ch], r[ch]) + 1e-6f) << "config " << c;
     }
   }
+}
+
+TEST(MaterialsFastMath, RsqrtWithinOneMillionthOverEveryMagnitude) {
+  // fastRsqrt's claim (fast_math.h): relative error below 1e-6 for every positive normal float;
+  // checked in double on a geometric sweep of 1e-30 .. 1e30 plus random mantissas.
+  Rng rng(11);
+  double worst = 0.0;
+  for (double x = 1e-30; x < 1e30; x *= 1.0 + 0.25 * rng.uniform()) {
+    const float xf = static_cast<float>(x);
+    const double exact = 1.0 / std::sqrt(static_cast<double>(xf));
+    worst = std::max(worst, std::abs(fastRsqrt(xf) / exact - 1.0));
+  }
+  EXPECT_LT(worst, 1e-6);
+  const glm::vec3 n = fastNormalize(glm::vec3(3e-3f, -4e-3f, 1.2e-2f));
+  EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
 }
 
 TEST(MaterialsBsdf, DiffuseIsExactlyLambert) {

@@ -159,9 +159,9 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
       const int i = live[j];
       ++results[i].rays;
       ShadowQuery shadow;
-      const bool more = scatter(paths[i], found[j], surfaces[j],
-                                lightFound[j] ? &lightSamples[j] : nullptr, samplers[i], results[i],
-                                shadow);
+      const bool more =
+          scatter(paths[i], found[j], surfaces[j], lightFound[j] ? &lightSamples[j] : nullptr,
+                  samplers[i], results[i], shadow);
       if (shadow.test) {
         shadowRays[shadowCount] = shadow.ray;
         shadowOwner[shadowCount] = i;
@@ -228,8 +228,8 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
   SurfaceDifferentials sd;
   bool haveDifferentials =
       material.usesTextures && surfaceDifferentials(ray, path.rd, path.followRay, hit, sd);
-  const ShadedSurface shaded = shade(material, hit, nsFacing, ng, haveDifferentials ? &sd : nullptr,
-                                     sampler, result.rays);
+  const ShadedSurface shaded =
+      shade(material, hit, nsFacing, ng, haveDifferentials ? &sd : nullptr, sampler, result.rays);
   const mat::Frame frame = mat::Frame::fromNormal(shaded.normal);
   const glm::vec3 woLocal = frame.toLocal(wo);
   if (path.depth == 0) recordFirstHit(hit, shaded, ray, haveDifferentials ? &sd : nullptr, result);

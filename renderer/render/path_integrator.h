@@ -88,8 +88,7 @@ class PathIntegrator {
   // One path vertex: emission found there, shading, next-event estimation (left in `shadow`),
   // BSDF sampling and Russian roulette. Returns whether the path goes on along path.ray.
   bool scatter(PathState& path, bool found, const SurfaceHit& hit, const LightSample* light,
-               PathSampler& sampler,
-               PathResult& result, ShadowQuery& shadow) const;
+               PathSampler& sampler, PathResult& result, ShadowQuery& shadow) const;
   ShadedSurface shade(const Material& material, const SurfaceHit& hit, const glm::vec3& nsFacing,
                       const glm::vec3& ng, const SurfaceDifferentials* sd, PathSampler& sampler,
                       uint32_t& rays) const;

@@ -3,12 +3,13 @@
 // ulps, far below what unit vectors need -- at about half the latency of a square root
 // followed by a division (measured: +2 % paths/s on the Cornell box from the two uses in hit
 // reconstruction and point-light sampling; replacing a lone sqrt or division was slower).
-// |fastNormalize(v)| = 1 within 1e-6; results differ in the last bits between CPU vendors (the estimate's table is not
-// specified by the ISA), so images are bit-identical per machine, not across vendors.
+// |fastNormalize(v)| = 1 within 1e-6; results differ in the last bits between CPU vendors (the
+// estimate's table is not specified by the ISA), so images are bit-identical per machine, not
+// across vendors.
 #pragma once
 
-#include <glm/glm.hpp>
 #include <xmmintrin.h>
+#include <glm/glm.hpp>
 
 namespace tessera::mat {
 
