@@ -235,19 +235,9 @@ bool EmbreeScene::intersect(const Ray& ray, RayHit& hit) const {
   return true;
 }
 
-void EmbreeScene::resolveHit(unsigned geomID, unsigned primID, float u, float v, float t,
-                             RayHit& hit) const {
-  hit.t = t;
-  hit.shape = static_cast<int>(geomID);
-  // Embree's primitive -> the original triangle and its barycentrics.
-  const QuadMap& quads = quadMaps_[geomID];
-  if (!quads.triangles) {
-    hit.triangle = static_cast<int>(primID);
-    hit.b1 = u;
-    hit.b2 = v;
-  } else {
-    quadHitToTriangle(quads, primID, u, v, hit);
-  }
+void EmbreeScene::resolveQuadHit(const QuadMap& quads, unsigned primID, float u, float v,
+                                 RayHit& hit) {
+  quadHitToTriangle(quads, primID, u, v, hit);
 }
 
 bool EmbreeScene::occluded(const glm::vec3& origin, const glm::vec3& direction, float tMax) const {

@@ -79,7 +79,22 @@ class EmbreeScene {
   // Per shape: Embree quad -> original triangles (no triangles: given to Embree as triangles).
   std::vector<embree_detail::QuadMap> quadMaps_;
 
-  void resolveHit(unsigned geomID, unsigned primID, float u, float v, float t, RayHit& hit) const;
+  // Embree's (geometry, primitive, u, v) -> our shape, triangle and barycentrics. Inline for
+  // triangle geometries (every hit goes through it).
+  void resolveHit(unsigned geomID, unsigned primID, float u, float v, float t, RayHit& hit) const {
+    hit.t = t;
+    hit.shape = static_cast<int>(geomID);
+    const embree_detail::QuadMap& quads = quadMaps_[geomID];
+    if (!quads.triangles) {
+      hit.triangle = static_cast<int>(primID);
+      hit.b1 = u;
+      hit.b2 = v;
+    } else {
+      resolveQuadHit(quads, primID, u, v, hit);
+    }
+  }
+  static void resolveQuadHit(const embree_detail::QuadMap& quads, unsigned primID, float u, float v,
+                             RayHit& hit);
 };
 
 }  // namespace tessera
