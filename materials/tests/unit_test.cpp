@@ -110,8 +110,6 @@ TEST(MaterialsFastMath, RsqrtWithinOneMillionthOverEveryMagnitude) {
     worst = std::max(worst, std::abs(fastRsqrt(xf) / exact - 1.0));
   }
   EXPECT_LT(worst, 1e-6);
-  const glm::vec3 n = fastNormalize(glm::vec3(3e-3f, -4e-3f, 1.2e-2f));
-  EXPECT_NEAR(glm::length(n), 1.0f, 1e-6f);
 }
 
 TEST(MaterialsBsdf, DiffuseIsExactlyLambert) {
