@@ -73,41 +73,6 @@ glm::uvec4 quadCorners(const std::vector<glm::uvec3>& tris, std::size_t first, u
   return {a[(k + 2) % 3], a[k], tris[first + 1][(m + 2) % 3], a[(k + 1) % 3]};
 }
 
-// Original triangle and barycentrics of a hit on quad `primID`. Its first triangle comes after
-// two per earlier quad, one per lone triangle (counted per block). Embree reports (u, v) of the
-// quad's parametrisation: on its first triangle (v0, v1, v3) the point is (1-u-v) v0 + u v1 +
-// v v3, weights (u, v, 1-u-v) on T1's (x_k, x_k+1, x_k+2); on the second, (v2, v3, v1), it
-// reports u = 1-u', v = 1-v' for that triangle's own (u', v'), weights (1-u, 1-v, u+v-1) on T2's
-// (y_m, y_m+1, y_m+2). The first is hit iff u + v <= 1 (both on the shared diagonal).
-void quadHitToTriangle(const QuadMap& map, unsigned primID, float u, float v, RayHit& hit) {
-  uint32_t first = 2 * primID;
-  bool lone = false;
-  if (!map.blocks.empty()) {
-    const QuadBlock& block = map.blocks[primID / kQuadsPerBlock];
-    const unsigned j = primID % kQuadsPerBlock;
-    const uint32_t before = block.lone & ((1u << j) - 1u);  // lone triangles before quad j
-    first = block.firstTriangle + 2 * j;
-    if (before) first -= uint32_t(std::popcount(before));  // (a libgcc call: skip it if 0)
-    lone = (block.lone >> j) & 1u;
-  }
-  // The hit triangle and the rotation k (or m) from the triangles themselves, which the caller
-  // reads next anyway: x_k+2 (y_m+2) is the corner c not on the partner triangle, k = c + 1.
-  // Branch-free: which half is hit is a coin flip for the branch predictor.
-  const bool second = !lone && u + v > 1.0f;
-  const glm::uvec3 t = map.triangles[first + second];
-  const glm::uvec3 partner = map.triangles[first + (lone ? 0 : !second)];
-  const auto outside = [&](uint32_t x) {
-    return x != partner.x && x != partner.y && x != partner.z;
-  };
-  const unsigned c = lone ? 0u : unsigned(outside(t.y)) + 2u * unsigned(outside(t.z));
-  // Corner i has weight s[(i - k) % 3] = s[(i + 2 - c) % 3]; a lone triangle is k = 1 (c = 0).
-  const float w = 1.0f - u - v;
-  const float s[3] = {second ? 1.0f - u : u, second ? 1.0f - v : v, second ? -w : w};
-  hit.triangle = int(first + uint32_t(second));
-  hit.b1 = std::clamp(s[(3 - c) % 3], 0.0f, 1.0f);
-  hit.b2 = std::clamp(s[(4 - c) % 3], 0.0f, 1.0f);
-}
-
 // Appends the next quad (its first triangle, lone or not) to the map's blocks.
 void addToMap(QuadMap& map, std::size_t first, bool lone) {
   const std::size_t j = map.quads++ % kQuadsPerBlock;
@@ -211,6 +176,42 @@ EmbreeScene::~EmbreeScene() {
   if (device_) rtcReleaseDevice(device_);
 }
 
+// Original triangle and barycentrics of a hit on quad `primID`. Its first triangle comes after
+// two per earlier quad, one per lone triangle (counted per block). Embree reports (u, v) of the
+// quad's parametrisation: on its first triangle (v0, v1, v3) the point is (1-u-v) v0 + u v1 +
+// v v3, weights (u, v, 1-u-v) on T1's (x_k, x_k+1, x_k+2); on the second, (v2, v3, v1), it
+// reports u = 1-u', v = 1-v' for that triangle's own (u', v'), weights (1-u, 1-v, u+v-1) on T2's
+// (y_m, y_m+1, y_m+2). The first is hit iff u + v <= 1 (both on the shared diagonal).
+void embree_detail::quadHitToTriangle(const QuadMap& map, unsigned primID, float u, float v,
+                                      RayHit& hit) {
+  uint32_t first = 2 * primID;
+  bool lone = false;
+  if (!map.blocks.empty()) {
+    const QuadBlock& block = map.blocks[primID / kQuadsPerBlock];
+    const unsigned j = primID % kQuadsPerBlock;
+    const uint32_t before = block.lone & ((1u << j) - 1u);  // lone triangles before quad j
+    first = block.firstTriangle + 2 * j;
+    if (before) first -= uint32_t(std::popcount(before));  // (a libgcc call: skip it if 0)
+    lone = (block.lone >> j) & 1u;
+  }
+  // The hit triangle and the rotation k (or m) from the triangles themselves, which the caller
+  // reads next anyway: x_k+2 (y_m+2) is the corner c not on the partner triangle, k = c + 1.
+  // Branch-free: which half is hit is a coin flip for the branch predictor.
+  const bool second = !lone && u + v > 1.0f;
+  const glm::uvec3 t = map.triangles[first + second];
+  const glm::uvec3 partner = map.triangles[first + (lone ? 0 : !second)];
+  const auto outside = [&](uint32_t x) {
+    return x != partner.x && x != partner.y && x != partner.z;
+  };
+  const unsigned c = lone ? 0u : unsigned(outside(t.y)) + 2u * unsigned(outside(t.z));
+  // Corner i has weight s[(i - k) % 3] = s[(i + 2 - c) % 3]; a lone triangle is k = 1 (c = 0).
+  const float w = 1.0f - u - v;
+  const float s[3] = {second ? 1.0f - u : u, second ? 1.0f - v : v, second ? -w : w};
+  hit.triangle = int(first + uint32_t(second));
+  hit.b1 = std::clamp(s[(3 - c) % 3], 0.0f, 1.0f);
+  hit.b2 = std::clamp(s[(4 - c) % 3], 0.0f, 1.0f);
+}
+
 bool EmbreeScene::intersect(const Ray& ray, RayHit& hit) const {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
@@ -233,11 +234,6 @@ bool EmbreeScene::intersect(const Ray& ray, RayHit& hit) const {
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
   resolveHit(rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar, hit);
   return true;
-}
-
-void EmbreeScene::resolveQuadHit(const QuadMap& quads, unsigned primID, float u, float v,
-                                 RayHit& hit) {
-  quadHitToTriangle(quads, primID, u, v, hit);
 }
 
 bool EmbreeScene::occluded(const glm::vec3& origin, const glm::vec3& direction, float tMax) const {

@@ -47,6 +47,9 @@ struct QuadMap {
   std::size_t quads = 0;
 };
 
+// Original triangle and barycentrics of a hit (u, v) on quad `primID` (embree_scene.cpp).
+void quadHitToTriangle(const QuadMap& map, unsigned primID, float u, float v, RayHit& hit);
+
 }  // namespace embree_detail
 
 class EmbreeScene {
@@ -90,11 +93,9 @@ class EmbreeScene {
       hit.b1 = u;
       hit.b2 = v;
     } else {
-      resolveQuadHit(quads, primID, u, v, hit);
+      embree_detail::quadHitToTriangle(quads, primID, u, v, hit);
     }
   }
-  static void resolveQuadHit(const embree_detail::QuadMap& quads, unsigned primID, float u, float v,
-                             RayHit& hit);
 };
 
 }  // namespace tessera

@@ -17,6 +17,19 @@ glm::vec4 lookup(const Scene& scene, int texture, const tex::Footprint& fp) {
   return {c.r, c.g, c.b, c.a};
 }
 
+// A layer's BSDF from its input values alone: what it is before textures, the vertex-colour
+// tint and the clamp of the base colour (which shadeSurface and shadeConstant apply).
+mat::Bsdf inputValues(const SurfaceInputs& s) {
+  mat::Bsdf b;
+  b.baseColor = s.baseColor.value;
+  b.roughness = s.roughness.value;
+  b.metallic = s.metallic.value;
+  b.specular = s.specular.value;
+  b.transmission = s.transmission;
+  b.ior = s.ior;
+  return b;
+}
+
 class SurfaceShader {
  public:
   explicit SurfaceShader(const ShadingContext& ctx) : ctx_(ctx) {
@@ -75,8 +88,8 @@ class SurfaceShader {
   }
 
   mat::Bsdf parameters(const SurfaceInputs& s, bool vertexColourTints) const {
-    mat::Bsdf b;
-    glm::vec3 color = s.baseColor.value;
+    mat::Bsdf b = inputValues(s);
+    glm::vec3 color = b.baseColor;
     if (s.baseColor.texture.index >= 0)
       color *= glm::vec3(lookup(ctx_.scene, s.baseColor.texture.index, footprint_));
     if (vertexColourTints) color *= ctx_.hit.vertexColor;  // glTF: COLOR_0 multiplies base colour
@@ -84,8 +97,6 @@ class SurfaceShader {
     b.roughness = scalar(s.roughness);
     b.metallic = scalar(s.metallic);
     b.specular = scalar(s.specular);
-    b.transmission = s.transmission;
-    b.ior = s.ior;
     return b;
   }
 
@@ -204,14 +215,7 @@ bool constantBsdf(const Material& m, mat::Bsdf& out) {
                               &s.specular.texture, &s.normalMap.texture, &s.bump.texture}) {
     if (r->index >= 0 || r->present()) return false;
   }
-  // SurfaceShader::parameters without textures; the tint and clamp happen in shadeConstant.
-  out = mat::Bsdf{};
-  out.baseColor = s.baseColor.value;
-  out.roughness = s.roughness.value;
-  out.metallic = s.metallic.value;
-  out.specular = s.specular.value;
-  out.transmission = s.transmission;
-  out.ior = s.ior;
+  out = inputValues(s);  // the tint and clamp happen in shadeConstant
   out.energyCompensation = m.energyCompensation;
   return true;
 }
