@@ -81,15 +81,12 @@ float pdfSetup(const LobeSetup& s, const LobeProbabilities& p, const glm::vec3& 
 
 }  // namespace
 
-// Fast path: without metal, glass or a specular coat the mixture is exactly one Lambert lobe
-// (makeSetup gives wBase = 1, no coat, lobe probability 1 for the cosine lobe), so the lobe
-// set-up is skipped; results are identical to the general path.
-static bool lambertOnly(const Bsdf& b) {
-  return b.metallic <= 0.0f && b.transmission <= 0.0f && b.specular <= 0.0f;
-}
+// Fast paths (isLambertOnly): without metal, glass or a specular coat the mixture is exactly one
+// Lambert lobe (makeSetup gives wBase = 1, no coat, lobe probability 1 for the cosine lobe), so
+// the lobe set-up is skipped; results are identical to the general path.
 
 glm::vec3 evalBsdf(const Bsdf& bsdf, const glm::vec3& wo, const glm::vec3& wi) {
-  if (lambertOnly(bsdf)) {
+  if (isLambertOnly(bsdf)) {
     if (wo.z <= 0.0f || wi.z <= 0.0f) return glm::vec3(0.0f);
     return glm::clamp(bsdf.baseColor, glm::vec3(0.0f), glm::vec3(1.0f)) * kInvPi;
   }
@@ -97,7 +94,7 @@ glm::vec3 evalBsdf(const Bsdf& bsdf, const glm::vec3& wo, const glm::vec3& wi) {
 }
 
 float pdfBsdf(const Bsdf& bsdf, const glm::vec3& wo, const glm::vec3& wi) {
-  if (lambertOnly(bsdf)) {
+  if (isLambertOnly(bsdf)) {
     const bool scatters =
         luminance(glm::clamp(bsdf.baseColor, glm::vec3(0.0f), glm::vec3(1.0f))) > 0.0f;
     return scatters && wo.z > 0.0f && wi.z > 0.0f ? wi.z * kInvPi : 0.0f;
@@ -150,7 +147,7 @@ bool sampleMixture(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm
 
 bool sampleBsdf(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm::vec2& u,
                 BsdfSample& out) {
-  if (lambertOnly(bsdf)) {  // f cos / pdf = (color / pi) cos / (cos / pi) = color
+  if (isLambertOnly(bsdf)) {  // f cos / pdf = (color / pi) cos / (cos / pi) = color
     const glm::vec3 color = glm::clamp(bsdf.baseColor, glm::vec3(0.0f), glm::vec3(1.0f));
     if (wo.z <= 0.0f || !(luminance(color) > 0.0f)) return false;
     out.wi = sampleCosineHemisphere(u);
@@ -166,7 +163,7 @@ bool sampleBsdf(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm::v
 }
 
 bool isPurelySpecular(const Bsdf& bsdf) {
-  if (lambertOnly(bsdf)) return false;
+  if (isLambertOnly(bsdf)) return false;
   const LobeSetup s = detail::makeSetup(bsdf);
   // Without a diffuse base every remaining lobe (mirror, glass) is delta when alpha is tiny.
   return s.wBase <= 0.0f && s.delta;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tessera/materials/microfacet.h"
+
 namespace tessera {
 
 namespace {
@@ -30,6 +32,33 @@ class EmbreeQuery : public mat::SceneQuery {
   uint32_t& rays_;
 };
 
+// Shadow ray of a next-event sample, shortened at the light end by a relative epsilon.
+Ray shadowRay(const SurfaceHit& hit, const LightSample& ls) {
+  Ray r;
+  r.origin = offsetRayOrigin(hit.position, hit.geometricNormal, ls.direction);
+  r.direction = ls.direction;
+  r.tMax = std::isinf(ls.distance) ? ls.distance : ls.distance * (1.0f - 1e-4f);
+  return r;
+}
+
+// The end of every scattering vertex: the path leaves `hit` along the unit direction wi, one
+// bounce deeper, through Russian roulette after three bounces (survival probability from the
+// throughput). Returns whether it goes on.
+bool leaveVertex(PathState& path, const SurfaceHit& hit, const glm::vec3& wi,
+                 PathSampler& sampler) {
+  path.previous = hit.position;
+  path.ray.origin = offsetRayOrigin(hit.position, hit.geometricNormal, wi);
+  path.ray.direction = wi;
+  path.ray.tMax = std::numeric_limits<float>::infinity();
+  ++path.depth;
+  if (path.depth > 3) {
+    const float q = std::min(0.95f, maxComponent(path.beta));
+    if (q <= 0.0f || sampler.uniform() >= q) return false;
+    path.beta *= 1.0f / q;
+  }
+  return maxComponent(path.beta) > 0.0f;
+}
+
 }  // namespace
 
 PathIntegrator::PathIntegrator(const Scene& scene, const EmbreeScene& embree,
@@ -38,7 +67,10 @@ PathIntegrator::PathIntegrator(const Scene& scene, const EmbreeScene& embree,
     : scene_(scene), embree_(embree), lights_(lights), camera_(camera), settings_(settings) {
   for (const Material& m : scene.materials) {
     mat::Bsdf b;
-    constantBsdfs_.push_back(constantBsdf(m, b) ? std::optional<mat::Bsdf>(b) : std::nullopt);
+    const bool constant = constantBsdf(m, b);
+    constantBsdfs_.push_back(constant ? std::optional<mat::Bsdf>(b) : std::nullopt);
+    lambertMaterials_.push_back(settings.lambertVertices && constant && mat::isLambertOnly(b) &&
+                                !m.transmissive);
   }
 }
 
@@ -78,11 +110,7 @@ void PathIntegrator::directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf,
       ls.delta ? 1.0f : powerHeuristic(ls.pdf, mat::pdfBsdf(bsdf, woLocal, wiLocal));
   shadow.contribution = f * ls.radiance * (cosTheta * weight / ls.pdf);
   shadow.test = settings_.shadows;
-  if (!shadow.test) return;
-  // Shadow ray, shortened at the light end by a relative epsilon.
-  shadow.ray.origin = offsetRayOrigin(hit.position, hit.geometricNormal, ls.direction);
-  shadow.ray.direction = ls.direction;
-  shadow.ray.tMax = std::isinf(ls.distance) ? ls.distance : ls.distance * (1.0f - 1e-4f);
+  if (shadow.test) shadow.ray = shadowRay(hit, ls);
 }
 
 void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& s, const Ray& ray,
@@ -162,9 +190,11 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
       const int i = live[j];
       ++results[i].rays;
       ShadowQuery shadow;
+      const LightSample* light = lightFound[j] ? &lightSamples[j] : nullptr;
       const bool more =
-          scatter(paths[i], found[j], surfaces[j], lightFound[j] ? &lightSamples[j] : nullptr,
-                  samplers[i], results[i], shadow);
+          found[j] && lambertMaterials_[surfaces[j].material]
+              ? scatterLambert(paths[i], surfaces[j], light, samplers[i], results[i], shadow)
+              : scatter(paths[i], found[j], surfaces[j], light, samplers[i], results[i], shadow);
       if (shadow.test) {
         shadowRays[shadowCount] = shadow.ray;
         shadowOwner[shadowCount] = i;
@@ -210,16 +240,7 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
     return false;
   }
   const glm::vec3 wo = -ray.direction;
-  // Emission from an area light hit by the path.
-  if (hit.emitter >= 0) {
-    const glm::vec3 le = lights_.areaRadiance(hit.emitter, hit.geometricNormal, wo);
-    const float w =
-        path.specular
-            ? 1.0f
-            : powerHeuristic(path.bsdfPdf, lights_.pdfArea(hit.emitter, path.previous, hit.position,
-                                                           hit.geometricNormal));
-    result.radiance += path.beta * le * w;
-  }
+  if (hit.emitter >= 0) addEmission(path, hit, wo, result);
   const Material& material = scene_.materials[hit.material];
   // Two-sided shading: flip both normals towards the viewer -- except for transmissive
   // materials, whose frame keeps the outward orientation so that wo.z < 0 means "inside".
@@ -267,18 +288,66 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
   } else {
     path.followRay = false;
   }
-  path.previous = hit.position;
-  ray.origin = offsetRayOrigin(hit.position, hit.geometricNormal, wi);
-  ray.direction = wi;
-  ray.tMax = std::numeric_limits<float>::infinity();
-  ++path.depth;
-  // Russian roulette after three bounces (survival probability from the throughput).
-  if (path.depth > 3) {
-    const float q = std::min(0.95f, maxComponent(path.beta));
-    if (q <= 0.0f || sampler.uniform() >= q) return false;
-    path.beta *= 1.0f / q;
+  return leaveVertex(path, hit, wi, sampler);
+}
+
+void PathIntegrator::addEmission(const PathState& path, const SurfaceHit& hit, const glm::vec3& wo,
+                                 PathResult& result) const {
+  const glm::vec3 le = lights_.areaRadiance(hit.emitter, hit.geometricNormal, wo);
+  const float w =
+      path.specular
+          ? 1.0f
+          : powerHeuristic(path.bsdfPdf, lights_.pdfArea(hit.emitter, path.previous, hit.position,
+                                                         hit.geometricNormal));
+  result.radiance += path.beta * le * w;
+}
+
+// scatter() specialised to a constant Lambert BSDF: the same estimator with the same random
+// numbers and the same floating-point operations, hence the same result, without what the
+// general path spends on a BSDF it has to assemble and dispatch on. A Lambert lobe depends only
+// on the z components of the local directions (their cosines with the shading normal), so only
+// those are formed, and the shading frame only to turn the sampled direction into world space.
+bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
+                                    const LightSample* light, PathSampler& sampler,
+                                    PathResult& result, ShadowQuery& shadow) const {
+  const glm::vec3 wo = -path.ray.direction;
+  if (hit.emitter >= 0) addEmission(path, hit, wo, result);
+  // Two-sided shading (never transmissive): the shading normal flipped towards the viewer.
+  const bool front = glm::dot(hit.geometricNormal, wo) >= 0.0f;
+  const glm::vec3 normal = front ? hit.shadingNormal : -hit.shadingNormal;
+  const mat::Bsdf& bsdf = *constantBsdfs_[hit.material];
+  const glm::vec3 albedo = glm::clamp(bsdf.baseColor * hit.vertexColor, 0.0f, 1.0f);
+  if (path.depth == 0) {
+    recordFirstHit(hit, shadeConstant(bsdf, hit.vertexColor, normal), path.ray, nullptr, result);
   }
-  return maxComponent(path.beta) > 0.0f;
+  if (path.depth == settings_.maxDepth) return false;
+  const float cosWo = glm::dot(wo, normal);
+  const bool scatters = mat::luminance(albedo) > 0.0f;
+  // Next-event estimation (directLight with f = albedo / pi and pdf = cos / pi).
+  if (light) {
+    const float cosWi = glm::dot(light->direction, normal);
+    const glm::vec3 f = cosWo > 0.0f && cosWi > 0.0f ? albedo * mat::kInvPi : glm::vec3(0.0f);
+    if (maxComponent(f) > 0.0f) {
+      const float weight = light->delta ? 1.0f : powerHeuristic(light->pdf, cosWi * mat::kInvPi);
+      shadow.contribution = f * light->radiance * (std::abs(cosWi) * weight / light->pdf);
+      shadow.test = settings_.shadows;
+      if (shadow.test) shadow.ray = shadowRay(hit, *light);
+    }
+  }
+  shadow.contribution *= path.beta;
+  // BSDF sampling: a cosine-lobe direction, weight f cos / pdf = albedo. The lobe number is
+  // drawn, as in the general path, to keep the random sequence the same.
+  (void)sampler.uniform();
+  const glm::vec2 u = sampler.uniform2();
+  if (cosWo <= 0.0f || !scatters) return false;
+  const glm::vec3 wiLocal = mat::sampleCosineHemisphere(u);
+  const float pdf = wiLocal.z * mat::kInvPi;
+  if (!(pdf > 0.0f)) return false;
+  path.beta *= albedo;
+  path.specular = false;
+  path.bsdfPdf = pdf;
+  path.followRay = false;
+  return leaveVertex(path, hit, mat::Frame::fromNormal(normal).toWorld(wiLocal), sampler);
 }
 
 }  // namespace tessera

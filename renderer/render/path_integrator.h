@@ -67,6 +67,10 @@ struct IntegratorSettings {
   int maxDepth = 8;
   bool shadows = true;  // false: look-development mode, shadow rays always unoccluded
   float differentialScale = 1.0f;
+  // Vertices on constant Lambert materials take scatterLambert (the same estimator and the same
+  // result, with less work); false sends every vertex through the general scatter, which tests
+  // use to check that the two agree.
+  bool lambertVertices = true;
 };
 
 class PathIntegrator {
@@ -89,6 +93,12 @@ class PathIntegrator {
   // BSDF sampling and Russian roulette. Returns whether the path goes on along path.ray.
   bool scatter(PathState& path, bool found, const SurfaceHit& hit, const LightSample* light,
                PathSampler& sampler, PathResult& result, ShadowQuery& shadow) const;
+  // scatter() for a vertex whose material is a constant Lambert BSDF (lambertMaterials_).
+  bool scatterLambert(PathState& path, const SurfaceHit& hit, const LightSample* light,
+                      PathSampler& sampler, PathResult& result, ShadowQuery& shadow) const;
+  // Emission of an area light the path hit, MIS-weighted against light sampling.
+  void addEmission(const PathState& path, const SurfaceHit& hit, const glm::vec3& wo,
+                   PathResult& result) const;
   ShadedSurface shade(const Material& material, const SurfaceHit& hit, const glm::vec3& nsFacing,
                       const glm::vec3& ng, const SurfaceDifferentials* sd, PathSampler& sampler,
                       uint32_t& rays) const;
@@ -106,6 +116,8 @@ class PathIntegrator {
   IntegratorSettings settings_;
   // Per material: its BSDF when it is the same at every hit (render/shading.h, constantBsdf).
   std::vector<std::optional<mat::Bsdf>> constantBsdfs_;
+  // Per material: its constant BSDF is one Lambert lobe (and scatterLambert may shade it).
+  std::vector<char> lambertMaterials_;
 };
 
 }  // namespace tessera

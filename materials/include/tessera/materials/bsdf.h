@@ -41,6 +41,12 @@ inline Bsdf makeDiffuse(const glm::vec3& albedo) {
   return b;
 }
 
+// True when the mixture is exactly one Lambert lobe (no metal, glass or specular coat): then
+// f = clamp(baseColor) / pi, pdf = cos / pi, and a BSDF sample is a cosine-lobe direction.
+inline bool isLambertOnly(const Bsdf& b) {
+  return b.metallic <= 0.0f && b.transmission <= 0.0f && b.specular <= 0.0f;
+}
+
 // Non-delta samples carry f = evalBsdf(wo, wi) and pdf = pdfBsdf(wo, wi) (all non-delta lobes
 // combined: one-sample MIS over lobes). A delta sample carries pdf = the discrete probability of
 // choosing it and f = (reflectance or transmittance of the delta lobe) / |wi.z|, so the path
