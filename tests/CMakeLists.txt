@@ -26,5 +26,7 @@ foreach(_sub geometry filtering)
 endforeach()
 tessera_add_test(differentials_test LABELS filtering unit SOURCES differentials_test.cpp LIBS tessera_test_support)
 tessera_add_test(materials_render_test LABELS furnace unit SOURCES materials_render_test.cpp LIBS tessera_test_support)
+tessera_add_test(embree_packets_test LABELS unit SOURCES embree_packets_test.cpp
+  LIBS tessera::renderer tessera::geometry tessera::embree)
 tessera_add_test(embree_quads_test LABELS unit SOURCES embree_quads_test.cpp
   LIBS tessera::renderer tessera::geometry tessera::embree)

@@ -143,8 +143,10 @@ QuadMap attachShape(RTCDevice device, RTCScene scene, const Shape& shape, unsign
 
 }  // namespace
 
-EmbreeScene::EmbreeScene(const Scene& scene, int threads, std::size_t minQuadShapeTriangles) {
-  const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : "";
+EmbreeScene::EmbreeScene(const Scene& scene, int threads, std::size_t minQuadShapeTriangles,
+                         const std::string& deviceConfig) {
+  std::string config = threads > 0 ? "threads=" + std::to_string(threads) : "";
+  if (!deviceConfig.empty()) config += (config.empty() ? "" : ",") + deviceConfig;
   device_ = rtcNewDevice(config.c_str());
   if (!device_) throw std::runtime_error("cannot create the Embree device");
   rtcSetDeviceErrorFunction(device_, reportEmbreeError, nullptr);
@@ -267,7 +269,11 @@ RTCIntersectContext packetContext(bool coherent) {
 }
 
 // A 16-wide packet (Embree's structure-of-arrays layout): the fields every ray shares, whole
-// arrays at once, then the rays of lanes 0..count-1.
+// arrays at once, then the rays of lanes 0..count-1, then the lanes past count as inactive
+// rays (tfar < tnear). The valid mask alone is not enough: on CPUs without 16-wide vectors
+// (no AVX-512) Embree splits the packet into narrower ones or streams that check every lane's
+// ray (Debian's build asserts it is well-formed: it aborted on uninitialised lanes) and treat
+// tfar < tnear as "off".
 void fillPacket(RTCRay16& packet, const Ray* rays, int count) {
   std::fill(std::begin(packet.tnear), std::end(packet.tnear), 0.0f);
   std::fill(std::begin(packet.time), std::end(packet.time), 0.0f);
@@ -283,6 +289,12 @@ void fillPacket(RTCRay16& packet, const Ray* rays, int count) {
     packet.dir_y[i] = r.direction.y;
     packet.dir_z[i] = r.direction.z;
     packet.tfar[i] = r.tMax;
+  }
+  for (int i = count; i < EmbreeScene::kPacketSize; ++i) {
+    packet.org_x[i] = packet.org_y[i] = packet.org_z[i] = 0.0f;
+    packet.dir_x[i] = packet.dir_y[i] = 0.0f;
+    packet.dir_z[i] = 1.0f;
+    packet.tfar[i] = -std::numeric_limits<float>::infinity();
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "render/ray.h"
@@ -56,8 +57,11 @@ class EmbreeScene {
  public:
   // threads: 0 = all cores (Embree shares TBB's arena with the renderer).
   // minQuadShapeTriangles: smallest shape given to Embree as quads (tests lower it).
+  // deviceConfig: further Embree device options, e.g. "isa=avx2" (tests run Embree's narrower
+  // kernels with it, whatever this CPU has).
   EmbreeScene(const Scene& scene, int threads,
-              std::size_t minQuadShapeTriangles = kMinQuadShapeTriangles);
+              std::size_t minQuadShapeTriangles = kMinQuadShapeTriangles,
+              const std::string& deviceConfig = "");
   ~EmbreeScene();
   EmbreeScene(const EmbreeScene&) = delete;
   EmbreeScene& operator=(const EmbreeScene&) = delete;
