@@ -268,69 +268,70 @@ RTCIntersectContext packetContext(bool coherent) {
   return context;
 }
 
-// A 16-wide packet (Embree's structure-of-arrays layout): the fields every ray shares, whole
-// arrays at once, then the rays of lanes 0..count-1, then the lanes past count as inactive
-// rays (tfar < tnear). The valid mask alone is not enough: on CPUs without 16-wide vectors
-// (no AVX-512) Embree splits the packet into narrower ones or streams that check every lane's
-// ray (Debian's build asserts it is well-formed: it aborted on uninitialised lanes) and treat
-// tfar < tnear as "off".
-void fillPacket(RTCRay16& packet, const Ray* rays, int count) {
-  std::fill(std::begin(packet.tnear), std::end(packet.tnear), 0.0f);
-  std::fill(std::begin(packet.time), std::end(packet.time), 0.0f);
-  std::fill(std::begin(packet.mask), std::end(packet.mask), 0xFFFFFFFFu);
-  std::fill(std::begin(packet.id), std::end(packet.id), 0u);
-  std::fill(std::begin(packet.flags), std::end(packet.flags), 0u);
-  for (int i = 0; i < count; ++i) {
-    const Ray& r = rays[i];
-    packet.org_x[i] = r.origin.x;
-    packet.org_y[i] = r.origin.y;
-    packet.org_z[i] = r.origin.z;
-    packet.dir_x[i] = r.direction.x;
-    packet.dir_y[i] = r.direction.y;
-    packet.dir_z[i] = r.direction.z;
-    packet.tfar[i] = r.tMax;
-  }
-  for (int i = count; i < EmbreeScene::kPacketSize; ++i) {
-    packet.org_x[i] = packet.org_y[i] = packet.org_z[i] = 0.0f;
-    packet.dir_x[i] = packet.dir_y[i] = 0.0f;
-    packet.dir_z[i] = 1.0f;
-    packet.tfar[i] = -std::numeric_limits<float>::infinity();
-  }
-}
-
 }  // namespace
 
-void EmbreeScene::intersectPacket(const Ray* rays, int count, bool coherent, RayHit* hits,
+RayPacket::RayPacket() {
+  RTCRay16& r = rays_.ray;
+  std::fill(std::begin(r.tnear), std::end(r.tnear), 0.0f);
+  std::fill(std::begin(r.time), std::end(r.time), 0.0f);
+  std::fill(std::begin(r.mask), std::end(r.mask), 0xFFFFFFFFu);
+  std::fill(std::begin(r.id), std::end(r.id), 0u);
+  std::fill(std::begin(r.flags), std::end(r.flags), 0u);
+  for (int i = 0; i < kSize; ++i) set(i, Ray{});
+  std::fill(std::begin(rays_.hit.instID[0]), std::end(rays_.hit.instID[0]),
+            RTC_INVALID_GEOMETRY_ID);
+}
+
+// Lanes past count go to Embree as inactive rays (tfar < tnear; their origin and direction stay
+// finite). The valid mask alone is not enough: on CPUs without 16-wide vectors (no AVX-512)
+// Embree splits the packet into narrower ones or streams that check every lane's ray (Debian's
+// build asserts it is well-formed: it aborted on uninitialised lanes) and take tfar < tnear
+// as "off".
+void RayPacket::closeLanes(int count) {
+  for (int i = count; i < kSize; ++i) rays_.ray.tfar[i] = -std::numeric_limits<float>::infinity();
+}
+
+void EmbreeScene::intersectPacket(RayPacket& packet, int count, bool coherent, RayHit* hits,
                                   bool* found) const {
   if (count <= 0) return;
   RTCIntersectContext context = packetContext(coherent);
-  alignas(64) RTCRayHit16 packet;
   alignas(64) int valid[kPacketSize];
-  // Lanes past count are off: Embree neither traces nor writes them.
   for (int i = 0; i < kPacketSize; ++i) valid[i] = i < count ? -1 : 0;
-  fillPacket(packet.ray, rays, count);
-  std::fill(std::begin(packet.hit.geomID), std::end(packet.hit.geomID), RTC_INVALID_GEOMETRY_ID);
-  std::fill(std::begin(packet.hit.instID[0]), std::end(packet.hit.instID[0]),
-            RTC_INVALID_GEOMETRY_ID);
-  rtcIntersect16(valid, scene_, &context, &packet);
+  packet.closeLanes(count);
+  RTCRayHit16& rh = packet.rays_;
+  std::fill(std::begin(rh.hit.geomID), std::end(rh.hit.geomID), RTC_INVALID_GEOMETRY_ID);
+  rtcIntersect16(valid, scene_, &context, &rh);
   for (int i = 0; i < count; ++i) {
-    found[i] = packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
+    found[i] = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
     if (found[i]) {
-      resolveHit(packet.hit.geomID[i], packet.hit.primID[i], packet.hit.u[i], packet.hit.v[i],
-                 packet.ray.tfar[i], hits[i]);
+      resolveHit(rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i],
+                 hits[i]);
     }
   }
 }
 
-void EmbreeScene::occludedPacket(const Ray* rays, int count, bool coherent, bool* blocked) const {
+void EmbreeScene::occludedPacket(RayPacket& packet, int count, bool coherent, bool* blocked) const {
   if (count <= 0) return;
   RTCIntersectContext context = packetContext(coherent);
-  alignas(64) RTCRay16 packet;
   alignas(64) int valid[kPacketSize];
   for (int i = 0; i < kPacketSize; ++i) valid[i] = i < count ? -1 : 0;
-  fillPacket(packet, rays, count);
-  rtcOccluded16(valid, scene_, &context, &packet);
-  for (int i = 0; i < count; ++i) blocked[i] = packet.tfar[i] < 0.0f;  // Embree: -inf when hit
+  packet.closeLanes(count);
+  RTCRay16& r = packet.rays_.ray;
+  rtcOccluded16(valid, scene_, &context, &r);
+  for (int i = 0; i < count; ++i) blocked[i] = r.tfar[i] < 0.0f;  // Embree: -inf when hit
+}
+
+void EmbreeScene::intersectPacket(const Ray* rays, int count, bool coherent, RayHit* hits,
+                                  bool* found) const {
+  RayPacket packet;
+  for (int i = 0; i < count; ++i) packet.set(i, rays[i]);
+  intersectPacket(packet, count, coherent, hits, found);
+}
+
+void EmbreeScene::occludedPacket(const Ray* rays, int count, bool coherent, bool* blocked) const {
+  RayPacket packet;
+  for (int i = 0; i < count; ++i) packet.set(i, rays[i]);
+  occludedPacket(packet, count, coherent, blocked);
 }
 
 }  // namespace tessera

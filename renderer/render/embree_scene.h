@@ -53,6 +53,30 @@ void quadHitToTriangle(const QuadMap& map, unsigned primID, float u, float v, Ra
 
 }  // namespace embree_detail
 
+// Up to 16 rays in Embree's packet layout (structure of arrays), filled lane by lane and kept
+// by the caller from one packet to the next: the fields every ray shares (tnear, time, mask,
+// id, flags) are written once, at construction, not for every packet.
+class RayPacket {
+ public:
+  static constexpr int kSize = 16;
+  RayPacket();
+  void set(int lane, const Ray& r) {
+    rays_.ray.org_x[lane] = r.origin.x;
+    rays_.ray.org_y[lane] = r.origin.y;
+    rays_.ray.org_z[lane] = r.origin.z;
+    rays_.ray.dir_x[lane] = r.direction.x;
+    rays_.ray.dir_y[lane] = r.direction.y;
+    rays_.ray.dir_z[lane] = r.direction.z;
+    rays_.ray.tfar[lane] = r.tMax;
+  }
+
+ private:
+  friend class EmbreeScene;
+  // Lanes from `count` on become inactive rays (see embree_scene.cpp).
+  void closeLanes(int count);
+  alignas(64) RTCRayHit16 rays_;
+};
+
 class EmbreeScene {
  public:
   // threads: 0 = all cores (Embree shares TBB's arena with the renderer).
@@ -72,9 +96,13 @@ class EmbreeScene {
   // count <= kPacketSize rays traced as one Embree packet: found[i] / hits[i] as intersect()
   // gives them, blocked[i] as occluded() does, up to rounding in the last bits. `coherent`
   // hints Embree that the rays share origin and direction (camera rays of one pixel).
-  static constexpr int kPacketSize = 16;
+  static constexpr int kPacketSize = RayPacket::kSize;
   void intersectPacket(const Ray* rays, int count, bool coherent, RayHit* hits, bool* found) const;
   void occludedPacket(const Ray* rays, int count, bool coherent, bool* blocked) const;
+  // The same for rays already in a packet (lanes 0..count-1); Embree overwrites their tfar.
+  void intersectPacket(RayPacket& packet, int count, bool coherent, RayHit* hits,
+                       bool* found) const;
+  void occludedPacket(RayPacket& packet, int count, bool coherent, bool* blocked) const;
 
   // Number of Embree quads of a shape (paired triangles + lone ones), 0 if it is a triangle
   // geometry. For tests and statistics.

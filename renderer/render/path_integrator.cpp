@@ -44,8 +44,8 @@ Ray shadowRay(const SurfaceHit& hit, const LightSample& ls) {
 // The end of every scattering vertex: the path leaves `hit` along the unit direction wi, one
 // bounce deeper, through Russian roulette after three bounces (survival probability from the
 // throughput). Returns whether it goes on.
-bool leaveVertex(PathState& path, const SurfaceHit& hit, const glm::vec3& wi,
-                 PathSampler& sampler) {
+inline bool leaveVertex(PathState& path, const SurfaceHit& hit, const glm::vec3& wi,
+                        PathSampler& sampler) {
   path.previous = hit.position;
   path.ray.origin = offsetRayOrigin(hit.position, hit.geometricNormal, wi);
   path.ray.direction = wi;
@@ -153,7 +153,7 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
     results[i] = PathResult{};
     live[i] = i;
   }
-  std::array<Ray, kPacketSize> segments, shadowRays;
+  RayPacket segments, shadowRays;
   std::array<RayHit, kPacketSize> hits;
   std::array<SurfaceHit, kPacketSize> surfaces;
   std::array<LightSample, kPacketSize> lightSamples;
@@ -170,8 +170,8 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
   // slower), which Embree still traces faster than single rays.
   int liveCount = count;
   for (bool coherent = true; liveCount > 0; coherent = false) {
-    for (int j = 0; j < liveCount; ++j) segments[j] = paths[live[j]].ray;
-    embree_.intersectPacket(segments.data(), liveCount, coherent, hits.data(), found.data());
+    for (int j = 0; j < liveCount; ++j) segments.set(j, paths[live[j]].ray);
+    embree_.intersectPacket(segments, liveCount, coherent, hits.data(), found.data());
     int shadowCount = 0, next = 0;
     // Hit reconstruction and the next-event light sample of all vertices first: independent
     // short loop iterations, whose dependent loads and square roots the CPU overlaps across
@@ -196,7 +196,7 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
               ? scatterLambert(paths[i], surfaces[j], light, samplers[i], results[i], shadow)
               : scatter(paths[i], found[j], surfaces[j], light, samplers[i], results[i], shadow);
       if (shadow.test) {
-        shadowRays[shadowCount] = shadow.ray;
+        shadowRays.set(shadowCount, shadow.ray);
         shadowOwner[shadowCount] = i;
         shadowContribution[shadowCount++] = shadow.contribution;
       } else {
@@ -205,7 +205,7 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
       if (more) live[next++] = i;
     }
     liveCount = next;
-    embree_.occludedPacket(shadowRays.data(), shadowCount, /*coherent=*/false, blocked.data());
+    embree_.occludedPacket(shadowRays, shadowCount, /*coherent=*/false, blocked.data());
     for (int k = 0; k < shadowCount; ++k) {
       PathResult& r = results[shadowOwner[k]];
       ++r.rays;
