@@ -11,6 +11,7 @@ add_library(tessera_geometry STATIC
   mesh_transform.cpp
   mesh_validate.cpp
   obj_loader.cpp
+  obj_numbers.cpp
   shapes.cpp
   control_mesh.cpp
   control_mesh_obj.cpp

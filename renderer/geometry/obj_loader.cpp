@@ -174,6 +174,7 @@ namespace tessera::geometry_detail {
 void parseObjFile(const std::string& path, bool triangulate, tinyobj::ObjReader& reader,
                   std::vector<std::string>* warnings) {
   requireReadableFile(path, "OBJ");
+  checkObjNumbers(path);
   tinyobj::ObjReaderConfig config;
   config.triangulate = triangulate;
   // With the fallback off, tinyobjloader keeps colours only if every vertex has them.

@@ -15,4 +15,8 @@ namespace tessera::geometry_detail {
 void parseObjFile(const std::string& path, bool triangulate, tinyobj::ObjReader& reader,
                   std::vector<std::string>* warnings);
 
+// Throws InputError naming the file and line when a coordinate of a v/vn/vt/vp line is not a
+// finite number (tinyobjloader would read it as 0). parseObjFile calls it first.
+void checkObjNumbers(const std::string& path);
+
 }  // namespace tessera::geometry_detail

@@ -154,6 +154,23 @@ TEST(LoadObj, Errors) {
   expectInputError([&] { loadObj(empty); }, {empty, "no vertices"});
 }
 
+TEST(LoadObj, NumbersAreCheckedLineByLine) {
+  ScratchDir dir;
+  // Every form a finite OBJ number takes: signs, exponents, no leading digit, comments, tabs,
+  // an optional w, CRLF line ends.
+  const std::string good =
+      dir.write("good.obj",
+                "# comment v nan\nv +1.5e-3 -2 .5 1 # w\r\nv\t1 0 0\nv 0 1E2 0\nvt 0.5 -0.25\n"
+                "vn 0 0 1\nf 1/1/1 2/1/1 3/1/1\n");
+  EXPECT_EQ(loadObj(good).triangles.size(), 1u);
+  for (const char* bad : {"v 0 0 nan\n", "v 0 inf 0\n", "v 0 -infinity 0\n", "v 1.0.0 0 0\n",
+                          "v 0 0 0x\n", "vt 0.5 NaN\n", "vn 1e40 0 0\n"}) {
+    const std::string path =
+        dir.write("bad.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + bad + "f 1 2 3\n");
+    expectInputError([&] { loadObj(path); }, {path + ":4:", "non-finite or malformed"});
+  }
+}
+
 TEST(LoadMesh, DispatchesOnExtension) {
   ScratchDir dir;
   const std::string path = dir.write("UPPER.OBJ", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
