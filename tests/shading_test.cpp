@@ -96,5 +96,57 @@ TEST(ShadingConstant, RefusesTexturedLayeredAndEmissiveMaterials) {
   EXPECT_FALSE(constantBsdf(emissive, b));
 }
 
+// Normal mapping with vertex tangents (glTF TANGENT): the map's x axis follows the mesh's
+// tangent, not the one derived from the UVs, and its y axis the bitangent w cross(N, T), seen
+// from either side.
+TEST(ShadingTangents, NormalMapFollowsTheVertexTangents) {
+  // UVs give T = +x (u increases along x) and B = +y (v increases along -y, image up = +y).
+  Scene scene;
+  Shape shape;
+  shape.mesh.positions = {{0, 1, 0}, {1, 1, 0}, {0, 0, 0}};
+  shape.mesh.uvs = {{0, 0}, {1, 0}, {0, 1}};
+  shape.mesh.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+  shape.mesh.triangles = {{0, 2, 1}};  // counter-clockwise seen from +z
+  shape.triangleMaterial = {0};
+  scene.shapes.push_back(shape);
+  // A one-texel normal map: tangent-space (0.6, 0, 0.8), i.e. tilted towards the tangent.
+  const float texel[3] = {0.8f, 0.5f, 0.9f};
+  tex::TextureDesc desc;
+  desc.colorSpace = tex::ColorSpace::Linear;
+  scene.textures.push_back({"n", tex::Texture::fromPixels(1, 1, 3, texel, desc), {}});
+  Material m;
+  m.kind = MaterialKind::Diffuse;
+  m.usesTextures = true;
+  m.layers.resize(1);
+  m.layers[0].normalMap.texture = TextureRef{"n", 0};
+  scene.materials = {m};
+  const auto shadedNormal = [&](const Scene& s, float side) {
+    SurfaceHit hit = hitAt(s, 0.25f, 0.25f);
+    const glm::vec3 n = side * hit.shadingNormal, ng = side * hit.geometricNormal;
+    const ShadingContext ctx{s, hit, n, ng, nullptr, nullptr, nullptr};
+    return shadeSurface(s.materials[0], ctx).normal;
+  };
+  const auto expectNear = [](const glm::vec3& a, const glm::vec3& b) {
+    EXPECT_LT(glm::distance(a, b), 2e-3f) << a.x << " " << a.y << " " << a.z;
+  };
+  // Without tangents: tilted along +x.
+  expectNear(shadedNormal(scene, 1.0f), glm::normalize(glm::vec3(0.6f, 0.0f, 0.8f)));
+  // Vertex tangents along +y: tilted along +y, from the front and (n = -z) from the back.
+  scene.shapes[0].mesh.tangents.assign(3, glm::vec4(0, 1, 0, 1));
+  expectNear(shadedNormal(scene, 1.0f), glm::normalize(glm::vec3(0.0f, 0.6f, 0.8f)));
+  expectNear(shadedNormal(scene, -1.0f), glm::normalize(glm::vec3(0.0f, 0.6f, -0.8f)));
+  // The bitangent sign matters once the map tilts along y: texel (0, 0.6, 0.8) goes along
+  // B = w cross(N, T) = -x for w = +1 and +x for w = -1.
+  const float up[3] = {0.5f, 0.8f, 0.9f};
+  scene.textures[0].image = tex::Texture::fromPixels(1, 1, 3, up, desc);
+  expectNear(shadedNormal(scene, 1.0f), glm::normalize(glm::vec3(-0.6f, 0.0f, 0.8f)));
+  expectNear(shadedNormal(scene, -1.0f), glm::normalize(glm::vec3(-0.6f, 0.0f, -0.8f)));
+  for (glm::vec4& t : scene.shapes[0].mesh.tangents) t.w = -1.0f;
+  expectNear(shadedNormal(scene, 1.0f), glm::normalize(glm::vec3(0.6f, 0.0f, 0.8f)));
+  // A vertex without a tangent (w = 0, padding from a merge): the UV frame again.
+  scene.shapes[0].mesh.tangents[1].w = 0.0f;
+  expectNear(shadedNormal(scene, 1.0f), glm::normalize(glm::vec3(0.0f, 0.6f, 0.8f)));
+}
+
 }  // namespace
 }  // namespace tessera

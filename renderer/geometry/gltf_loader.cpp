@@ -108,7 +108,8 @@ std::optional<AccessorData> readAttribute(const tinygltf::Model& model,
   return data;
 }
 
-// Copies POSITION, NORMAL, TEXCOORD_0 and COLOR_0 into `mesh`.
+// Copies POSITION, NORMAL, TEXCOORD_0, COLOR_0 and TANGENT into `mesh` (TANGENT only with
+// NORMAL: its w is relative to the vertex normal).
 void readVertices(const tinygltf::Model& model, const tinygltf::Primitive& prim,
                   const std::string& context, TriangleMesh& mesh) {
   const AccessorData pos = *readAttribute(model, prim, "POSITION", 3, 3, 0, context);
@@ -116,11 +117,17 @@ void readVertices(const tinygltf::Model& model, const tinygltf::Primitive& prim,
   const auto normal = readAttribute(model, prim, "NORMAL", 3, 3, n, context);
   const auto uv = readAttribute(model, prim, "TEXCOORD_0", 2, 2, n, context);
   const auto color = readAttribute(model, prim, "COLOR_0", 3, 4, n, context);
+  const auto tangent =
+      normal ? readAttribute(model, prim, "TANGENT", 4, 4, n, context) : std::nullopt;
   for (size_t i = 0; i < n; ++i) {
     mesh.positions.emplace_back(pos.at(i, 0), pos.at(i, 1), pos.at(i, 2));
     if (normal) mesh.normals.emplace_back(normal->at(i, 0), normal->at(i, 1), normal->at(i, 2));
     if (uv) mesh.uvs.emplace_back(uv->at(i, 0), uv->at(i, 1));
     if (color) mesh.colors.emplace_back(color->at(i, 0), color->at(i, 1), color->at(i, 2));
+    if (tangent) {
+      mesh.tangents.emplace_back(tangent->at(i, 0), tangent->at(i, 1), tangent->at(i, 2),
+                                 tangent->at(i, 3) < 0.0f ? -1.0f : 1.0f);
+    }
   }
 }
 

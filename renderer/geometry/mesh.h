@@ -24,6 +24,11 @@ struct TriangleMesh {
   std::vector<glm::vec3> normals;
   std::vector<glm::vec2> uvs;
   std::vector<glm::vec3> colors;
+  // glTF TANGENT: xyz the unit tangent (direction of increasing u), w = +-1 the bitangent sign,
+  // B = w cross(N, T) pointing to image up (decreasing v), N the vertex normal. A vertex with
+  // w = 0 has none (merged meshes pad with it); normal mapping then derives the tangent from
+  // the triangle's UVs.
+  std::vector<glm::vec4> tangents;
   std::vector<glm::uvec3> triangles;
   std::vector<int32_t> triangleMaterial;  // per triangle: index into importedMaterials or -1
   std::vector<ImportedMaterial> importedMaterials;

@@ -42,8 +42,18 @@ void transformMesh(TriangleMesh& m, const glm::mat4& objectToWorld) {
     const double len = glm::length(transformed);
     n = len > 0.0 ? glm::vec3(transformed / len) : n;
   }
+  // Tangents lie in the surface: they take the linear part itself. Mirroring flips the sign of
+  // cross(N, T) against the transformed bitangent, so the bitangent sign w flips with it.
+  const bool mirrored = linearDeterminant(objectToWorld) < 0.0;
+  const glm::dmat3 linear = glm::dmat3(glm::mat3(objectToWorld));
+  for (glm::vec4& t : m.tangents) {
+    const glm::dvec3 transformed = linear * glm::dvec3(glm::vec3(t));
+    const double len = glm::length(transformed);
+    const glm::vec3 xyz = len > 0.0 ? glm::vec3(transformed / len) : glm::vec3(t);
+    t = glm::vec4(xyz, mirrored ? -t.w : t.w);
+  }
   // Mirroring swaps handedness: reverse winding so cross(p1-p0, p2-p0) still points outward.
-  if (linearDeterminant(objectToWorld) < 0.0) {
+  if (mirrored) {
     for (glm::uvec3& tri : m.triangles) std::swap(tri.y, tri.z);
   }
 }

@@ -16,6 +16,9 @@ bool isFinite(const glm::vec2& v) {
 bool isFinite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
+bool isFinite(const glm::vec4& v) {
+  return isFinite(glm::vec3(v)) && std::isfinite(v.w);
+}
 
 // Throws if an optional per-vertex attribute is present but not one entry per position.
 template <typename T>
@@ -45,6 +48,7 @@ void checkSizes(const TriangleMesh& m, const std::string& context) {
   checkAttributeSize(m.normals, n, "normals", context);
   checkAttributeSize(m.uvs, n, "uvs", context);
   checkAttributeSize(m.colors, n, "colors", context);
+  checkAttributeSize(m.tangents, n, "tangents", context);
   if (!m.triangleMaterial.empty() && m.triangleMaterial.size() != m.triangles.size()) {
     throw InputError(context + ": the mesh has " + std::to_string(m.triangles.size()) +
                      " triangles but " + std::to_string(m.triangleMaterial.size()) +
@@ -58,6 +62,7 @@ void checkVertexValues(const TriangleMesh& m, const std::string& context) {
   checkFinite(m.normals, "normal", context);
   checkFinite(m.uvs, "uv", context);
   checkFinite(m.colors, "color", context);
+  checkFinite(m.tangents, "tangent", context);
   for (size_t i = 0; i < m.normals.size(); ++i) {
     if (glm::dot(m.normals[i], m.normals[i]) == 0.0f) {
       throw InputError(context + ": vertex " + std::to_string(i) + " has a zero-length normal");

@@ -114,6 +114,38 @@ class SurfaceShader {
     dpdv = (t1.x * e2 - t2.x * e1) / det;
   }
 
+  // The normal map's tangent frame at the hit, around the shading normal n: the mesh's vertex
+  // tangents (glTF TANGENT) when the triangle has them, interpolated and made orthogonal to n
+  // (Gram-Schmidt), the sign chosen so that the bitangent is the one the tangents define,
+  // w cross(N, T) with N the vertex normal, whichever way n faces; otherwise the frame from the
+  // triangle's UVs.
+  mat::TangentFrame tangentFrame(const glm::vec3& n) const {
+    if (!mesh_->tangents.empty()) {
+      const glm::vec4 &t0 = mesh_->tangents[tri_.x], &t1 = mesh_->tangents[tri_.y],
+                      &t2 = mesh_->tangents[tri_.z];
+      const glm::vec2 b = ctx_.hit.barycentrics;
+      const float b0 = 1.0f - b.x - b.y;
+      const glm::vec3 t = b0 * glm::vec3(t0) + b.x * glm::vec3(t1) + b.y * glm::vec3(t2);
+      const glm::vec3 tangent = t - glm::dot(t, n) * n;
+      const float len2 = glm::dot(tangent, tangent);
+      if (t0.w != 0.0f && t1.w != 0.0f && t2.w != 0.0f && len2 > 1e-12f) {
+        const glm::vec3 vertexNormal = mesh_->normals.empty() ? ctx_.hit.geometricNormal
+                                                              : b0 * mesh_->normals[tri_.x] +
+                                                                    b.x * mesh_->normals[tri_.y] +
+                                                                    b.y * mesh_->normals[tri_.z];
+        mat::TangentFrame frame;
+        frame.tangent = tangent / std::sqrt(len2);
+        const glm::vec3 bitangent = t0.w * glm::cross(vertexNormal, frame.tangent);
+        frame.bitangentSign =
+            glm::dot(glm::cross(n, frame.tangent), bitangent) >= 0.0f ? 1.0f : -1.0f;
+        return frame;
+      }
+    }
+    return mat::tangentFromTriangle(mesh_->positions[tri_.x], mesh_->positions[tri_.y],
+                                    mesh_->positions[tri_.z], mesh_->uvs[tri_.x],
+                                    mesh_->uvs[tri_.y], mesh_->uvs[tri_.z], n);
+  }
+
   glm::vec3 shadingNormal(const SurfaceInputs& s) const {
     if (s.normalMap.texture.index < 0 && s.bump.texture.index < 0) return ctx_.normal;
     glm::vec3 n = ctx_.normal;
@@ -123,9 +155,7 @@ class SurfaceShader {
                                                   : mat::NormalMapConvention::OpenGL;
       const glm::vec3 nt =
           mat::scaleNormalStrength(mat::decodeNormalMap(rgb, convention), s.normalMap.strength);
-      const mat::TangentFrame frame = mat::tangentFromTriangle(
-          mesh_->positions[tri_.x], mesh_->positions[tri_.y], mesh_->positions[tri_.z],
-          mesh_->uvs[tri_.x], mesh_->uvs[tri_.y], mesh_->uvs[tri_.z], n);
+      const mat::TangentFrame frame = tangentFrame(n);
       n = mat::perturbNormal(n, frame.tangent, frame.bitangentSign, nt);
     }
     if (s.bump.texture.index >= 0 && !mesh_->uvs.empty()) n = bumped(s.bump, n);

@@ -38,10 +38,12 @@ std::shared_ptr<const tex::Texture> makeChecker(const TextureDecl& t) {
   return tex::Texture::fromPixels(n, n, 3, pixels.data(), desc);
 }
 
-// Reverses triangle winding and shading normals.
+// Reverses triangle winding and shading normals; tangents keep their bitangent (image up) on
+// the surface, so their sign, relative to the normal, flips.
 void flipOrientation(TriangleMesh& m) {
   for (auto& t : m.triangles) std::swap(t.y, t.z);
   for (auto& n : m.normals) n = -n;
+  for (auto& t : m.tangents) t.w = -t.w;
 }
 
 class Builder {
@@ -230,7 +232,8 @@ class Builder {
     }
     removeDegenerateTriangles(shape.mesh);
     if (s.flipNormals) flipOrientation(shape.mesh);
-    shape.mesh.positions.reserve(shape.mesh.positions.size() + 1);  // Embree's padding (shared buffer)
+    shape.mesh.positions.reserve(shape.mesh.positions.size() +
+                                 1);  // Embree's padding (shared buffer)
     resolveMaterials(s, shape);
     bool needsCurvature = false;
     for (int m : shape.triangleMaterial)

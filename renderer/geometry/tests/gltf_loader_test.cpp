@@ -212,6 +212,54 @@ TEST(LoadGltf, SideBinNonIndexedMirroredInstances) {
   }
 }
 
+// TANGENT (with NORMAL): read with its sign, transformed with the node, its sign flipped by a
+// mirroring node, so that w cross(N, T) is always the node-transformed bitangent.
+constexpr const char* kTangentGltf = R"({
+  "asset": {"version": "2.0"},
+  "scenes": [{"nodes": [0, 1]}],
+  "nodes": [
+    {"matrix": [-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], "mesh": 0},
+    {"rotation": [0, 0, 0.7071067811865476, 0.7071067811865476], "translation": [0, 0, 5],
+     "mesh": 0}
+  ],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TANGENT": 2}}]}],
+  "buffers": [{"uri": "tri.bin", "byteLength": @LEN@}],
+  "bufferViews": [{"buffer": 0, "byteLength": @LEN@}],
+  "accessors": [
+    {"bufferView": 0, "byteOffset": @POS@, "componentType": 5126, "count": 3, "type": "VEC3"},
+    {"bufferView": 0, "byteOffset": @NRM@, "componentType": 5126, "count": 3, "type": "VEC3"},
+    {"bufferView": 0, "byteOffset": @TAN@, "componentType": 5126, "count": 3, "type": "VEC4"}
+  ]
+})";
+
+TEST(LoadGltf, TangentsFollowTheNodeTransformAndMirroring) {
+  ScratchDir dir;
+  ByteWriter w;
+  const size_t pos = w.put(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+  const size_t nrm = w.put(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1});
+  const size_t tan = w.put(std::vector<float>{1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1});
+  dir.write("tri.bin", w.str());
+  std::string json = substitute(kTangentGltf, "LEN", std::to_string(w.bytes.size()));
+  json = substitute(substitute(json, "POS", std::to_string(pos)), "NRM", std::to_string(nrm));
+  const TriangleMesh m =
+      loadMesh(dir.write("tri.gltf", substitute(json, "TAN", std::to_string(tan))));
+  ASSERT_EQ(m.tangents.size(), m.positions.size());
+  // Object space: T = +x, B = cross(+z, +x) = +y. The mirror (x -> -x) keeps B = +y, the
+  // rotation (90 degrees about z) turns it to -x.
+  const int mirrored = findVertex(m, {-1, 0, 0}), rotated = findVertex(m, {0, 1, 5});
+  ASSERT_GE(mirrored, 0);
+  ASSERT_GE(rotated, 0);
+  const auto bitangent = [&](int v) {
+    return m.tangents[v].w * glm::cross(m.normals[v], glm::vec3(m.tangents[v]));
+  };
+  EXPECT_LT(glm::distance(glm::vec3(m.tangents[mirrored]), glm::vec3(-1, 0, 0)), 1e-6f);
+  EXPECT_EQ(m.tangents[mirrored].w, -1.0f);
+  EXPECT_LT(glm::distance(bitangent(mirrored), glm::vec3(0, 1, 0)), 1e-6f);
+  EXPECT_LT(glm::distance(glm::vec3(m.tangents[rotated]), glm::vec3(0, 1, 0)), 1e-6f);
+  EXPECT_EQ(m.tangents[rotated].w, 1.0f);
+  EXPECT_LT(glm::distance(bitangent(rotated), glm::vec3(-1, 0, 0)), 1e-6f);
+}
+
 // Builds a .glb with tinygltf's writer: a quad drawn by u32 indices, and one triangle of it
 // again by u8 indices with a second material.
 std::string writeGlb(const ScratchDir& dir) {
