@@ -86,12 +86,9 @@ bool PathIntegrator::surfaceDifferentials(const Ray& ray, const RayDifferential&
   if (!ok) return false;
   const Shape& shape = scene_.shapes[hit.shape];
   const glm::uvec3 tri = shape.mesh.triangles[hit.triangle];
-  glm::vec3 n = hit.shadingNormal;
-  if (!shape.mesh.normals.empty()) {
-    const float b0 = 1.0f - hit.barycentrics.x - hit.barycentrics.y;
-    n = b0 * shape.mesh.normals[tri.x] + hit.barycentrics.x * shape.mesh.normals[tri.y] +
-        hit.barycentrics.y * shape.mesh.normals[tri.z];
-  }
+  const glm::vec3 n = shape.mesh.normals.empty()
+                          ? hit.shadingNormal
+                          : interpolateAt(shape.mesh.normals, tri, hit.barycentrics);
   sd = attributeDifferentials(shape.mesh, tri, dpdx, dpdy, n);
   return true;
 }

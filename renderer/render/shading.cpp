@@ -124,15 +124,13 @@ class SurfaceShader {
       const glm::vec4 &t0 = mesh_->tangents[tri_.x], &t1 = mesh_->tangents[tri_.y],
                       &t2 = mesh_->tangents[tri_.z];
       const glm::vec2 b = ctx_.hit.barycentrics;
-      const float b0 = 1.0f - b.x - b.y;
-      const glm::vec3 t = b0 * glm::vec3(t0) + b.x * glm::vec3(t1) + b.y * glm::vec3(t2);
+      const glm::vec3 t(interpolateAt(mesh_->tangents, tri_, b));
       const glm::vec3 tangent = t - glm::dot(t, n) * n;
       const float len2 = glm::dot(tangent, tangent);
       if (t0.w != 0.0f && t1.w != 0.0f && t2.w != 0.0f && len2 > 1e-12f) {
-        const glm::vec3 vertexNormal = mesh_->normals.empty() ? ctx_.hit.geometricNormal
-                                                              : b0 * mesh_->normals[tri_.x] +
-                                                                    b.x * mesh_->normals[tri_.y] +
-                                                                    b.y * mesh_->normals[tri_.z];
+        const glm::vec3 vertexNormal = mesh_->normals.empty()
+                                           ? ctx_.hit.geometricNormal
+                                           : interpolateAt(mesh_->normals, tri_, b);
         mat::TangentFrame frame;
         frame.tangent = tangent / std::sqrt(len2);
         const glm::vec3 bitangent = t0.w * glm::cross(vertexNormal, frame.tangent);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "render/embree_scene.h"
 #include "render/ray.h"
@@ -25,6 +26,13 @@ struct SurfaceHit {
   int material = 0;
   int emitter = -1;
 };
+
+// A per-vertex attribute interpolated at barycentrics b (of vertices 1 and 2) of triangle tri.
+template <typename T>
+T interpolateAt(const std::vector<T>& attribute, const glm::uvec3& tri, const glm::vec2& b) {
+  const float b0 = 1.0f - b.x - b.y;
+  return b0 * attribute[tri.x] + b.x * attribute[tri.y] + b.y * attribute[tri.z];
+}
 
 // The hit's attributes from Embree's (shape, triangle, barycentrics). Inline: it runs at every
 // path vertex.

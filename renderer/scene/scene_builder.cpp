@@ -232,8 +232,8 @@ class Builder {
     }
     removeDegenerateTriangles(shape.mesh);
     if (s.flipNormals) flipOrientation(shape.mesh);
-    shape.mesh.positions.reserve(shape.mesh.positions.size() +
-                                 1);  // Embree's padding (shared buffer)
+    // Embree's padding (shared buffer).
+    shape.mesh.positions.reserve(shape.mesh.positions.size() + 1);
     resolveMaterials(s, shape);
     bool needsCurvature = false;
     for (int m : shape.triangleMaterial)

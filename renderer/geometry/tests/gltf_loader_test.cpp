@@ -187,15 +187,22 @@ constexpr const char* kMirrorGltf = R"({
   ]
 })";
 
-TEST(LoadGltf, SideBinNonIndexedMirroredInstances) {
-  ScratchDir dir;
+// Loads `json` (kMirrorGltf or kTangentGltf) with its side file tri.bin: one triangle at the
+// origin facing +z, and the tangents (T = +x, w = +1) when the template has a TAN accessor.
+TriangleMesh loadSideBinTriangle(const ScratchDir& dir, const char* json) {
   ByteWriter w;
   const size_t pos = w.put(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
   const size_t nrm = w.put(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1});
+  const size_t tan = w.put(std::vector<float>{1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1});
   dir.write("tri.bin", w.str());
-  std::string json = substitute(kMirrorGltf, "LEN", std::to_string(w.bytes.size()));
-  json = substitute(substitute(json, "POS", std::to_string(pos)), "NRM", std::to_string(nrm));
-  const TriangleMesh m = loadMesh(dir.write("tri.gltf", json));
+  std::string text = substitute(json, "LEN", std::to_string(w.bytes.size()));
+  text = substitute(substitute(text, "POS", std::to_string(pos)), "NRM", std::to_string(nrm));
+  return loadMesh(dir.write("tri.gltf", substitute(text, "TAN", std::to_string(tan))));
+}
+
+TEST(LoadGltf, SideBinNonIndexedMirroredInstances) {
+  ScratchDir dir;
+  const TriangleMesh m = loadSideBinTriangle(dir, kMirrorGltf);
 
   ASSERT_EQ(m.triangles.size(), 2u);
   EXPECT_TRUE(m.uvs.empty());
@@ -234,15 +241,7 @@ constexpr const char* kTangentGltf = R"({
 
 TEST(LoadGltf, TangentsFollowTheNodeTransformAndMirroring) {
   ScratchDir dir;
-  ByteWriter w;
-  const size_t pos = w.put(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
-  const size_t nrm = w.put(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1});
-  const size_t tan = w.put(std::vector<float>{1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1});
-  dir.write("tri.bin", w.str());
-  std::string json = substitute(kTangentGltf, "LEN", std::to_string(w.bytes.size()));
-  json = substitute(substitute(json, "POS", std::to_string(pos)), "NRM", std::to_string(nrm));
-  const TriangleMesh m =
-      loadMesh(dir.write("tri.gltf", substitute(json, "TAN", std::to_string(tan))));
+  const TriangleMesh m = loadSideBinTriangle(dir, kTangentGltf);
   ASSERT_EQ(m.tangents.size(), m.positions.size());
   // Object space: T = +x, B = cross(+z, +x) = +y. The mirror (x -> -x) keeps B = +y, the
   // rotation (90 degrees about z) turns it to -x.
