@@ -27,6 +27,7 @@ if(TESSERA_BUILD_TESTS)
 endif()
 
 add_subdirectory(texturing)
+add_subdirectory(core)
 add_subdirectory(materials)
 add_subdirectory(renderer)
 if(TESSERA_BUILD_TESTS)

@@ -1,7 +1,7 @@
-# tessera::materials — BSDFs, layering, masks. Depends on texturing only (never on Embree/renderer).
+# tessera::materials — BSDFs, layering, masks. Depends on core and texturing
+# only (never on Embree, geometry or the renderer).
 add_library(tessera_materials
   src/bsdf.cpp
-  src/sampling.cpp
   src/lambert_lobe.cpp
   src/ggx_reflection.cpp
   src/dielectric.cpp
@@ -12,7 +12,7 @@ add_library(tessera_materials
 )
 add_library(tessera::materials ALIAS tessera_materials)
 target_include_directories(tessera_materials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tessera_materials PUBLIC tessera::texturing glm::glm)
+target_link_libraries(tessera_materials PUBLIC tessera::core tessera::texturing glm::glm)
 tessera_warnings(tessera_materials)
 
 if(TESSERA_BUILD_TESTS)

@@ -12,6 +12,7 @@
 namespace {
 
 using namespace tessera::mat;
+using tessera::sampleCosineHemisphere;
 
 Bsdf materialOf(int kind) {
   Bsdf b;

@@ -5,7 +5,7 @@
 #include "tessera/materials/ambient_occlusion.h"
 #include "tessera/materials/bsdf.h"
 #include "tessera/materials/energy_compensation.h"
-#include "tessera/materials/fast_math.h"
+#include "tessera/core/math.h"
 #include "tessera/materials/layering.h"
 #include "tessera/materials/microfacet.h"
 #include "tessera/materials/normal_mapping.h"

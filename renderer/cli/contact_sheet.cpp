@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "io/atomic_output.h"
+#include "tessera/texturing/color_space.h"
 
 namespace tessera {
 
@@ -140,16 +141,11 @@ class Canvas {
   std::vector<glm::vec3> px_;
 };
 
-float srgbEncode(float linear) {
-  const float v = std::clamp(linear, 0.0f, 1.0f);
-  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-}
-
 glm::vec3 displayColor(const glm::vec3& linear) {
   if (!std::isfinite(linear.x) || !std::isfinite(linear.y) || !std::isfinite(linear.z)) {
     return glm::vec3(1.0f, 0.0f, 1.0f);
   }
-  return {srgbEncode(linear.x), srgbEncode(linear.y), srgbEncode(linear.z)};
+  return {tex::linearToSrgb(linear.x), tex::linearToSrgb(linear.y), tex::linearToSrgb(linear.z)};
 }
 
 constexpr int kMargin = 6;

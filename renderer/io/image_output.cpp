@@ -13,6 +13,7 @@
 
 #include "core/error.h"
 #include "io/atomic_output.h"
+#include "tessera/texturing/color_space.h"
 
 namespace tessera {
 
@@ -73,11 +74,6 @@ void writeExrFile(const std::string& path, const Film& film, const std::vector<P
   Imf::OutputFile file(path.c_str(), header);
   file.setFrameBuffer(fb);
   file.writePixels(film.height);
-}
-
-float srgbEncode(float linear) {
-  const float x = std::clamp(linear, 0.0f, 1.0f);
-  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
 }
 
 // A blue -> cyan -> green -> yellow -> red ramp for t in [0, 1].
@@ -145,8 +141,8 @@ void writePreviewPng(const std::string& path, const Film& film, float exposure) 
   std::vector<unsigned char> pixels(film.beauty.size() * 3);
   for (std::size_t i = 0; i < film.beauty.size(); ++i) {
     for (int c = 0; c < 3; ++c) {
-      pixels[i * 3 + c] =
-          static_cast<unsigned char>(std::lround(255.0f * srgbEncode(film.beauty[i][c] * scale)));
+      pixels[i * 3 + c] = static_cast<unsigned char>(
+          std::lround(255.0f * tex::linearToSrgb(film.beauty[i][c] * scale)));
     }
   }
   writeRgb8Png(path, film.width, film.height, pixels);

@@ -34,7 +34,7 @@ Ray Camera::generateRay(const glm::vec2& raster, const glm::vec2& lens) const {
   // Thin lens: aim at the point on the plane of focus, start from a point on the lens disk.
   const float t = focusDistance_ / glm::dot(dir, forward_);
   const glm::vec3 focus = position_ + t * dir;
-  const glm::vec3 disk = mat::sampleCosineHemisphere(lens);  // x, y uniform on the unit disk
+  const glm::vec2 disk = sampleUniformDisk(lens);
   ray.origin = position_ + lensRadius_ * (disk.x * right_ + disk.y * up_);
   ray.direction = glm::normalize(focus - ray.origin);
   return ray;

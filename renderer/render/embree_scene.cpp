@@ -1,7 +1,10 @@
 #include "render/embree_scene.h"
 
+#include <embree3/rtcore.h>
+
 #include <algorithm>
 #include <bit>
+#include <cstddef>
 #include <cstring>
 #include <iterator>
 #include <limits>
@@ -268,18 +271,53 @@ RTCIntersectContext packetContext(bool coherent) {
   return context;
 }
 
+// RayHitLanes16 must be RTCRayHit16 field for field.
+#define TESSERA_SAME_LANES(ours, theirs)                                          \
+  static_assert(offsetof(RayHitLanes16, ours) == offsetof(RTCRayHit16, theirs) && \
+                sizeof(RayHitLanes16::ours) == sizeof(RTCRayHit16::theirs))
+TESSERA_SAME_LANES(org_x, ray.org_x);
+TESSERA_SAME_LANES(org_y, ray.org_y);
+TESSERA_SAME_LANES(org_z, ray.org_z);
+TESSERA_SAME_LANES(tnear, ray.tnear);
+TESSERA_SAME_LANES(dir_x, ray.dir_x);
+TESSERA_SAME_LANES(dir_y, ray.dir_y);
+TESSERA_SAME_LANES(dir_z, ray.dir_z);
+TESSERA_SAME_LANES(time, ray.time);
+TESSERA_SAME_LANES(tfar, ray.tfar);
+TESSERA_SAME_LANES(mask, ray.mask);
+TESSERA_SAME_LANES(id, ray.id);
+TESSERA_SAME_LANES(flags, ray.flags);
+TESSERA_SAME_LANES(Ng_x, hit.Ng_x);
+TESSERA_SAME_LANES(Ng_y, hit.Ng_y);
+TESSERA_SAME_LANES(Ng_z, hit.Ng_z);
+TESSERA_SAME_LANES(u, hit.u);
+TESSERA_SAME_LANES(v, hit.v);
+TESSERA_SAME_LANES(primID, hit.primID);
+TESSERA_SAME_LANES(geomID, hit.geomID);
+TESSERA_SAME_LANES(instID, hit.instID);
+#undef TESSERA_SAME_LANES
+static_assert(sizeof(RayHitLanes16) == sizeof(RTCRayHit16) &&
+              alignof(RayHitLanes16) == alignof(RTCRayHit16));
+
+// The packet as Embree's types (the layouts are checked equal above).
+RTCRayHit16& embreeRayHit(RayHitLanes16& lanes) {
+  return *reinterpret_cast<RTCRayHit16*>(&lanes);
+}
+RTCRay16& embreeRay(RayHitLanes16& lanes) {
+  return *reinterpret_cast<RTCRay16*>(&lanes);
+}
+
 }  // namespace
 
 RayPacket::RayPacket() {
-  RTCRay16& r = rays_.ray;
+  RayHitLanes16& r = rays_;
   std::fill(std::begin(r.tnear), std::end(r.tnear), 0.0f);
   std::fill(std::begin(r.time), std::end(r.time), 0.0f);
   std::fill(std::begin(r.mask), std::end(r.mask), 0xFFFFFFFFu);
   std::fill(std::begin(r.id), std::end(r.id), 0u);
   std::fill(std::begin(r.flags), std::end(r.flags), 0u);
   for (int i = 0; i < kSize; ++i) set(i, Ray{});
-  std::fill(std::begin(rays_.hit.instID[0]), std::end(rays_.hit.instID[0]),
-            RTC_INVALID_GEOMETRY_ID);
+  std::fill(std::begin(r.instID), std::end(r.instID), RTC_INVALID_GEOMETRY_ID);
 }
 
 // Lanes past count go to Embree as inactive rays (tfar < tnear; their origin and direction stay
@@ -288,7 +326,7 @@ RayPacket::RayPacket() {
 // build asserts it is well-formed: it aborted on uninitialised lanes) and take tfar < tnear
 // as "off".
 void RayPacket::closeLanes(int count) {
-  for (int i = count; i < kSize; ++i) rays_.ray.tfar[i] = -std::numeric_limits<float>::infinity();
+  for (int i = count; i < kSize; ++i) rays_.tfar[i] = -std::numeric_limits<float>::infinity();
 }
 
 void EmbreeScene::intersectPacket(RayPacket& packet, int count, bool coherent, RayHit* hits,
@@ -298,7 +336,7 @@ void EmbreeScene::intersectPacket(RayPacket& packet, int count, bool coherent, R
   alignas(64) int valid[kPacketSize];
   for (int i = 0; i < kPacketSize; ++i) valid[i] = i < count ? -1 : 0;
   packet.closeLanes(count);
-  RTCRayHit16& rh = packet.rays_;
+  RTCRayHit16& rh = embreeRayHit(packet.rays_);
   std::fill(std::begin(rh.hit.geomID), std::end(rh.hit.geomID), RTC_INVALID_GEOMETRY_ID);
   rtcIntersect16(valid, scene_, &context, &rh);
   for (int i = 0; i < count; ++i) {
@@ -316,7 +354,7 @@ void EmbreeScene::occludedPacket(RayPacket& packet, int count, bool coherent, bo
   alignas(64) int valid[kPacketSize];
   for (int i = 0; i < kPacketSize; ++i) valid[i] = i < count ? -1 : 0;
   packet.closeLanes(count);
-  RTCRay16& r = packet.rays_.ray;
+  RTCRay16& r = embreeRay(packet.rays_);
   rtcOccluded16(valid, scene_, &context, &r);
   for (int i = 0; i < count; ++i) blocked[i] = r.tfar[i] < 0.0f;  // Embree: -inf when hit
 }

@@ -2,9 +2,9 @@
 // triangles come mostly in consecutive quad halves are given to Embree as quads (a smaller BVH,
 // built faster); hits are still reported per original triangle. Embree and the quad maps read
 // the Scene's arrays in place: the Scene must outlive this object, unchanged.
+// Embree's own header stays in embree_scene.cpp: this one only forward-declares its handles, so
+// the integrator and shading compile without <embree3/rtcore.h>.
 #pragma once
-
-#include <embree3/rtcore.h>
 
 #include <glm/glm.hpp>
 
@@ -16,14 +16,10 @@
 #include "render/ray.h"
 #include "scene/scene.h"
 
-namespace tessera {
+struct RTCDeviceTy;
+struct RTCSceneTy;
 
-struct RayHit {
-  float t = 0.0f;
-  int shape = -1;
-  int triangle = -1;           // index into scene.shapes[shape].mesh.triangles
-  float b1 = 0.0f, b2 = 0.0f;  // barycentrics of vertices 1 and 2
-};
+namespace tessera {
 
 // Scenes with more triangles than this get a compact, medium-quality BVH (see embree_scene.cpp).
 constexpr std::size_t kLargeSceneTriangles = 1'000'000;
@@ -53,6 +49,18 @@ void quadHitToTriangle(const QuadMap& map, unsigned primID, float u, float v, Ra
 
 }  // namespace embree_detail
 
+// Embree's 16-wide ray-and-hit layout (RTCRayHit16: structure of arrays), mirrored so that this
+// header needs no Embree include; embree_scene.cpp checks every offset against Embree's own.
+struct alignas(64) RayHitLanes16 {
+  float org_x[16], org_y[16], org_z[16], tnear[16];
+  float dir_x[16], dir_y[16], dir_z[16], time[16];
+  float tfar[16];
+  unsigned mask[16], id[16], flags[16];
+  float Ng_x[16], Ng_y[16], Ng_z[16];
+  float u[16], v[16];
+  unsigned primID[16], geomID[16], instID[16];
+};
+
 // Up to 16 rays in Embree's packet layout (structure of arrays), filled lane by lane and kept
 // by the caller from one packet to the next: the fields every ray shares (tnear, time, mask,
 // id, flags) are written once, at construction, not for every packet.
@@ -61,20 +69,20 @@ class RayPacket {
   static constexpr int kSize = 16;
   RayPacket();
   void set(int lane, const Ray& r) {
-    rays_.ray.org_x[lane] = r.origin.x;
-    rays_.ray.org_y[lane] = r.origin.y;
-    rays_.ray.org_z[lane] = r.origin.z;
-    rays_.ray.dir_x[lane] = r.direction.x;
-    rays_.ray.dir_y[lane] = r.direction.y;
-    rays_.ray.dir_z[lane] = r.direction.z;
-    rays_.ray.tfar[lane] = r.tMax;
+    rays_.org_x[lane] = r.origin.x;
+    rays_.org_y[lane] = r.origin.y;
+    rays_.org_z[lane] = r.origin.z;
+    rays_.dir_x[lane] = r.direction.x;
+    rays_.dir_y[lane] = r.direction.y;
+    rays_.dir_z[lane] = r.direction.z;
+    rays_.tfar[lane] = r.tMax;
   }
 
  private:
   friend class EmbreeScene;
   // Lanes from `count` on become inactive rays (see embree_scene.cpp).
   void closeLanes(int count);
-  alignas(64) RTCRayHit16 rays_;
+  RayHitLanes16 rays_;
 };
 
 class EmbreeScene {
@@ -109,8 +117,8 @@ class EmbreeScene {
   std::size_t quadCount(std::size_t shape) const { return quadMaps_[shape].quads; }
 
  private:
-  RTCDevice device_ = nullptr;
-  RTCScene scene_ = nullptr;
+  RTCDeviceTy* device_ = nullptr;
+  RTCSceneTy* scene_ = nullptr;
   // Per shape: Embree quad -> original triangles (no triangles: given to Embree as triangles).
   std::vector<embree_detail::QuadMap> quadMaps_;
 

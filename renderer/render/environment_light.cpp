@@ -3,15 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tessera/core/math.h"
 #include "tessera/materials/microfacet.h"
 
 namespace tessera {
-
-using mat::luminance;
-
-namespace {
-constexpr float kPi = 3.14159265358979323f;
-}  // namespace
 
 EnvironmentLight::EnvironmentLight(const glm::vec3& radiance,
                                    std::shared_ptr<const tex::Texture> map, float rotationDegrees)

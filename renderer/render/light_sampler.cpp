@@ -4,16 +4,10 @@
 
 #include "tessera/materials/microfacet.h"
 
+#include "tessera/core/math.h"
 #include "tessera/materials/bsdf.h"
-#include "tessera/materials/fast_math.h"
 
 namespace tessera {
-
-using mat::luminance;
-
-namespace {
-constexpr float kPi = 3.14159265358979323f;
-}  // namespace
 
 LightSampler::LightSampler(Scene& scene) {
   const glm::vec3 extent = scene.boundsMax - scene.boundsMin;
@@ -130,7 +124,7 @@ bool LightSampler::sample(const glm::vec3& p, float uSelect, const glm::vec2& u,
       const glm::vec3 d = l.position - p;
       const float dist2 = glm::dot(d, d);
       if (dist2 <= 0.0f) return false;
-      const float invDistance = mat::fastRsqrt(dist2);
+      const float invDistance = fastRsqrt(dist2);
       out.distance = dist2 * invDistance;
       out.direction = d * invDistance;
       out.radiance = l.power * (invDistance * invDistance);

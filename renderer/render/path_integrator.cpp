@@ -319,13 +319,13 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   }
   if (path.depth == settings_.maxDepth) return false;
   const float cosWo = glm::dot(wo, normal);
-  const bool scatters = mat::luminance(albedo) > 0.0f;
+  const bool scatters = luminance(albedo) > 0.0f;
   // Next-event estimation (directLight with f = albedo / pi and pdf = cos / pi).
   if (light) {
     const float cosWi = glm::dot(light->direction, normal);
-    const glm::vec3 f = cosWo > 0.0f && cosWi > 0.0f ? albedo * mat::kInvPi : glm::vec3(0.0f);
+    const glm::vec3 f = cosWo > 0.0f && cosWi > 0.0f ? albedo * kInvPi : glm::vec3(0.0f);
     if (maxComponent(f) > 0.0f) {
-      const float weight = light->delta ? 1.0f : powerHeuristic(light->pdf, cosWi * mat::kInvPi);
+      const float weight = light->delta ? 1.0f : powerHeuristic(light->pdf, cosWi * kInvPi);
       shadow.contribution = f * light->radiance * (std::abs(cosWi) * weight / light->pdf);
       shadow.test = settings_.shadows;
       if (shadow.test) shadow.ray = shadowRay(hit, *light);
@@ -337,8 +337,8 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   (void)sampler.uniform();
   const glm::vec2 u = sampler.uniform2();
   if (cosWo <= 0.0f || !scatters) return false;
-  const glm::vec3 wiLocal = mat::sampleCosineHemisphere(u);
-  const float pdf = wiLocal.z * mat::kInvPi;
+  const glm::vec3 wiLocal = sampleCosineHemisphere(u);
+  const float pdf = wiLocal.z * kInvPi;
   if (!(pdf > 0.0f)) return false;
   path.beta *= albedo;
   path.specular = false;

@@ -8,10 +8,9 @@
 #include <cmath>
 #include <vector>
 
-#include "render/embree_scene.h"
 #include "render/ray.h"
 #include "scene/scene.h"
-#include "tessera/materials/fast_math.h"
+#include "tessera/core/math.h"
 
 namespace tessera {
 
@@ -47,14 +46,14 @@ inline SurfaceHit makeSurfaceHit(const Scene& scene, const RayHit& hit) {
   s.position = b0 * p0 + hit.b1 * p1 + hit.b2 * p2;
   const glm::vec3 c = glm::cross(p1 - p0, p2 - p0);
   const float len2 = glm::dot(c, c);
-  s.geometricNormal = len2 > 0.0f ? c * mat::fastRsqrt(len2) : glm::vec3(0.0f, 0.0f, 1.0f);
+  s.geometricNormal = len2 > 0.0f ? c * fastRsqrt(len2) : glm::vec3(0.0f, 0.0f, 1.0f);
   s.shadingNormal = s.geometricNormal;
   if (!m.normals.empty()) {
     const glm::vec3 n =
         b0 * m.normals[tri.x] + hit.b1 * m.normals[tri.y] + hit.b2 * m.normals[tri.z];
     const float nl2 = glm::dot(n, n);
     if (nl2 > 0.0f && std::isfinite(nl2)) {
-      s.shadingNormal = n * mat::fastRsqrt(nl2);
+      s.shadingNormal = n * fastRsqrt(nl2);
       // Keep the shading normal on the geometric normal's side.
       if (glm::dot(s.shadingNormal, s.geometricNormal) < 0.0f) s.shadingNormal = -s.shadingNormal;
     }

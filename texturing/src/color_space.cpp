@@ -1,9 +1,10 @@
 #include "color_space.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
-namespace tessera::tex::detail {
+namespace tessera::tex {
 
 // IEC 61966-2-1: linear = c / 12.92 for c <= 0.04045, else ((c + 0.055) / 1.055)^2.4.
 float srgbToLinear(float encoded) {
@@ -12,9 +13,13 @@ float srgbToLinear(float encoded) {
 }
 
 float linearToSrgb(float linear) {
-  if (linear <= 0.0031308f) return linear * 12.92f;
-  return static_cast<float>(1.055 * std::pow(static_cast<double>(linear), 1.0 / 2.4) - 0.055);
+  const float x = std::clamp(linear, 0.0f, 1.0f);
+  return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
 }
+
+}  // namespace tessera::tex
+
+namespace tessera::tex::detail {
 
 namespace {
 // 8-bit sources dominate; their 256 possible values are decoded through a table.

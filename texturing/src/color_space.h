@@ -1,12 +1,13 @@
-// sRGB <-> linear transfer functions (IEC 61966-2-1), applied once when a texture is built.
+// sRGB decoding of texels, applied once when a texture is built (the transfer functions
+// themselves are public: tessera/texturing/color_space.h).
 #pragma once
 
 #include <cstddef>
 
+#include "tessera/texturing/color_space.h"
+
 namespace tessera::tex::detail {
 
-float srgbToLinear(float encoded);
-float linearToSrgb(float linear);
 // Decodes the colour channels (not alpha) of RGBA texels in place.
 void decodeSrgbRgba(float* rgba, std::size_t texelCount);
 

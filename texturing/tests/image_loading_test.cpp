@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "tessera/texturing/color_space.h"
 #include "tessera/texturing/texture.h"
 #include "test_support.h"
 
@@ -147,6 +148,18 @@ TEST(TxFiles, LoadsAllStoredLevelsOfMakeTexture) {
   for (std::size_t i = 0; i < t->level(1).texels.size(); ++i)
     diff = std::max(diff, double(std::fabs(t->level(1).texels[i] - rebuilt->level(1).texels[i])));
   EXPECT_GT(diff, 0.01);
+}
+
+TEST(ColorSpace, TransferFunctionsInvertAndClamp) {
+  EXPECT_EQ(linearToSrgb(0.0f), 0.0f);
+  EXPECT_FLOAT_EQ(linearToSrgb(1.0f), 1.0f);
+  EXPECT_FLOAT_EQ(linearToSrgb(0.002f), 12.92f * 0.002f);  // the linear toe
+  EXPECT_EQ(linearToSrgb(-1.0f), 0.0f);                    // display values are clamped
+  EXPECT_FLOAT_EQ(linearToSrgb(7.0f), 1.0f);
+  for (int i = 0; i <= 255; ++i) {
+    const float c = static_cast<float>(i) / 255.0f;
+    EXPECT_NEAR(linearToSrgb(srgbToLinear(c)), c, 2e-6f) << i;
+  }
 }
 
 }  // namespace

@@ -20,6 +20,8 @@
 
 #include <glm/glm.hpp>
 
+#include "tessera/core/sampling.h"
+
 namespace tessera::mat {
 
 struct Bsdf {
@@ -88,8 +90,5 @@ struct Frame {
   }
   glm::vec3 toWorld(const glm::vec3& v) const { return v.x * t + v.y * b + v.z * n; }
 };
-
-// Cosine-weighted hemisphere direction (z up) from two uniform numbers; pdf = cos/pi.
-glm::vec3 sampleCosineHemisphere(const glm::vec2& u);
 
 }  // namespace tessera::mat

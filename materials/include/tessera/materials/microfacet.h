@@ -18,10 +18,9 @@
 #include <algorithm>
 #include <cmath>
 
-namespace tessera::mat {
+#include "tessera/core/math.h"
 
-inline constexpr float kPi = 3.14159265358979323846f;
-inline constexpr float kInvPi = 0.31830988618379067154f;
+namespace tessera::mat {
 
 // Below this GGX alpha a lobe is treated as a perfect (delta) mirror / refractor: roughness
 // < ~0.032 (alpha = roughness^2 < 1e-3). Above it, D stays well inside float range.
@@ -32,11 +31,6 @@ inline constexpr float kDeltaAlpha = 1e-3f;
 inline float alphaFromRoughness(float roughness) {
   const float r = std::clamp(roughness, 0.0f, 1.0f);
   return r * r;
-}
-
-// Rec. 709 luminance, used for lobe-selection weights only.
-inline float luminance(const glm::vec3& c) {
-  return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z;
 }
 
 // Schlick's approximation of the Fresnel reflectance: F0 + (1 - F0)(1 - cos)^5. Linear in F0,
