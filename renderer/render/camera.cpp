@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "tessera/materials/bsdf.h"
+#include "tessera/core/sampling.h"
 
 namespace tessera {
 

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "tessera/core/math.h"
-#include "tessera/materials/microfacet.h"
 
 namespace tessera {
 
