@@ -1,4 +1,4 @@
-# Displacement benchmark (issue 6): tessellate + displace a 10k-face control mesh to >= 2 M
+# Displacement benchmark: tessellate + displace a 10k-face control mesh to >= 2 M
 # triangles, build the Embree BVH, report throughput and memory (--json for machine output).
 add_executable(bench_displacement bench_displacement.cpp)
 target_link_libraries(bench_displacement PRIVATE tessera::renderer tessera::geometry tessera::embree)

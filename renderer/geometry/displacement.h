@@ -1,4 +1,4 @@
-// Height-map displacement layers for subdivision surfaces (issue 6): up to five layers, each a
+// Height-map displacement layers for subdivision surfaces: up to five layers, each a
 // texture channel remapped by (value - midlevel) * scale, summed and applied along the
 // limit-surface normal. Lookups go through the texturing module with a footprint that matches
 // the tessellation spacing in UV, so the height is filtered to what the mesh can represent.

@@ -1,4 +1,4 @@
-// Subdivision surfaces with displacement (issue 6): a polygonal ControlMesh is refined with
+// Subdivision surfaces with displacement: a polygonal ControlMesh is refined with
 // OpenSubdiv 3.5 (Far topology + Bfr limit surfaces and tessellation patterns), optionally
 // displaced along the limit normal by up to five height-map layers, and returned as one
 // watertight, indexed TriangleMesh in world space.

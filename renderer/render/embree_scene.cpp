@@ -103,8 +103,7 @@ void setVertices(RTCGeometry geom, const TriangleMesh& mesh) {
 // half of them pair up: each lone triangle costs a degenerate quad (a second, wasted triangle
 // test), so mostly unpaired shapes stay triangles (shared index buffer). Small shapes stay
 // triangles too: there the BVH is a few nodes either way and mapping each hit back to its
-// triangle costs more than the smaller BVH saves (Cornell box, 34 triangles: -5 % paths/s with
-// quads; a 261K-triangle sphere: 5-12 % faster rays, 27 % less BVH memory).
+// triangle costs more than the smaller BVH saves (docs/BENCHMARKS.md has both sides' figures).
 QuadMap attachShape(RTCDevice device, RTCScene scene, const Shape& shape, unsigned id,
                     std::size_t minQuadShapeTriangles) {
   const std::vector<glm::uvec3>& tris = shape.mesh.triangles;

@@ -163,8 +163,8 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
   // shaded on its own), then the vertices' shadow rays as one packet (both packets compacted to
   // the live paths). The camera rays of the first round are coherent (one pixel) and go with
   // Embree's coherent flag; later rounds, and all shadow rays, leave from scattered points in
-  // scattered directions and go as incoherent packets (the coherent flag on them measured 28 %
-  // slower), which Embree still traces faster than single rays.
+  // scattered directions and go as incoherent packets (Embree's coherent mode is slower on
+  // them), which Embree still traces faster than single rays.
   int liveCount = count;
   for (bool coherent = true; liveCount > 0; coherent = false) {
     for (int j = 0; j < liveCount; ++j) segments.set(j, paths[live[j]].ray);
@@ -172,9 +172,9 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
     int shadowCount = 0, next = 0;
     // Hit reconstruction and the next-event light sample of all vertices first: independent
     // short loop iterations, whose dependent loads and square roots the CPU overlaps across
-    // vertices (+3.8 % and +2.1 % paths/s on the Cornell box; staging the other steps of
-    // scatter this way was slower, -7 %: their state is large and they are long). The light
-    // sample takes the vertex's first three random numbers, used or not.
+    // vertices; the other steps of scatter are not staged this way (their state is large and
+    // they are long). The light sample takes the vertex's first three random numbers, used or
+    // not.
     for (int j = 0; j < liveCount; ++j) {
       if (!found[j]) continue;
       surfaces[j] = makeSurfaceHit(scene_, hits[j]);

@@ -1,4 +1,4 @@
-// Watertight test (issue 6): rays aimed from outside and from inside at a closed displaced
+// Watertight test: rays aimed from outside and from inside at a closed displaced
 // shape — at its patch seams (control-edge boundaries, including UV seams and edges between
 // faces of different adaptive rates) and at random directions — must all hit it.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-# `tessera texture compare` (linked into the tessera CLI by the lead) and its standalone
+# `tessera texture compare` (linked into the tessera CLI) and its standalone
 # executable; also the footprint sets and brute-force reference shared with the tests.
 add_library(tessera_texture_compare STATIC
   compare_report.cpp
