@@ -1,5 +1,5 @@
-# tessera::materials — BSDFs, layering, masks. Depends on core and texturing
-# only (never on Embree, geometry or the renderer).
+# tessera::materials — BSDFs, layering, masks. Depends on core only (never on Embree, the
+# texturing library, geometry or the renderer).
 add_library(tessera_materials
   src/bsdf.cpp
   src/lambert_lobe.cpp
@@ -12,7 +12,7 @@ add_library(tessera_materials
 )
 add_library(tessera::materials ALIAS tessera_materials)
 target_include_directories(tessera_materials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tessera_materials PUBLIC tessera::core tessera::texturing glm::glm)
+target_link_libraries(tessera_materials PUBLIC tessera::core glm::glm)
 tessera_warnings(tessera_materials)
 
 if(TESSERA_BUILD_TESTS)
