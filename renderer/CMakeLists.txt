@@ -6,6 +6,7 @@ add_library(tessera_renderer
   scene/json_reader.cpp
   scene/scene_parser.cpp
   scene/material_parser.cpp
+  scene/layer_mask.cpp
   scene/transform_parser.cpp
   scene/scene_builder.cpp
   render/camera.cpp
@@ -14,6 +15,7 @@ add_library(tessera_renderer
   render/light_sampler.cpp
   render/embree_scene.cpp
   render/differentials.cpp
+  render/aov.cpp
   render/shading.cpp
   render/path_integrator.cpp
   render/render_job.cpp

@@ -209,7 +209,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
   if (!options.lodPng.empty()) {
     // Colour scale: MIP levels 0 .. the highest level any pixel uses (at least 1).
     float maxLevel = 1.0f;
-    for (float l : film.mipLevel) maxLevel = std::max(maxLevel, l);
+    for (float l : film.plane(Aov::MipLevel)) maxLevel = std::max(maxLevel, l);
     writeLodPng(options.lodPng, film, maxLevel, filter.maxAnisotropy);
   }
   if (!options.quiet) {

@@ -23,30 +23,24 @@ struct Plane {
   std::vector<float> data;
 };
 
+// The EXR channels of the requested layers, in the order requested (each AOV's channels in
+// table order); names the parser did not accept are not asked for.
 std::vector<Plane> planesOf(const Film& film, const std::vector<std::string>& aovs) {
   std::vector<Plane> planes;
   const std::size_t n = film.beauty.size();
-  auto vec3Planes = [&](const std::vector<glm::vec3>& src, const std::string& prefix,
-                        const char* names) {
-    for (int c = 0; c < 3; ++c) {
-      Plane p{prefix + names[c], std::vector<float>(n)};
-      for (std::size_t i = 0; i < n; ++i) p.data[i] = src[i][c];
-      planes.push_back(std::move(p));
+  for (const auto& name : aovs) {
+    if (name == kBeautyName) {
+      for (int c = 0; c < 3; ++c) {
+        Plane p{std::string(1, "RGB"[c]), std::vector<float>(n)};
+        for (std::size_t i = 0; i < n; ++i) p.data[i] = film.beauty[i][c];
+        planes.push_back(std::move(p));
+      }
+    } else if (const AovInfo* aov = findAov(name)) {
+      for (int c = 0; c < aov->floats; ++c) {
+        const std::span<const float> plane = film.plane(aov->id, c);
+        planes.push_back({exrChannel(*aov, c), std::vector<float>(plane.begin(), plane.end())});
+      }
     }
-  };
-  for (const auto& aov : aovs) {
-    if (aov == "beauty") vec3Planes(film.beauty, "", "RGB");
-    if (aov == "albedo") vec3Planes(film.albedo, "albedo.", "RGB");
-    if (aov == "normal") vec3Planes(film.normal, "normal.", "XYZ");
-    if (aov == "depth") planes.push_back({"depth.Z", film.depth});
-    if (aov == "mask") {
-      for (std::size_t k = 0; k < film.masks.size(); ++k)
-        planes.push_back({"mask.layer" + std::to_string(k), film.masks[k]});
-    }
-    if (aov == "ao") planes.push_back({"ao.Y", film.ambientOcclusion});
-    if (aov == "cavity") planes.push_back({"cavity.Y", film.cavity});
-    if (aov == "mip_level") planes.push_back({"mip_level.Y", film.mipLevel});
-    if (aov == "anisotropy") planes.push_back({"anisotropy.Y", film.anisotropy});
   }
   return planes;
 }
@@ -108,6 +102,8 @@ void writeRgb8Png(const std::string& path, int width, int height,
 
 void writeLodPng(const std::string& path, const Film& film, float maxLevel, float maxAnisotropy) {
   const int w = film.width, h = film.height;
+  const std::span<const float> mipLevel = film.plane(Aov::MipLevel);
+  const std::span<const float> anisotropy = film.plane(Aov::Anisotropy);
   std::vector<unsigned char> pixels(static_cast<std::size_t>(2 * w) * h * 3);
   auto put = [&](int x, int y, const glm::vec3& c) {
     for (int k = 0; k < 3; ++k)
@@ -117,11 +113,11 @@ void writeLodPng(const std::string& path, const Film& film, float maxLevel, floa
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const std::size_t i = film.index(x, y);
-      const bool textured = film.anisotropy[i] > 0.0f;
+      const bool textured = anisotropy[i] > 0.0f;
       const glm::vec3 grey(0.15f);
-      put(x, y, textured ? falseColour(film.mipLevel[i] / std::max(maxLevel, 1e-3f)) : grey);
+      put(x, y, textured ? falseColour(mipLevel[i] / std::max(maxLevel, 1e-3f)) : grey);
       const float a =
-          std::log(std::max(film.anisotropy[i], 1.0f)) / std::log(std::max(maxAnisotropy, 1.001f));
+          std::log(std::max(anisotropy[i], 1.0f)) / std::log(std::max(maxAnisotropy, 1.001f));
       put(w + x, y, textured ? falseColour(a) : grey);
     }
   }

@@ -1,7 +1,8 @@
 // Writing a film: multi-layer OpenEXR (float or half) and an sRGB preview PNG.
 //
 // EXR layout: the beauty is the default layer (channels R, G, B, as production renderers and
-// image viewers expect); AOVs are named layers: albedo.R/G/B, normal.X/Y/Z, depth.Z.
+// image viewers expect); AOVs are named layers, their channels as render/aov.h names them:
+// albedo.R/G/B, normal.X/Y/Z, depth.Z, mask.layer0.., ao.Y, ...
 #pragma once
 
 #include <string>

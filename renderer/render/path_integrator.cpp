@@ -112,27 +112,25 @@ void PathIntegrator::directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf,
 
 void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& s, const Ray& ray,
                                     const SurfaceDifferentials* sd, PathResult& result) const {
-  result.albedo = mat::albedoOf(s.bsdf);
-  result.normal = s.normal;
-  result.depth = glm::dot(hit.position - ray.origin, camera_.forward());
-  result.masks = s.masks;
-  result.ambientOcclusion = s.ambientOcclusion;
-  result.cavity = s.cavity;
-  // Level-of-detail AOVs: the first texture input of the material (base colour first).
+  result.setAov(Aov::Albedo, mat::albedoOf(s.bsdf));
+  result.setAov(Aov::Normal, s.normal);
+  result.setAov(Aov::Depth, glm::dot(hit.position - ray.origin, camera_.forward()));
+  static_assert(aovInfo(Aov::Mask).floats == mat::kMaxLayers);
+  std::copy(s.masks.begin(), s.masks.end(), result.aov(Aov::Mask));
+  result.setAov(Aov::AmbientOcclusion, s.ambientOcclusion);
+  result.setAov(Aov::Cavity, s.cavity);
+  // Level-of-detail AOVs: the material's first texture (scene/material.h, forEachTexture order).
   const Material& m = scene_.materials[hit.material];
   if (!m.usesTextures || !sd) return;
-  for (const auto& layer : m.layers) {
-    for (const TextureRef* r :
-         {&layer.baseColor.texture, &layer.roughness.texture, &layer.normalMap.texture,
-          &layer.bump.texture, &layer.mask.texture}) {
-      if (r->index < 0) continue;
-      const SceneTexture& t = scene_.textures[r->index];
-      const tex::FootprintLod lod = tex::footprintLod(*t.image, footprintAt(hit.uv, *sd), t.filter);
-      result.mipLevel = lod.mipLevel;
-      result.anisotropy = lod.anisotropy;
-      return;
-    }
-  }
+  bool found = false;
+  forEachTexture(m, [&](const TextureRef& r) {
+    if (found || r.index < 0) return;
+    found = true;
+    const SceneTexture& t = scene_.textures[r.index];
+    const tex::FootprintLod lod = tex::footprintLod(*t.image, footprintAt(hit.uv, *sd), t.filter);
+    result.setAov(Aov::MipLevel, lod.mipLevel);
+    result.setAov(Aov::Anisotropy, lod.anisotropy);
+  });
 }
 
 PathResult PathIntegrator::trace(Ray ray, RayDifferential rd, PathSampler& sampler) const {

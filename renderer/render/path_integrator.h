@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "render/aov.h"
 #include "render/camera.h"
 #include "render/differentials.h"
 #include "render/embree_scene.h"
@@ -28,15 +29,15 @@ namespace tessera {
 
 struct PathResult {
   glm::vec3 radiance{0.0f};
-  glm::vec3 albedo{0.0f};                      // first hit
-  glm::vec3 normal{0.0f};                      // first hit, world space shading normal
-  float depth = 0.0f;                          // first hit, camera-space depth (0 = nothing hit)
-  std::array<float, mat::kMaxLayers> masks{};  // first hit, per layer (bottom to top)
-  float ambientOcclusion = 0.0f;               // first hit
-  float cavity = 0.0f;                         // first hit
-  float mipLevel = 0.0f;    // first hit's first texture: MIP level the filter uses
-  float anisotropy = 0.0f;  // ... and the footprint's anisotropy (0: no texture)
-  uint32_t rays = 0;        // intersection + shadow + AO rays traced
+  std::array<float, kAovFloats> aovs{};  // the first hit's AOVs, each at its render/aov.h offset
+  uint32_t rays = 0;                     // intersection + shadow + AO rays traced
+
+  float* aov(Aov a) { return aovs.data() + aovInfo(a).offset; }
+  const float* aov(Aov a) const { return aovs.data() + aovInfo(a).offset; }
+  void setAov(Aov a, float v) { aovs[aovInfo(a).offset] = v; }
+  void setAov(Aov a, const glm::vec3& v) {
+    for (int c = 0; c < 3; ++c) aovs[aovInfo(a).offset + c] = v[c];
+  }
 };
 
 // A path between vertices: the ray to trace next and what the estimator carries along.

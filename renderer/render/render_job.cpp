@@ -54,9 +54,8 @@ bool finite(const glm::vec3& v) {
 
 // Running sums of one pixel's samples (beauty and AOVs), in sample order.
 struct PixelSums {
-  glm::dvec3 beauty{0.0}, albedo{0.0}, normal{0.0};
-  double depth = 0.0, ao = 0.0, cavity = 0.0, mip = 0.0, aniso = 0.0;
-  std::array<double, 5> masks{};
+  glm::dvec3 beauty{0.0};
+  std::array<double, kAovFloats> aovs{};  // at the offsets of render/aov.h
   uint64_t rays = 0, invalid = 0;
 
   void add(const PathResult& r) {
@@ -66,28 +65,22 @@ struct PixelSums {
       return;
     }
     beauty += glm::dvec3(r.radiance);
-    albedo += glm::dvec3(r.albedo);
-    normal += glm::dvec3(r.normal);
-    depth += r.depth;
-    ao += r.ambientOcclusion;
-    cavity += r.cavity;
-    mip += r.mipLevel;
-    aniso += r.anisotropy;
-    for (int k = 0; k < 5; ++k) masks[k] += r.masks[k];
+    for (int k = 0; k < kAovFloats; ++k) aovs[k] += r.aovs[k];
   }
 
   void store(Film& film, std::size_t i, int spp) const {
     const double inv = 1.0 / spp;
     film.beauty[i] = glm::vec3(beauty * inv);
-    film.albedo[i] = glm::vec3(albedo * inv);
-    const double nl = glm::length(normal);
-    film.normal[i] = nl > 0.0 ? glm::vec3(normal / nl) : glm::vec3(0.0f);
-    film.depth[i] = static_cast<float>(depth * inv);
-    film.ambientOcclusion[i] = static_cast<float>(ao * inv);
-    film.cavity[i] = static_cast<float>(cavity * inv);
-    film.mipLevel[i] = static_cast<float>(mip * inv);
-    film.anisotropy[i] = static_cast<float>(aniso * inv);
-    for (int k = 0; k < 5; ++k) film.masks[k][i] = static_cast<float>(masks[k] * inv);
+    for (const AovInfo& a : kAovs) {
+      const double* sum = aovs.data() + a.offset;
+      if (a.mean == AovMean::UnitVector) {
+        const glm::dvec3 v(sum[0], sum[1], sum[2]);
+        const double length = glm::length(v);
+        film.setVec3(a.id, i, length > 0.0 ? glm::vec3(v / length) : glm::vec3(0.0f));
+      } else {
+        for (int c = 0; c < a.floats; ++c) film.plane(a.id, c)[i] = static_cast<float>(sum[c] * inv);
+      }
+    }
   }
 };
 

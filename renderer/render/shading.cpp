@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 #include <vector>
 
 #include "tessera/materials/layering.h"
@@ -61,15 +62,19 @@ class SurfaceShader {
     const bool layered = m.kind == MaterialKind::Layered;
     std::array<mat::MaterialLayer, mat::kMaxLayers> layers;
     const int n = static_cast<int>(m.layers.size());
+    const MaskHit maskHit = this->maskHit();
+    MaskReadings readings;
     for (int i = 0; i < n; ++i) {
       // mat::blendLayers wants the top layer first; the scene lists them bottom to top.
       mat::MaterialLayer& l = layers[n - 1 - i];
       l.bsdf = parameters(m.layers[i], !layered);
       l.bsdf.energyCompensation = m.energyCompensation;
       l.normal = shadingNormal(m.layers[i]);
-      l.mask = i == 0 ? 1.0f : maskValue(m.layers[i].mask, out);
+      l.mask = i == 0 ? 1.0f : maskValue(m.layers[i].mask, maskHit, readings);
       out.masks[i] = l.mask;
     }
+    out.ambientOcclusion = readings.ambientOcclusion;
+    out.cavity = readings.cavity;
     const mat::BlendedSurface blended =
         mat::blendLayers({layers.data(), static_cast<std::size_t>(n)}, ctx_.normal);
     out.bsdf = blended.bsdf;
@@ -181,51 +186,27 @@ class SurfaceShader {
     return mat::bumpNormal(n, dpdu, dpdv, (hu - h0) / du, (hv - h0) / dv, b.strength);
   }
 
-  float vertexCurvature() const {
-    const Shape& shape = ctx_.scene.shapes[ctx_.hit.shape];
-    if (shape.curvature.empty()) return 0.0f;
-    const float b1 = ctx_.hit.barycentrics.x, b2 = ctx_.hit.barycentrics.y;
-    return (1.0f - b1 - b2) * shape.curvature[tri_.x] + b1 * shape.curvature[tri_.y] +
-           b2 * shape.curvature[tri_.z];
+  MaskHit maskHit() const {
+    return {ctx_.scene,
+            footprint_,
+            ctx_.hit.vertexColor,
+            ctx_.hit.position,
+            ctx_.geometricNormal,
+            ctx_.normal,
+            &ctx_.scene.shapes[ctx_.hit.shape].curvature,
+            tri_,
+            ctx_.hit.barycentrics,
+            ctx_.query,
+            ctx_.sampler};
   }
 
-  float rawMask(const MaskInput& k, ShadedSurface& out) const {
-    switch (k.source) {
-      case MaskSource::Constant:
-        return k.value;
-      case MaskSource::Texture:
-        return lookup(ctx_.scene, k.texture.index, footprint_)[k.channel];
-      case MaskSource::VertexColor:
-        return k.channel < 3 ? ctx_.hit.vertexColor[k.channel] : 1.0f;
-      case MaskSource::AmbientOcclusion: {
-        if (!ctx_.query || !ctx_.sampler) return 1.0f;
-        std::array<glm::vec2, 256> u;
-        for (int i = 0; i < k.aoRays; ++i) u[i] = ctx_.sampler->uniform2();
-        const glm::vec3 origin =
-            offsetRayOrigin(ctx_.hit.position, ctx_.geometricNormal, ctx_.geometricNormal);
-        const float ao =
-            mat::ambientOcclusion(*ctx_.query, origin, ctx_.normal, k.aoRadius, k.aoRays,
-                                  {u.data(), static_cast<std::size_t>(k.aoRays)});
-        out.ambientOcclusion = ao;
-        return ao;
-      }
-      case MaskSource::Cavity:
-      case MaskSource::Curvature: {
-        // Curvature mask: convex parts (H > 0), cavity mask: concave parts, scaled by `scale`.
-        const float h = vertexCurvature() * k.value;
-        const float v = std::clamp(k.source == MaskSource::Cavity ? -h : h, 0.0f, 1.0f);
-        out.cavity = v;
-        return v;
-      }
-      case MaskSource::NormalDirection:
-        return std::max(0.0f, glm::dot(ctx_.normal, k.direction));
-    }
-    return 1.0f;
-  }
-
-  float maskValue(const MaskInput& k, ShadedSurface& out) const {
-    const float second = k.multiply ? maskValue(*k.multiply, out) : 1.0f;
-    return mat::applyMaskOps(k.ops, rawMask(k, out), second);
+  // The mask's source (scene/layer_mask.h) through its operators, times its multiply chain
+  // (evaluated first, so its AO rays draw their random numbers first).
+  static float maskValue(const MaskInput& k, const MaskHit& hit, MaskReadings& readings) {
+    const float second = k.multiply ? maskValue(*k.multiply, hit, readings) : 1.0f;
+    const float raw =
+        std::visit([&](const auto& source) { return source.evaluate(hit, readings); }, k.source);
+    return mat::applyMaskOps(k.ops, raw, second);
   }
 
   const ShadingContext& ctx_;
@@ -239,10 +220,9 @@ class SurfaceShader {
 bool constantBsdf(const Material& m, mat::Bsdf& out) {
   if (m.kind == MaterialKind::Emissive || m.layers.size() != 1 || m.usesTextures) return false;
   const SurfaceInputs& s = m.layers[0];
-  for (const TextureRef* r : {&s.baseColor.texture, &s.roughness.texture, &s.metallic.texture,
-                              &s.specular.texture, &s.normalMap.texture, &s.bump.texture}) {
-    if (r->index >= 0 || r->present()) return false;
-  }
+  bool textured = false;
+  forEachTexture(s, [&](const TextureRef& r) { textured = textured || r.index >= 0 || r.present(); });
+  if (textured) return false;
   out = inputValues(s);  // the tint and clamp happen in shadeConstant
   out.energyCompensation = m.energyCompensation;
   return true;

@@ -5,19 +5,15 @@
 
 #include <glm/glm.hpp>
 
-#include <memory>
+#include <concepts>
 #include <string>
+#include <type_traits>
 #include <vector>
 
-#include "tessera/materials/layering.h"
+#include "scene/layer_mask.h"
+#include "scene/texture_ref.h"
 
 namespace tessera {
-
-struct TextureRef {
-  std::string name;  // empty = none
-  int index = -1;    // resolved by the scene builder
-  bool present() const { return !name.empty(); }
-};
 
 // A colour: value x texture (RGB) when a texture is given.
 struct ColorInput {
@@ -32,28 +28,6 @@ struct ScalarInput {
   TextureRef texture;
   int channel = 0;
   bool invert = false;
-};
-
-enum class MaskSource {
-  Constant,
-  Texture,
-  VertexColor,
-  AmbientOcclusion,
-  Cavity,
-  Curvature,
-  NormalDirection
-};
-
-struct MaskInput {
-  MaskSource source = MaskSource::Constant;
-  float value = 1.0f;     // constant
-  TextureRef texture;     // texture
-  int channel = 0;        // texture / vertex colour channel
-  float aoRadius = 1.0f;  // ambient occlusion
-  int aoRays = 8;
-  glm::vec3 direction{0.0f, 1.0f, 0.0f};  // normal direction: mask = max(0, n . direction)
-  mat::MaskOps ops;
-  std::shared_ptr<MaskInput> multiply;  // optional second mask
 };
 
 struct NormalMapInput {
@@ -95,5 +69,30 @@ struct Material {
   bool transmissive = false;   // some layer transmits (its shading frame is not flipped)
   bool isEmissive() const { return emission.x > 0.0f || emission.y > 0.0f || emission.z > 0.0f; }
 };
+
+// The texture slots of a surface, in this order: base colour, roughness, metallic, specular,
+// normal map, bump map, then the layer mask's texture and those down its `multiply` chain
+// (scene/layer_mask.h). fn(TextureRef&) — const for a const surface — is called for every
+// slot, texture present or not. The one list of them: the scene builder resolves them, the
+// parser notes textured materials, constantBsdf refuses any, and the level-of-detail AOVs
+// report the first one present.
+template <class Surface, class Fn>
+  requires std::same_as<std::remove_const_t<Surface>, SurfaceInputs>
+void forEachTexture(Surface& s, Fn&& fn) {
+  fn(s.baseColor.texture);
+  fn(s.roughness.texture);
+  fn(s.metallic.texture);
+  fn(s.specular.texture);
+  fn(s.normalMap.texture);
+  fn(s.bump.texture);
+  forEachTexture(s.mask, fn);
+}
+
+// Every texture slot of every layer, bottom layer first.
+template <class M, class Fn>
+  requires std::same_as<std::remove_const_t<M>, Material>
+void forEachTexture(M& material, Fn&& fn) {
+  for (auto& layer : material.layers) forEachTexture(layer, fn);
+}
 
 }  // namespace tessera

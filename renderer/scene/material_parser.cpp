@@ -8,7 +8,7 @@ namespace tessera {
 
 namespace {
 
-class MaterialParser {
+class MaterialParser : public MaskParseContext {
  public:
   MaterialParser(const std::vector<std::string>& textures, std::string file)
       : textures_(textures), file_(std::move(file)) {}
@@ -52,7 +52,11 @@ class MaterialParser {
     return TextureRef{name, -1};
   }
 
-  int channel(JsonObject& o, const std::string& key) const {
+  TextureRef texture(JsonObject& o, const std::string& key) const override {
+    return textureName(o, key, o.requireString(key));
+  }
+
+  int channel(JsonObject& o, const std::string& key) const override {
     if (!o.has(key)) return 0;
     const auto& v = o.raw(key);
     if (v.is_string()) {
@@ -160,50 +164,8 @@ class MaterialParser {
     if (s.transmission < 0.0f || s.transmission > 1.0f) o.fail("transmission", "must be in [0, 1]");
     if (s.ior < 1.0f || s.ior > 4.0f) o.fail("ior", "must be in [1, 4]");
     maps(o, s);
-    if (layer) s.mask = o.has("mask") ? mask(o.getObject("mask")) : MaskInput{};
+    if (layer) s.mask = o.has("mask") ? parseMask(o.getObject("mask"), *this) : MaskInput{};
     return s;
-  }
-
-  MaskInput mask(JsonObject o) const {
-    MaskInput m;
-    const std::string type =
-        o.getChoice("type", "constant",
-                    {"constant", "texture", "vertex_color", "ao", "cavity", "curvature", "normal"});
-    if (type == "constant") {
-      m.source = MaskSource::Constant;
-      m.value = static_cast<float>(o.getNumber("value", 1.0));
-    } else if (type == "texture") {
-      m.source = MaskSource::Texture;
-      m.texture = textureName(o, "texture", o.requireString("texture"));
-      m.channel = channel(o, "channel");
-    } else if (type == "vertex_color") {
-      m.source = MaskSource::VertexColor;
-      m.channel = channel(o, "channel");
-    } else if (type == "ao") {
-      m.source = MaskSource::AmbientOcclusion;
-      m.aoRadius = static_cast<float>(o.getNumber("radius", 1.0));
-      m.aoRays = o.getInt("rays", 8);
-      if (m.aoRadius <= 0.0f) o.fail("radius", "must be > 0");
-      if (m.aoRays < 1 || m.aoRays > 256) o.fail("rays", "must be in 1..256");
-    } else if (type == "normal") {
-      m.source = MaskSource::NormalDirection;
-      m.direction = o.getVec3("direction", glm::vec3(0, 1, 0));
-      if (glm::length(m.direction) < 1e-8f) o.fail("direction", "must be non-zero");
-      m.direction = glm::normalize(m.direction);
-    } else {
-      m.source = type == "cavity" ? MaskSource::Cavity : MaskSource::Curvature;
-      m.value =
-          static_cast<float>(o.getNumber("scale", 1.0));  // curvature (1/length) -> mask units
-    }
-    m.ops.invert = o.getBool("invert", false);
-    m.ops.bias = static_cast<float>(o.getNumber("bias", 0.5));
-    m.ops.contrast = static_cast<float>(o.getNumber("contrast", 1.0));
-    m.ops.threshold = static_cast<float>(o.getNumber("threshold", -1.0));
-    m.ops.thresholdSoftness = static_cast<float>(o.getNumber("softness", 0.0));
-    if (m.ops.bias <= 0.0f || m.ops.bias >= 1.0f) o.fail("bias", "must be in (0, 1)");
-    if (o.has("multiply")) m.multiply = std::make_shared<MaskInput>(mask(o.getObject("multiply")));
-    o.finish();
-    return m;
   }
 
   void parseLayers(JsonObject& o, Material& m) const {
@@ -220,23 +182,15 @@ class MaterialParser {
           "type", "principled", {"principled", "conductor", "dielectric", "diffuse"});
       m.layers.push_back(surface(layer, type, true));
       if (type == "diffuse")
-        m.layers.back().mask = layer.has("mask") ? mask(layer.getObject("mask")) : MaskInput{};
+        m.layers.back().mask = layer.has("mask") ? parseMask(layer.getObject("mask"), *this) : MaskInput{};
       layer.finish();
     }
   }
 
   static void noteUses(const SurfaceInputs& s, Material& m) {
     m.transmissive = m.transmissive || s.transmission > 0.0f;
-    const bool textured = s.baseColor.texture.present() || s.roughness.texture.present() ||
-                          s.metallic.texture.present() || s.specular.texture.present() ||
-                          s.normalMap.texture.present() || s.bump.texture.present() ||
-                          s.mask.texture.present();
-    m.usesTextures = m.usesTextures || textured;
-    for (const MaskInput* k = &s.mask; k; k = k->multiply.get()) {
-      m.usesCurvature =
-          m.usesCurvature || k->source == MaskSource::Cavity || k->source == MaskSource::Curvature;
-      m.usesTextures = m.usesTextures || k->texture.present();
-    }
+    forEachTexture(s, [&](const TextureRef& r) { m.usesTextures = m.usesTextures || r.present(); });
+    m.usesCurvature = m.usesCurvature || readsCurvature(s.mask);
   }
 
   const std::vector<std::string>& textures_;

@@ -94,23 +94,9 @@ class Builder {
     if (ref.present()) ref.index = textureIndex_.at(ref.name);
   }
 
-  void resolve(MaskInput& mask) const {
-    resolve(mask.texture);
-    if (mask.multiply) {
-      mask.multiply = std::make_shared<MaskInput>(*mask.multiply);
-      resolve(*mask.multiply);
-    }
-  }
-
   void addMaterial(const Material& declared) {
-    Material m = declared;
-    for (auto& l : m.layers) {
-      for (TextureRef* r : {&l.baseColor.texture, &l.roughness.texture, &l.metallic.texture,
-                            &l.specular.texture, &l.normalMap.texture, &l.bump.texture}) {
-        resolve(*r);
-      }
-      resolve(l.mask);
-    }
+    Material m = declared;  // a deep copy, masks' multiply chains too: its own texture indices
+    forEachTexture(m, [&](TextureRef& r) { resolve(r); });
     materialIndex_[m.name] = static_cast<int>(scene_.materials.size());
     scene_.materials.push_back(std::move(m));
   }

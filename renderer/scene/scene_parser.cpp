@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "render/aov.h"
 #include "scene/json_reader.h"
 #include "scene/material_parser.h"
 #include "scene/transform_parser.h"
@@ -85,8 +86,7 @@ struct Parser {
       const auto& a = o.raw("aovs");
       if (!a.is_array() || a.empty()) o.fail("aovs", "expected a non-empty array of layer names");
       out.aovs.clear();
-      const std::vector<std::string> allowed{"beauty", "albedo", "normal",    "depth",     "mask",
-                                             "ao",     "cavity", "mip_level", "anisotropy"};
+      const std::vector<std::string> allowed = outputLayerNames();  // render/aov.h
       for (std::size_t i = 0; i < a.size(); ++i) {
         const std::string p = o.childPath("aovs") + "[" + std::to_string(i) + "]";
         if (!a[i].is_string()) failAt(p, "expected a string");
