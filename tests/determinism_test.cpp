@@ -37,9 +37,7 @@ TEST(Determinism, ThreadCountDoesNotChangeAnyBit) {
   const Film one = renderDefault(1, 5);
   const Film two = renderDefault(2, 5);
   EXPECT_TRUE(sameBits(one.beauty, two.beauty));
-  EXPECT_TRUE(sameBits(one.albedo, two.albedo));
-  EXPECT_TRUE(sameBits(one.normal, two.normal));
-  EXPECT_TRUE(sameBits(one.depth, two.depth));
+  EXPECT_TRUE(sameBits(one.aovs, two.aovs));  // every AOV
 }
 
 TEST(Determinism, SeedChangesTheNoise) {

@@ -237,8 +237,8 @@ TEST(SpecularTransfer, ManyMirrorBouncesStayFinite) {
   const Film film = test::renderJson(json, &stats);
   EXPECT_EQ(stats.invalidSamples, 0u);
   for (std::size_t i = 0; i < film.beauty.size(); ++i) {
-    ASSERT_TRUE(std::isfinite(film.beauty[i].x) && std::isfinite(film.mipLevel[i]) &&
-                std::isfinite(film.anisotropy[i]));
+    ASSERT_TRUE(std::isfinite(film.beauty[i].x) && std::isfinite(film.plane(Aov::MipLevel)[i]) &&
+                std::isfinite(film.plane(Aov::Anisotropy)[i]));
   }
   // The paths really bounce: far more rays than two per path.
   EXPECT_GT(stats.rays, 10u * stats.paths);

@@ -19,9 +19,9 @@ Film makeFilm(int w, int h) {
   Film f(w, h);
   for (std::size_t i = 0; i < f.beauty.size(); ++i) {
     f.beauty[i] = glm::vec3(0.25f * i, 0.5f, 1.5f);
-    f.albedo[i] = glm::vec3(0.1f, 0.2f, 0.3f);
-    f.normal[i] = glm::vec3(0.0f, 1.0f, 0.0f);
-    f.depth[i] = 3.0f + i;
+    f.setVec3(Aov::Albedo, i, glm::vec3(0.1f, 0.2f, 0.3f));
+    f.setVec3(Aov::Normal, i, glm::vec3(0.0f, 1.0f, 0.0f));
+    f.plane(Aov::Depth)[i] = 3.0f + i;
   }
   return f;
 }
@@ -57,7 +57,7 @@ TEST(ExrOutput, FloatLayersRoundTrip) {
   file.readPixels(dw.min.y, dw.max.y);
   for (int i = 0; i < 15; ++i) {
     EXPECT_EQ(r[i], film.beauty[i].x);
-    EXPECT_EQ(depth[i], film.depth[i]);
+    EXPECT_EQ(depth[i], film.plane(Aov::Depth)[i]);
   }
 }
 

@@ -60,7 +60,7 @@ TEST_P(DiffuseSphereFurnace, EverySpherePixelReflectsItsAlbedo) {
   const Film film = renderJson(sphereUnderSky(rho));
   // Pixels whose every sample hit the sphere have albedo AOV exactly rho.
   const PixelStats s = statsOf(film, rho, [&](std::size_t i) {
-    return std::abs(film.albedo[i].x - rho) < 1e-5 && film.depth[i] > 0.0f;
+    return std::abs(film.vec3(Aov::Albedo, i).x - rho) < 1e-5 && film.plane(Aov::Depth)[i] > 0.0f;
   });
   ASSERT_GT(s.count, 1500u);
   const double standardError = s.stddev / std::sqrt(static_cast<double>(s.count));

@@ -54,9 +54,7 @@ constexpr const char* kSceneJson = R"({
 
 bool sameBits(const PathResult& a, const PathResult& b) {
   return std::memcmp(&a.radiance, &b.radiance, sizeof(a.radiance)) == 0 &&
-         std::memcmp(&a.albedo, &b.albedo, sizeof(a.albedo)) == 0 &&
-         std::memcmp(&a.normal, &b.normal, sizeof(a.normal)) == 0 &&
-         std::memcmp(&a.depth, &b.depth, sizeof(a.depth)) == 0 && a.rays == b.rays;
+         std::memcmp(&a.aovs, &b.aovs, sizeof(a.aovs)) == 0 && a.rays == b.rays;
 }
 
 TEST(LambertVertices, ShortcutGivesTheGeneralPathsResultBitForBit) {

@@ -40,9 +40,9 @@ Comparison compareSphere(const Film& film, Expected&& expected) {
   Comparison c;
   double sum = 0.0, sum2 = 0.0;
   for (std::size_t i = 0; i < film.beauty.size(); ++i) {
-    if (!(film.depth[i] > 0.0f) || std::abs(film.albedo[i].x - 1.0f) > 1e-5f)
+    if (!(film.plane(Aov::Depth)[i] > 0.0f) || std::abs(film.vec3(Aov::Albedo, i).x - 1.0f) > 1e-5f)
       continue;  // fully covered only
-    const float mu = std::clamp(film.normal[i].z, 0.0f, 1.0f);
+    const float mu = std::clamp(film.vec3(Aov::Normal, i).z, 0.0f, 1.0f);
     if (mu < 0.2f) continue;  // the rim: mu varies too fast across a pixel
     const double d = film.beauty[i].y - expected(mu);
     sum += d;
@@ -139,11 +139,12 @@ TEST(LayeredMaterial, VertexColourMaskSelectsThePaintedHalf) {
       R"({"type": "mesh", "file": "painted.obj", "material": "floor"})");
   const Film film = renderJson(json, nullptr, dir.path());
   // Left-half pixels show the top layer's albedo, right-half pixels the bottom layer's.
-  const glm::vec3 left = film.albedo[film.index(8, 20)], right = film.albedo[film.index(31, 20)];
+  const glm::vec3 left = film.vec3(Aov::Albedo, film.index(8, 20)),
+                  right = film.vec3(Aov::Albedo, film.index(31, 20));
   EXPECT_NEAR(left.y, 0.5f, 1e-4f);
   EXPECT_NEAR(right.y, 0.6f, 1e-4f);
-  EXPECT_NEAR(film.masks[1][film.index(8, 20)], 1.0f, 1e-5f);
-  EXPECT_NEAR(film.masks[1][film.index(31, 20)], 0.0f, 1e-5f);
+  EXPECT_NEAR(film.plane(Aov::Mask, 1)[film.index(8, 20)], 1.0f, 1e-5f);
+  EXPECT_NEAR(film.plane(Aov::Mask, 1)[film.index(31, 20)], 0.0f, 1e-5f);
 }
 
 TEST(LayeredMaterial, AmbientOcclusionMaskDarkensTheContactRegion) {
@@ -155,21 +156,22 @@ TEST(LayeredMaterial, AmbientOcclusionMaskDarkensTheContactRegion) {
       "transform": {"position": [0, 0.5, 0], "scale": [1, 1, 1]}})"));
   auto isBox = [&](int x, int y) {
     const std::size_t i = film.index(x, y);
-    return std::abs(film.albedo[i].x - 0.5f) < 1e-6f && film.masks[1][i] == 0.0f;
+    return std::abs(film.vec3(Aov::Albedo, i).x - 0.5f) < 1e-6f &&
+           film.plane(Aov::Mask, 1)[i] == 0.0f;
   };
   double near = 0.0, far = 0.0;
   int nearCount = 0, farCount = 0;
   for (int y = 3; y < film.height; ++y) {
     for (int x = 0; x < film.width; ++x) {
       const std::size_t i = film.index(x, y);
-      if (isBox(x, y) || !(film.depth[i] > 0.0f)) continue;
+      if (isBox(x, y) || !(film.plane(Aov::Depth)[i] > 0.0f)) continue;
       // Floor pixels just below the box's bottom edge in the image (the contact region), and
       // floor pixels with no box within 8 pixels above them.
       const bool nearBox = isBox(x, y - 1) || isBox(x, y - 2) || isBox(x, y - 3);
       bool farFromBox = true;
       for (int k = 1; k <= 8 && y - k >= 0; ++k) farFromBox = farFromBox && !isBox(x, y - k);
       if (!nearBox && !farFromBox) continue;
-      (nearBox ? near : far) += film.masks[1][i];
+      (nearBox ? near : far) += film.plane(Aov::Mask, 1)[i];
       (nearBox ? nearCount : farCount) += 1;
     }
   }

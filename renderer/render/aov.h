@@ -36,9 +36,9 @@ enum class AovMean {
 
 struct AovInfo {
   Aov id;
-  std::string_view name;     // in output.aovs, and the EXR layer ("albedo" -> "albedo.R")
-  std::string_view letters;  // one channel name letter per float ("RGB"), or empty:
-  std::string_view numbered; // ... channels numbered after this prefix ("layer" -> layer0, ...)
+  std::string_view name;      // in output.aovs, and the EXR layer ("albedo" -> "albedo.R")
+  std::string_view letters;   // one channel name letter per float ("RGB"), or empty:
+  std::string_view numbered;  // ... channels numbered after this prefix ("layer" -> layer0, ...)
   int floats;
   AovMean mean;
   int offset = 0;  // first float of this AOV in PathResult::aovs, the pixel sums, Film::aovs
@@ -70,7 +70,9 @@ inline constexpr auto kAovs = aov_detail::withOffsets(std::to_array<AovInfo>({
 // All AOV floats of one sample or pixel.
 inline constexpr int kAovFloats = kAovs.back().offset + kAovs.back().floats;
 
-constexpr const AovInfo& aovInfo(Aov a) { return kAovs[static_cast<int>(a)]; }
+constexpr const AovInfo& aovInfo(Aov a) {
+  return kAovs[static_cast<int>(a)];
+}
 
 namespace aov_detail {
 constexpr bool wellFormed() {

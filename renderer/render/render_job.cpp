@@ -78,7 +78,8 @@ struct PixelSums {
         const double length = glm::length(v);
         film.setVec3(a.id, i, length > 0.0 ? glm::vec3(v / length) : glm::vec3(0.0f));
       } else {
-        for (int c = 0; c < a.floats; ++c) film.plane(a.id, c)[i] = static_cast<float>(sum[c] * inv);
+        for (int c = 0; c < a.floats; ++c)
+          film.plane(a.id, c)[i] = static_cast<float>(sum[c] * inv);
       }
     }
   }

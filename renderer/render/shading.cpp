@@ -221,7 +221,8 @@ bool constantBsdf(const Material& m, mat::Bsdf& out) {
   if (m.kind == MaterialKind::Emissive || m.layers.size() != 1 || m.usesTextures) return false;
   const SurfaceInputs& s = m.layers[0];
   bool textured = false;
-  forEachTexture(s, [&](const TextureRef& r) { textured = textured || r.index >= 0 || r.present(); });
+  forEachTexture(s,
+                 [&](const TextureRef& r) { textured = textured || r.index >= 0 || r.present(); });
   if (textured) return false;
   out = inputValues(s);  // the tint and clamp happen in shadeConstant
   out.energyCompensation = m.energyCompensation;

@@ -31,8 +31,10 @@ struct ShadedSurface {
   mat::Bsdf bsdf;
   glm::vec3 normal{0.0f, 0.0f, 1.0f};          // final shading normal (world, viewer's side)
   std::array<float, mat::kMaxLayers> masks{};  // per layer, bottom to top (base = 1)
-  float ambientOcclusion = 1.0f;               // of the first AO mask, if any
-  float cavity = 0.0f;                         // of the first cavity/curvature mask, if any
+  // The values of the last ambient-occlusion and cavity/curvature masks evaluated (layers
+  // bottom to top, a mask's multiply chain before the mask), if any (scene/layer_mask.h).
+  float ambientOcclusion = 1.0f;
+  float cavity = 0.0f;
 };
 
 ShadedSurface shadeSurface(const Material& material, const ShadingContext& ctx);

@@ -28,7 +28,9 @@ float MaskHit::interpolatedCurvature() const {
 ConstantMask ConstantMask::parse(JsonObject& o, const MaskParseContext&) {
   return {static_cast<float>(o.getNumber("value", 1.0))};
 }
-float ConstantMask::evaluate(const MaskHit&, MaskReadings&) const { return value; }
+float ConstantMask::evaluate(const MaskHit&, MaskReadings&) const {
+  return value;
+}
 
 TextureMask TextureMask::parse(JsonObject& o, const MaskParseContext& ctx) {
   TextureMask m;
@@ -129,7 +131,8 @@ MaskInput parseMask(JsonObject o, const MaskParseContext& ctx) {
   m.ops.threshold = static_cast<float>(o.getNumber("threshold", -1.0));
   m.ops.thresholdSoftness = static_cast<float>(o.getNumber("softness", 0.0));
   if (m.ops.bias <= 0.0f || m.ops.bias >= 1.0f) o.fail("bias", "must be in (0, 1)");
-  if (o.has("multiply")) m.multiply = DeepCopied<MaskInput>(parseMask(o.getObject("multiply"), ctx));
+  if (o.has("multiply"))
+    m.multiply = DeepCopied<MaskInput>(parseMask(o.getObject("multiply"), ctx));
   o.finish();
   return m;
 }

@@ -36,15 +36,15 @@ struct MaskHit {
   tex::Footprint footprint;  // texture lookups
   glm::vec3 vertexColor;
   glm::vec3 position;
-  glm::vec3 geometricNormal;                 // flipped to the viewer's side
-  glm::vec3 normal;                          // shading normal, flipped to the viewer's side
-  const std::vector<float>* curvature;       // per vertex of the hit mesh (empty: none)
-  glm::uvec3 triangle;                       // the hit triangle's vertices
-  glm::vec2 barycentrics;                    // of vertices 1 and 2
-  const mat::SceneQuery* query;              // ambient-occlusion rays (null: AO = 1)
-  PathSampler* sampler;                      // ... and their random numbers (null: AO = 1)
+  glm::vec3 geometricNormal;            // flipped to the viewer's side
+  glm::vec3 normal;                     // shading normal, flipped to the viewer's side
+  const std::vector<float>* curvature;  // per vertex of the hit mesh (empty: none)
+  glm::uvec3 triangle;                  // the hit triangle's vertices
+  glm::vec2 barycentrics;               // of vertices 1 and 2
+  const mat::SceneQuery* query;         // ambient-occlusion rays (null: AO = 1)
+  PathSampler* sampler;                 // ... and their random numbers (null: AO = 1)
 
-  glm::vec4 texture(int index) const;  // the texture's filtered value at the footprint
+  glm::vec4 texture(int index) const;   // the texture's filtered value at the footprint
   float interpolatedCurvature() const;  // mean curvature at the hit (0 without curvature)
 };
 
@@ -174,7 +174,7 @@ bool readsCurvature(const MaskInput& mask);
 
 // fn(TextureRef&) for the texture of every source down the chain that has one, outer first.
 template <class Mask, class Fn>
-  requires std::same_as<std::remove_const_t<Mask>, MaskInput>
+requires std::same_as<std::remove_const_t<Mask>, MaskInput>
 void forEachTexture(Mask& mask, Fn&& fn) {
   for (Mask* k = &mask; k; k = k->multiply.get()) {
     std::visit(

@@ -77,7 +77,7 @@ struct Material {
 // parser notes textured materials, constantBsdf refuses any, and the level-of-detail AOVs
 // report the first one present.
 template <class Surface, class Fn>
-  requires std::same_as<std::remove_const_t<Surface>, SurfaceInputs>
+requires std::same_as<std::remove_const_t<Surface>, SurfaceInputs>
 void forEachTexture(Surface& s, Fn&& fn) {
   fn(s.baseColor.texture);
   fn(s.roughness.texture);
@@ -90,7 +90,7 @@ void forEachTexture(Surface& s, Fn&& fn) {
 
 // Every texture slot of every layer, bottom layer first.
 template <class M, class Fn>
-  requires std::same_as<std::remove_const_t<M>, Material>
+requires std::same_as<std::remove_const_t<M>, Material>
 void forEachTexture(M& material, Fn&& fn) {
   for (auto& layer : material.layers) forEachTexture(layer, fn);
 }

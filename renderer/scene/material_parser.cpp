@@ -182,7 +182,8 @@ class MaterialParser : public MaskParseContext {
           "type", "principled", {"principled", "conductor", "dielectric", "diffuse"});
       m.layers.push_back(surface(layer, type, true));
       if (type == "diffuse")
-        m.layers.back().mask = layer.has("mask") ? parseMask(layer.getObject("mask"), *this) : MaskInput{};
+        m.layers.back().mask =
+            layer.has("mask") ? parseMask(layer.getObject("mask"), *this) : MaskInput{};
       layer.finish();
     }
   }

@@ -109,8 +109,8 @@ TEST(CompareFilters, MirrorReflectionsBeatPointSampling) {
   std::vector<bool> sphere(reference.beauty.size());
   std::size_t count = 0;
   for (std::size_t i = 0; i < sphere.size(); ++i) {
-    const glm::vec3 n = reference.normal[i];
-    sphere[i] = reference.depth[i] > 0.0f && n.y < 0.999f;
+    const glm::vec3 n = reference.vec3(Aov::Normal, i);
+    sphere[i] = reference.plane(Aov::Depth)[i] > 0.0f && n.y < 0.999f;
     count += sphere[i];
   }
   ASSERT_GT(count, sphere.size() / 20) << "the sphere should cover a good part of the image";
