@@ -8,9 +8,13 @@ add_library(tessera_renderer
   scene/material_parser.cpp
   scene/transform_parser.cpp
   scene/scene_builder.cpp
+  scene/light_types.cpp
+  scene/shape_types.cpp
+  scene/texture_types.cpp
   render/camera.cpp
   render/distribution.cpp
   render/environment_light.cpp
+  render/lights.cpp
   render/light_sampler.cpp
   render/embree_scene.cpp
   render/differentials.cpp

@@ -29,14 +29,14 @@ TEST(SceneParser, EmptySceneHasDocumentedDefaults) {
 TEST(SceneParser, RelativePathsResolveAgainstTheSceneDirectory) {
   const SceneDesc d = parse(R"({"shapes": [{"type": "mesh", "file": "meshes/a.obj"}],
                                 "textures": {"t": {"file": "/abs/t.png"}}})");
-  EXPECT_EQ(d.shapes[0].file, "/scenes/meshes/a.obj");
-  EXPECT_EQ(d.textures[0].file, "/abs/t.png");
-  EXPECT_EQ(d.textures[0].desc.colorSpace, tex::ColorSpace::Srgb);
+  EXPECT_EQ(std::get<MeshFile>(d.shapes[0].source).file, "/scenes/meshes/a.obj");
+  EXPECT_EQ(std::get<ImageTexture>(d.textures[0].source).file, "/abs/t.png");
+  EXPECT_EQ(std::get<ImageTexture>(d.textures[0].source).colorSpace, tex::ColorSpace::Srgb);
 }
 
 TEST(SceneParser, ExrTexturesDefaultToLinear) {
   const SceneDesc d = parse(R"({"textures": {"t": {"file": "a.exr", "wrap": "mirror"}}})");
-  EXPECT_EQ(d.textures[0].desc.colorSpace, tex::ColorSpace::Linear);
+  EXPECT_EQ(std::get<ImageTexture>(d.textures[0].source).colorSpace, tex::ColorSpace::Linear);
   EXPECT_EQ(d.textures[0].desc.wrapU, tex::WrapMode::Mirror);
 }
 

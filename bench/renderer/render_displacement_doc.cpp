@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
         }
       }
     }
-    const ControlMesh control = loadControlMeshObj(desc.shapes[i].file);
+    const ControlMesh control = loadControlMeshObj(std::get<MeshFile>(desc.shapes[i].source).file);
     TessellationStats stats;
     Shape& shape = scene.shapes[i];
     const int material = shape.triangleMaterial.empty() ? 0 : shape.triangleMaterial[0];
@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
     std::printf("%s: %zu triangles, edge rates %d..%d\n", desc.shapes[i].jsonPath.c_str(),
                 stats.triangles, stats.minEdgeRate, stats.maxEdgeRate);
   }
+  assignEmitters(scene);  // the meshes changed
   RenderStats stats;
   const Film film = renderScene(scene, stats);
   writePreviewPng(argv[2], film);

@@ -142,7 +142,7 @@ struct TileRenderer {
 
 }  // namespace
 
-Film renderScene(Scene& scene, RenderStats& stats, const ProgressCallback& progress) {
+Film renderScene(const Scene& scene, RenderStats& stats, const ProgressCallback& progress) {
   const int threads = scene.render.threads > 0
                           ? scene.render.threads
                           : static_cast<int>(tbb::this_task_arena::max_concurrency());

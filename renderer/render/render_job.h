@@ -24,6 +24,6 @@ struct RenderStats {
 // Called from worker threads, serialised, with the fraction of work done (0..1].
 using ProgressCallback = std::function<void(double fraction)>;
 
-Film renderScene(Scene& scene, RenderStats& stats, const ProgressCallback& progress = {});
+Film renderScene(const Scene& scene, RenderStats& stats, const ProgressCallback& progress = {});
 
 }  // namespace tessera

@@ -1,3 +1,5 @@
+// Builds the renderable Scene from a SceneDesc: loads and tessellates shapes, loads or
+// rasterises textures, resolves names, and maps emissive triangles to area-light indices.
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -12,6 +14,7 @@
 #include "geometry/shapes.h"
 #include "geometry/subdivision.h"
 #include "scene/json_reader.h"
+#include "scene/kind_table.h"
 #include "scene/scene.h"
 #include "tessera/materials/bsdf.h"
 
@@ -20,7 +23,7 @@ namespace tessera {
 namespace {
 
 // Rasterises a procedural checkerboard into a texture (type "checker").
-std::shared_ptr<const tex::Texture> makeChecker(const TextureDecl& t) {
+std::shared_ptr<const tex::Texture> makeChecker(const CheckerTexture& t, tex::TextureDesc desc) {
   const int n = t.resolution;
   std::vector<float> pixels(static_cast<std::size_t>(n) * n * 3);
   for (int y = 0; y < n; ++y) {
@@ -33,7 +36,6 @@ std::shared_ptr<const tex::Texture> makeChecker(const TextureDecl& t) {
       p[2] = c.z;
     }
   }
-  tex::TextureDesc desc = t.desc;
   desc.colorSpace = tex::ColorSpace::Linear;
   return tex::Texture::fromPixels(n, n, 3, pixels.data(), desc);
 }
@@ -61,6 +63,7 @@ class Builder {
     for (const auto& s : desc_.shapes) addShape(s);
     for (const auto& l : desc_.lights) addLight(l);
     computeBounds();
+    assignEmitters(scene_);
     return std::move(scene_);
   }
 
@@ -81,7 +84,14 @@ class Builder {
     st.filter = filterFor(t.filter);
     tex::prepareFilter(st.filter);  // weight maps are built now, never while rendering
     try {
-      st.image = t.type == "checker" ? makeChecker(t) : tex::loadTexture(t.file, t.desc);
+      st.image = std::visit(
+          Overloaded{[&](const ImageTexture& image) {
+                       tex::TextureDesc desc = t.desc;
+                       desc.colorSpace = image.colorSpace;
+                       return tex::loadTexture(image.file, desc);
+                     },
+                     [&](const CheckerTexture& checker) { return makeChecker(checker, t.desc); }},
+          t.source);
     } catch (const tex::TextureError& e) {
       fail(t.jsonPath + ".file", e.what());
     }
@@ -142,9 +152,8 @@ class Builder {
       if (it == textureIndex_.end()) {
         TextureDecl t;
         t.name = "file:" + im.diffuseMap;
-        t.file = im.diffuseMap;
+        t.source = ImageTexture{im.diffuseMap, tex::ColorSpace::Srgb};
         t.jsonPath = shapePath + " (material '" + im.name + "' map)";
-        t.desc.colorSpace = tex::ColorSpace::Srgb;
         addTexture(t);
         it = textureIndex_.find(t.name);
       }
@@ -156,19 +165,28 @@ class Builder {
     return static_cast<int>(scene_.materials.size()) - 1;
   }
 
-  TriangleMesh loadMesh(const ShapeDecl& s) const {
+  TriangleMesh loadMeshFile(const ShapeDecl& s, const std::string& file) const {
+    if (!std::filesystem::exists(file)) fail(s.jsonPath + ".file", "file not found: " + file);
+    const std::string ext = std::filesystem::path(file).extension().string();
+    if (ext == ".obj" || ext == ".OBJ") return loadObj(file);
+    if (ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB") return loadGltf(file);
+    fail(s.jsonPath + ".file",
+         "unsupported mesh format '" + ext + "' (expected .obj, .gltf or .glb)");
+  }
+
+  // The triangles of a shape that is not subdivided, in object space.
+  TriangleMesh meshOf(const ShapeDecl& s) const {
     try {
-      if (s.type == "quad") return makeQuad();
-      if (s.type == "box") return makeBox();
-      if (s.type == "sphere") return makeSphere(s.segments, s.rings);
-      if (s.type == "disk") return makeDisk(s.segments);
-      if (!std::filesystem::exists(s.file)) fail(s.jsonPath + ".file", "file not found: " + s.file);
-      const std::string ext = std::filesystem::path(s.file).extension().string();
-      if (ext == ".obj" || ext == ".OBJ") return loadObj(s.file);
-      if (ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB")
-        return loadGltf(s.file);
-      fail(s.jsonPath + ".file",
-           "unsupported mesh format '" + ext + "' (expected .obj, .gltf or .glb)");
+      return std::visit(
+          Overloaded{[&](const MeshFile& m) { return loadMeshFile(s, m.file); },
+                     [](const QuadShape&) { return makeQuad(); },
+                     [](const BoxShape&) { return makeBox(); },
+                     [](const SphereShape& k) { return makeSphere(k.segments, k.rings); },
+                     [](const DiskShape& k) { return makeDisk(k.segments); },
+                     [](const BuiltinControlMesh&) -> TriangleMesh {
+                       throw std::logic_error("built-in subdivision shapes are always subdivided");
+                     }},
+          s.source);
     } catch (const InputError& e) {
       const std::string what = e.what();
       if (what.rfind(desc_.fileName + ": ", 0) == 0) throw;
@@ -195,21 +213,7 @@ class Builder {
       layers.push_back(DisplacementLayer{t.image, d.channel, d.scale, d.midlevel, t.filter});
     }
     try {
-      ControlMesh control;
-      if (s.type == "subdiv-cube") {
-        control = makeControlCube();
-      } else if (s.type == "subdiv-sphere") {
-        control = makeControlCubeSphere(s.controlResolution);
-      } else if (s.type == "subdiv-plane") {
-        control = makeControlPlane(s.controlResolution);
-      } else {
-        if (!std::filesystem::exists(s.file))
-          fail(s.jsonPath + ".file", "file not found: " + s.file);
-        const std::string ext = std::filesystem::path(s.file).extension().string();
-        if (ext != ".obj" && ext != ".OBJ")
-          fail(s.jsonPath + ".file", "subdivision needs an .obj control mesh");
-        control = loadControlMeshObj(s.file);
-      }
+      const ControlMesh control = controlMeshOf(s);
       const CameraProjection camera{desc_.camera.position, desc_.camera.fovYDegrees,
                                     desc_.camera.height};
       return tessellate(control, s.transform, s.subdivision, layers, &camera, s.jsonPath);
@@ -220,13 +224,39 @@ class Builder {
     }
   }
 
+  // The subdivision control mesh of a subdivided shape.
+  ControlMesh controlMeshOf(const ShapeDecl& s) const {
+    return std::visit(
+        Overloaded{[](const SubdivCube&) { return makeControlCube(); },
+                   [](const SubdivSphere& k) { return makeControlCubeSphere(k.controlResolution); },
+                   [](const SubdivPlane& k) { return makeControlPlane(k.controlResolution); },
+                   [&](const MeshFile& m) {
+                     if (!std::filesystem::exists(m.file))
+                       fail(s.jsonPath + ".file", "file not found: " + m.file);
+                     const std::string ext = std::filesystem::path(m.file).extension().string();
+                     if (ext != ".obj" && ext != ".OBJ")
+                       fail(s.jsonPath + ".file", "subdivision needs an .obj control mesh");
+                     return loadControlMeshObj(m.file);
+                   },
+                   [](const BuiltinMesh&) -> ControlMesh {
+                     throw std::logic_error("only mesh and subdiv-* shapes are subdivided");
+                   }},
+        s.source);
+  }
+
+  // What mesh validation messages call the shape: its file, or its built-in type.
+  static std::string meshLabel(const ShapeDecl& s) {
+    if (const auto* m = std::get_if<MeshFile>(&s.source)) return m->file;
+    return std::string(typeName(s.source));
+  }
+
   void addShape(const ShapeDecl& s) {
     Shape shape;
     shape.jsonPath = s.jsonPath;
-    shape.mesh = s.subdivided ? tessellateShape(s) : loadMesh(s);
+    shape.mesh = s.subdivided ? tessellateShape(s) : meshOf(s);
     try {
       if (!s.subdivided) transformMesh(shape.mesh, s.transform);
-      validateMesh(shape.mesh, s.type == "mesh" ? s.file : s.type);
+      validateMesh(shape.mesh, meshLabel(s));
     } catch (const InputError& e) {
       fail(s.jsonPath, e.what());
     }
@@ -262,13 +292,14 @@ class Builder {
   }
 
   void addLight(const LightDecl& l) {
-    if (l.type == "environment" && !l.file.empty()) {
+    const auto* environment = std::get_if<EnvironmentLightDesc>(&l.kind);
+    if (environment && !environment->file.empty()) {
       try {
         tex::TextureDesc d;
         d.colorSpace = tex::ColorSpace::Linear;
         d.wrapU = tex::WrapMode::Repeat;
         d.wrapV = tex::WrapMode::Clamp;
-        scene_.environmentMap = tex::loadTexture(l.file, d);
+        scene_.environmentMap = tex::loadTexture(environment->file, d);
       } catch (const tex::TextureError& e) {
         fail(l.jsonPath + ".file", e.what());
       }
@@ -284,11 +315,16 @@ class Builder {
         hi = glm::max(hi, p);
       }
     }
+    // Lights with a position widen the bounds (the scene radius scales distant lights' power).
+    const auto include = [&](const glm::vec3& p) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    };
     for (const auto& l : scene_.lights) {
-      if (l.type == "point") {
-        lo = glm::min(lo, l.position);
-        hi = glm::max(hi, l.position);
-      }
+      std::visit(Overloaded{[&](const PointLight& k) { include(k.position); },
+                            [&](const SpotLight& k) { include(k.position); },
+                            [](const DirectionalLight&) {}, [](const EnvironmentLightDesc&) {}},
+                 l.kind);
     }
     if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
     scene_.boundsMin = lo;
@@ -304,6 +340,37 @@ class Builder {
 };
 
 }  // namespace
+
+void assignEmitters(Scene& scene) {
+  scene.emitters.clear();
+  for (std::size_t s = 0; s < scene.shapes.size(); ++s) {
+    Shape& shape = scene.shapes[s];
+    shape.triangleEmitter.clear();
+    shape.emitterOffset = -1;
+    for (std::size_t t = 0; t < shape.mesh.triangles.size(); ++t) {
+      const Material& m = scene.materials[shape.triangleMaterial[t]];
+      if (!m.isEmissive()) continue;
+      const glm::uvec3 tri = shape.mesh.triangles[t];
+      AreaEmitter e;
+      e.shape = static_cast<int>(s);
+      e.triangle = static_cast<int>(t);
+      e.p0 = shape.mesh.positions[tri.x];
+      e.e1 = shape.mesh.positions[tri.y] - e.p0;
+      e.e2 = shape.mesh.positions[tri.z] - e.p0;
+      const glm::vec3 c = glm::cross(e.e1, e.e2);
+      e.area = 0.5f * glm::length(c);
+      if (e.area <= 0.0f) continue;
+      e.normal = glm::normalize(c);
+      e.emission = m.emission;
+      if (shape.triangleEmitter.empty()) {
+        shape.triangleEmitter.assign(shape.mesh.triangles.size(), -1);
+        shape.emitterOffset = static_cast<int>(scene.emitters.size());
+      }
+      shape.triangleEmitter[t] = static_cast<int>(scene.emitters.size());
+      scene.emitters.push_back(e);
+    }
+  }
+}
 
 Scene buildScene(const SceneDesc& desc, const tex::FilterOptions& defaultFilter) {
   mat::prepareBsdfTables();  // energy-compensation tables, once per process, before rendering

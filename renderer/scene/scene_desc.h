@@ -10,7 +10,10 @@
 #include <vector>
 
 #include "geometry/subdivision.h"
+#include "scene/light_types.h"
 #include "scene/material.h"
+#include "scene/shape_types.h"
+#include "scene/texture_types.h"
 #include "tessera/texturing/texture.h"
 
 namespace tessera {
@@ -41,15 +44,10 @@ struct OutputSettings {
 
 struct TextureDecl {
   std::string name;
-  std::string type = "image";  // "image" | "checker"
-  std::string file;            // resolved path (image)
-  std::string jsonPath;        // e.g. "textures.wood" (for error messages)
-  tex::TextureDesc desc;
-  std::string filter;  // filter mode name; empty = global default
-  // checker (procedural, rasterised at load):
-  glm::vec3 color0{0.1f}, color1{0.9f};
-  int checks = 8;        // checks per side of the unit UV square
-  int resolution = 512;  // raster size
+  TextureSource source;   // image file or procedural (texture_types.h)
+  std::string jsonPath;   // e.g. "textures.wood" (for error messages)
+  tex::TextureDesc desc;  // wrap modes; the colour space is the source's
+  std::string filter;     // filter mode name; empty = global default
 };
 
 // One displacement layer of a subdivided shape (texture by name; resolved by the builder).
@@ -61,31 +59,19 @@ struct DisplacementDecl {
 };
 
 struct ShapeDecl {
-  std::string type;      // "mesh" | "quad" | "box" | "sphere" | "disk" | "subdiv-cube" |
-                         // "subdiv-sphere" | "subdiv-plane"
-  std::string file;      // mesh: resolved path
+  ShapeSource source;    // mesh file or built-in (shape_types.h)
   std::string jsonPath;  // e.g. "shapes[2]"
   std::string material;  // empty = the mesh file's materials, or the default grey
   glm::mat4 transform{1.0f};
-  int segments = 64, rings = 32;  // tessellation of sphere / disk
-  bool flipNormals = false;       // reverse winding and normals (e.g. to light a room from inside)
-  bool subdivided = false;        // tessellated with OpenSubdiv (geometry/subdivision.h)
+  bool flipNormals = false;  // reverse winding and normals (e.g. to light a room from inside)
+  bool subdivided = false;   // tessellated with OpenSubdiv (geometry/subdivision.h)
   SubdivisionDesc subdivision;
-  int controlResolution = 4;  // subdiv-sphere / subdiv-plane control mesh resolution
   std::vector<DisplacementDecl> displacement;
 };
 
 struct LightDecl {
-  std::string type;  // "point" | "directional" | "environment"
+  LightKind kind;  // point, spot, directional or environment (light_types.h)
   std::string jsonPath;
-  glm::vec3 position{0.0f};
-  glm::vec3 intensity{0.0f};               // point: W/sr
-  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // directional: direction the light travels
-  glm::vec3 irradiance{0.0f};              // directional: irradiance on a surface facing the light
-  float angularRadiusDegrees = 0.0f;
-  glm::vec3 radiance{0.0f};      // environment: constant radiance (or multiplier for `file`)
-  std::string file;              // environment: equirectangular image
-  float rotationDegrees = 0.0f;  // environment: about +Y
 };
 
 struct SceneDesc {

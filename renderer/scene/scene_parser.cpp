@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "scene/json_reader.h"
+#include "scene/kind_table.h"
 #include "scene/material_parser.h"
 #include "scene/transform_parser.h"
 
@@ -18,11 +19,8 @@ struct Parser {
   std::string file;
   std::string baseDir;
 
-  std::string resolve(const std::string& p) const {
-    const std::filesystem::path path(p);
-    if (path.is_absolute() || baseDir.empty()) return path.string();
-    return (std::filesystem::path(baseDir) / path).lexically_normal().string();
-  }
+  ParseContext context() const { return ParseContext{file, baseDir}; }
+  std::string resolve(const std::string& p) const { return context().resolve(p); }
 
   template <typename T>
   [[noreturn]] void failAt(const std::string& path, const T& message) const {
@@ -118,22 +116,7 @@ struct Parser {
     TextureDecl t;
     t.name = name;
     t.jsonPath = o.path();
-    t.type = o.getChoice("type", "image", {"image", "checker"});
-    if (t.type == "image") {
-      t.file = resolve(o.requireString("file"));
-      const std::string ext = std::filesystem::path(t.file).extension().string();
-      const bool floatFormat = ext == ".exr" || ext == ".hdr" || ext == ".EXR" || ext == ".HDR";
-      const std::string cs =
-          o.getChoice("color_space", floatFormat ? "linear" : "srgb", {"srgb", "linear"});
-      t.desc.colorSpace = cs == "srgb" ? tex::ColorSpace::Srgb : tex::ColorSpace::Linear;
-    } else {
-      t.color0 = o.getVec3("color0", t.color0);
-      t.color1 = o.getVec3("color1", t.color1);
-      t.checks = o.getInt("checks", t.checks);
-      t.resolution = o.getInt("resolution", t.resolution);
-      if (t.checks < 1 || t.checks > 4096) o.fail("checks", "must be in 1..4096");
-      if (t.resolution < 2 || t.resolution > 8192) o.fail("resolution", "must be in 2..8192");
-    }
+    t.source = KindTable<TextureSource>::parse(o, std::string(ImageTexture::kType), context());
     t.desc.wrapU = t.desc.wrapV = wrap(o);
     if (o.has("filter")) {
       t.filter = o.requireString("filter");
@@ -148,16 +131,7 @@ struct Parser {
   ShapeDecl shape(JsonObject o, const std::vector<Material>& materials) const {
     ShapeDecl s;
     s.jsonPath = o.path();
-    s.type = o.getChoice(
-        "type", "",
-        {"mesh", "quad", "box", "sphere", "disk", "subdiv-cube", "subdiv-sphere", "subdiv-plane"});
-    if (s.type == "mesh") s.file = resolve(o.requireString("file"));
-    if (s.type == "sphere" || s.type == "disk") {
-      s.segments = o.getInt("segments", s.segments);
-      s.rings = o.getInt("rings", s.rings);
-      if (s.segments < 3 || s.segments > 4096) o.fail("segments", "must be in 3..4096");
-      if (s.rings < 2 || s.rings > 4096) o.fail("rings", "must be in 2..4096");
-    }
+    s.source = KindTable<ShapeSource>::parse(o, "", context());
     if (o.has("material")) {
       s.material = o.requireString("material");
       std::vector<std::string> names;
@@ -181,16 +155,11 @@ struct Parser {
 
   // "subdivision" and "displacement" (docs/scene-format.md, "Subdivision and displacement").
   void subdivision(JsonObject& o, ShapeDecl& s) const {
-    const bool builtin = s.type.rfind("subdiv-", 0) == 0;
-    if (builtin && s.type != "subdiv-cube") {
-      s.controlResolution = o.getInt("resolution", s.controlResolution);
-      if (s.controlResolution < 1 || s.controlResolution > 256)
-        o.fail("resolution", "must be in 1..256");
-    }
+    const bool builtin = isBuiltinSubdivision(s.source);
     s.subdivided = builtin || o.has("subdivision");
     if (builtin) s.subdivision.level = 3;
     if (o.has("subdivision")) {
-      if (s.type != "mesh" && !builtin)
+      if (!std::holds_alternative<MeshFile>(s.source) && !builtin)
         o.fail("subdivision", "only mesh and subdiv-* shapes can be subdivided");
       JsonObject d = o.getObject("subdivision");
       const std::string scheme =
@@ -237,30 +206,7 @@ struct Parser {
   LightDecl light(JsonObject o) const {
     LightDecl l;
     l.jsonPath = o.path();
-    l.type = o.getChoice("type", "", {"point", "directional", "environment"});
-    if (l.type == "point") {
-      l.position = o.requireVec3("position");
-      l.intensity = o.requireVec3("intensity");
-    } else if (l.type == "directional") {
-      l.direction = o.requireVec3("direction");
-      if (glm::length(l.direction) < 1e-8f) o.fail("direction", "must be non-zero");
-      l.direction = glm::normalize(l.direction);
-      l.irradiance = o.requireVec3("irradiance");
-      l.angularRadiusDegrees = static_cast<float>(o.getNumber("angular_radius_deg", 0.0));
-      if (l.angularRadiusDegrees < 0 || l.angularRadiusDegrees > 90) {
-        o.fail("angular_radius_deg", "must be in [0, 90]");
-      }
-    } else {
-      if (o.has("file")) {
-        l.file = resolve(o.requireString("file"));
-        l.radiance = o.getVec3("radiance", glm::vec3(1.0f));
-      } else {
-        l.radiance = o.requireVec3("radiance");
-      }
-      l.rotationDegrees = static_cast<float>(o.getNumber("rotation_deg", 0.0));
-    }
-    const glm::vec3 power = l.intensity + l.irradiance + l.radiance;
-    if (power.x < 0 || power.y < 0 || power.z < 0) o.fail("", "light power must be >= 0");
+    l.kind = KindTable<LightKind>::parse(o, "", context());
     o.finish();
     return l;
   }
@@ -312,7 +258,8 @@ SceneDesc parseScene(const nlohmann::json& json, const std::string& fileName,
   p.eachListed(root, "lights", [&](JsonObject o) { s.lights.push_back(p.light(std::move(o))); });
   root.finish();
   int environments = 0;
-  for (const auto& l : s.lights) environments += l.type == "environment";
+  for (const auto& l : s.lights)
+    environments += std::holds_alternative<EnvironmentLightDesc>(l.kind);
   if (environments > 1) throw InputError(fileName + ": lights: at most one environment light");
   return s;
 }
