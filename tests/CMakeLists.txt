@@ -13,7 +13,7 @@ tessera_add_test(determinism_test LABELS determinism SOURCES determinism_test.cp
 tessera_add_test(scene_errors_test LABELS scene-errors SOURCES scene_errors_test.cpp LIBS tessera_test_support)
 tessera_add_test(renderer_unit_test LABELS unit
   SOURCES exr_output_test.cpp scene_parser_test.cpp distribution_test.cpp camera_test.cpp cli_test.cpp
-    shading_test.cpp lambert_vertex_test.cpp spot_light_test.cpp
+    shading_test.cpp lambert_vertex_test.cpp spot_light_test.cpp scene_kinds_test.cpp
   LIBS tessera_test_support)
 tessera_add_test(peer_cornell_test LABELS convergence SOURCES peer_cornell_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO)

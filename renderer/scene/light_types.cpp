@@ -53,11 +53,6 @@ float SpotLight::angleOffset() const {
   return -std::cos(glm::radians(outerConeDegrees)) * angleScale();
 }
 
-float SpotLight::attenuation(float cosTheta) const {
-  const float a = std::clamp(cosTheta * angleScale() + angleOffset(), 0.0f, 1.0f);
-  return a * a;
-}
-
 DirectionalLight DirectionalLight::parse(JsonObject& o, const ParseContext&) {
   DirectionalLight l;
   l.direction = requireDirection(o);

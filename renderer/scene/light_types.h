@@ -35,8 +35,7 @@ struct SpotLight {
   float outerConeDegrees = 45.0f;          // "outer_cone_angle_deg", in (0, 90]
 
   static SpotLight parse(JsonObject& o, const ParseContext& context);
-  // The falloff factor for a direction at cos θ from the axis (KHR_lights_punctual).
-  float attenuation(float cosTheta) const;
+  // The falloff as clamp(cos θ · angleScale() + angleOffset(), 0, 1)² (the glTF reference form):
   float angleScale() const;   // 1 / max(0.001, cos inner − cos outer)
   float angleOffset() const;  // −cos outer · angleScale()
 };
