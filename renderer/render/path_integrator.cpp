@@ -94,7 +94,7 @@ bool PathIntegrator::surfaceDifferentials(const Ray& ray, const RayDifferential&
 }
 
 void PathIntegrator::directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf,
-                                 const mat::Frame& frame, const glm::vec3& woLocal,
+                                 const Frame& frame, const glm::vec3& woLocal,
                                  const LightSample& ls, ShadowQuery& shadow) const {
   // Next-event estimation: one light chosen by power, one point/direction on it. The shadow
   // ray is left to the caller (one by one, or as a packet), which keeps `contribution` only
@@ -249,7 +249,7 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
       material.usesTextures && surfaceDifferentials(ray, path.rd, path.followRay, hit, sd);
   const ShadedSurface shaded =
       shade(material, hit, nsFacing, ng, haveDifferentials ? &sd : nullptr, sampler, result.rays);
-  const mat::Frame frame = mat::Frame::fromNormal(shaded.normal);
+  const Frame frame = Frame::fromNormal(shaded.normal);
   const glm::vec3 woLocal = frame.toLocal(wo);
   if (path.depth == 0) recordFirstHit(hit, shaded, ray, haveDifferentials ? &sd : nullptr, result);
   // pbrt-v4 convention: max_depth bounces. Emission at vertex max_depth + 1 still counts (above),
@@ -342,7 +342,7 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   path.specular = false;
   path.bsdfPdf = pdf;
   path.followRay = false;
-  return leaveVertex(path, hit, mat::Frame::fromNormal(normal).toWorld(wiLocal), sampler);
+  return leaveVertex(path, hit, Frame::fromNormal(normal).toWorld(wiLocal), sampler);
 }
 
 }  // namespace tessera

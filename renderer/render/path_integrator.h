@@ -105,7 +105,7 @@ class PathIntegrator {
                       uint32_t& rays) const;
   bool surfaceDifferentials(const Ray& ray, const RayDifferential& rd, bool followRay,
                             const SurfaceHit& hit, SurfaceDifferentials& sd) const;
-  void directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf, const mat::Frame& frame,
+  void directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf, const Frame& frame,
                    const glm::vec3& woLocal, const LightSample& ls, ShadowQuery& shadow) const;
   void recordFirstHit(const SurfaceHit& hit, const ShadedSurface& s, const Ray& ray,
                       const SurfaceDifferentials* sd, PathResult& result) const;

@@ -20,6 +20,7 @@
 
 #include <glm/glm.hpp>
 
+#include "tessera/core/frame.h"
 #include "tessera/core/sampling.h"
 
 namespace tessera::mat {
@@ -74,21 +75,7 @@ glm::vec3 albedoOf(const Bsdf& bsdf);
 // the first GGX evaluation does it otherwise. Call at scene load to keep it out of the render.
 void prepareBsdfTables();
 
-// Orthonormal shading frame around a unit normal (Duff et al. 2017 branchless construction).
-struct Frame {
-  glm::vec3 t, b, n;
-  static Frame fromNormal(const glm::vec3& n) {
-    // Duff et al. 2017, "Building an Orthonormal Basis, Revisited" (JCGT 6(1)), listing 3.
-    const float sign = n.z >= 0.0f ? 1.0f : -1.0f;
-    const float a = -1.0f / (sign + n.z);
-    const float b = n.x * n.y * a;
-    return {glm::vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x),
-            glm::vec3(b, sign + n.y * n.y * a, -n.y), n};
-  }
-  glm::vec3 toLocal(const glm::vec3& v) const {
-    return {glm::dot(v, t), glm::dot(v, b), glm::dot(v, n)};
-  }
-  glm::vec3 toWorld(const glm::vec3& v) const { return v.x * t + v.y * b + v.z * n; }
-};
+// The shading frame (z = shading normal) is core's Frame; materials name it mat::Frame too.
+using tessera::Frame;
 
 }  // namespace tessera::mat
