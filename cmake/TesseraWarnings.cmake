@@ -14,10 +14,17 @@ function(tessera_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  # A list inside PROPERTIES would be split into extra arguments: escape its separators.
-  string(REPLACE ";" "\\;" _labels "${T_LABELS}")
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-    PROPERTIES LABELS "${_labels}" TIMEOUT ${T_TIMEOUT}
+    PROPERTIES TIMEOUT ${T_TIMEOUT}
     DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests writes PROPERTIES into its generated script unquoted, so a list of
+  # labels would come out as "LABELS a b" (only `a` kept). The labels are set instead by a script
+  # CTest includes after the discovered tests (listed in ${name}_TESTS) are defined.
+  set(_labels_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+  file(WRITE "${_labels_script}"
+    "if(${name}_TESTS)\n"
+    "  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${T_LABELS}\")\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_labels_script}")
 endfunction()

@@ -1,11 +1,12 @@
-// The tessera command line (label: unit): help, version, and a small render to EXR + PNG with
-// a stats report.
+// The tessera command line (label: unit): help (listing every filter mode), version, and a small
+// render to EXR + PNG with a stats report.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "tessera/texturing/filter_modes.h"
 #include "test_support.h"
 
 namespace tessera::test {
@@ -19,6 +20,20 @@ TEST(Cli, HelpAndVersionExitZero) {
   const CommandResult version = runTessera({"--version"});
   EXPECT_EQ(version.exitCode, 0);
   EXPECT_NE(version.output.find("tessera"), std::string::npos);
+}
+
+// Both commands that take filter names list every mode of the table with its help line.
+TEST(Cli, HelpListsEveryFilterMode) {
+  for (const char* command : {"render", "compare-filters"}) {
+    const CommandResult help = runTessera({command, "--help"});
+    ASSERT_EQ(help.exitCode, 0) << command;
+    for (const tex::FilterModeInfo& m : tex::allFilterModes()) {
+      EXPECT_NE(help.output.find("    " + std::string(m.name) + " "), std::string::npos)
+          << command << " --help lacks " << m.name << ":\n"
+          << help.output;
+      EXPECT_NE(help.output.find(m.help), std::string::npos) << command << ": " << m.name;
+    }
+  }
 }
 
 TEST(Cli, DefaultSceneRendersWithOverridesAndStats) {

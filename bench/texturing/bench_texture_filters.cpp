@@ -62,15 +62,10 @@ void filterBenchmark(benchmark::State& state, FilterMode mode, bool coherent) {
 }
 
 void registerAll() {
-  const FilterMode modes[] = {FilterMode::Point,         FilterMode::Bilinear,
-                              FilterMode::Trilinear,     FilterMode::Ewa,
-                              FilterMode::EwaWeightMap,  FilterMode::EwaWeightMapQuarter,
-                              FilterMode::EwaWeightMap1D};
   for (bool coherent : {false, true}) {
-    for (FilterMode mode : modes) {
-      const std::string name =
-          std::string(filterModeName(mode)) + (coherent ? "/coherent" : "/random");
-      benchmark::RegisterBenchmark(name.c_str(), filterBenchmark, mode, coherent)
+    for (const FilterModeInfo& mode : allFilterModes()) {
+      const std::string name = std::string(mode.name) + (coherent ? "/coherent" : "/random");
+      benchmark::RegisterBenchmark(name.c_str(), filterBenchmark, mode.mode, coherent)
           ->ArgName("aspect")
           ->Arg(1)
           ->Arg(4)

@@ -35,11 +35,11 @@ constexpr uint64_t kReferenceSeedOffset = 0x5eed0001;
 constexpr int kEqualErrorMaxSpp = 64;  // E* = RMSE of point sampling at this spp
 constexpr const char* kCacheTag = "tessera-compare-filters-reference-v1";
 
-const tex::FilterMode kAllFilters[] = {
-    tex::FilterMode::Point,         tex::FilterMode::Bilinear,
-    tex::FilterMode::Trilinear,     tex::FilterMode::Ewa,
-    tex::FilterMode::EwaWeightMap,  tex::FilterMode::EwaWeightMapQuarter,
-    tex::FilterMode::EwaWeightMap1D};
+std::vector<tex::FilterMode> allFilters() {
+  std::vector<tex::FilterMode> modes;
+  for (const tex::FilterModeInfo& m : tex::allFilterModes()) modes.push_back(m.mode);
+  return modes;
+}
 
 struct Options {
   std::string scenePath;
@@ -51,7 +51,7 @@ struct Options {
   std::string outDir;     // empty = compare-filters-<scene stem>
   std::string sheetPath;  // empty = <outDir>/contact-sheet.png
   double cutoff = 0.25;   // cycles per pixel
-  std::vector<tex::FilterMode> filters{std::begin(kAllFilters), std::end(kAllFilters)};
+  std::vector<tex::FilterMode> filters = allFilters();
   std::optional<int> threads, maxDepth, width, height;
   std::optional<uint64_t> seed;
 };
@@ -68,8 +68,8 @@ void printUsage(std::FILE* out) {
       "                       (default compare-filters-<scene name>)\n"
       "  --json               print the results as JSON on stdout instead of a table\n"
       "  --sheet FILE         write the contact sheet PNG here instead of DIR/contact-sheet.png\n"
-      "  --filters A,B,...    filters to compare (default: point, bilinear, trilinear, ewa,\n"
-      "                       ewa-weightmap, ewa-weightmap-quarter, ewa-weightmap-1d)\n"
+      "  --filters A,B,...    filters to compare, comma-separated (default: all of them):\n"
+      "%s"
       "  --cutoff F           high-frequency cut-off in cycles per pixel, in (0, 0.5) (default "
       "0.25)\n"
       "  --no-equal-error     skip the time-to-equal-error sweep (1..64 spp)\n"
@@ -78,6 +78,7 @@ void printUsage(std::FILE* out) {
       "  --max-depth N        maximum bounces per path\n"
       "  --threads N          worker threads (0 = all cores; never changes the images)\n"
       "  -q, --quiet          no progress lines on stderr\n",
+      tex::filterModeHelp("    ", false).c_str(),
       static_cast<unsigned long long>(kReferenceSeedOffset));
 }
 

@@ -158,15 +158,15 @@ void printRenderUsage(std::FILE* out) {
       "  --seed S               random seed\n"
       "  --resolution WxH       image size\n"
       "  --max-depth N          maximum surface interactions per path\n"
-      "  --filter MODE          texture filter for textures without their own: point, bilinear,\n"
-      "                         trilinear, ewa, ewa-weightmap (default), ewa-weightmap-quarter,\n"
-      "                         ewa-weightmap-1d\n"
+      "  --filter MODE          texture filter for textures without their own \"filter\":\n"
+      "%s"
       "  --stats-json FILE      write timing and throughput as JSON\n"
       "  --preview              also write an sRGB PNG next to the EXR\n"
       "  --lod-png FILE         write a false-colour PNG of the texture MIP level (left) and\n"
       "                         footprint anisotropy (right) at each pixel's first hit\n"
       "  --exposure E           preview exposure in stops\n"
-      "  -q, --quiet            no progress output\n");
+      "  -q, --quiet            no progress output\n",
+      tex::filterModeHelp("    ", true).c_str());
 }
 
 int runRenderCommand(const std::vector<std::string>& args) {

@@ -34,18 +34,13 @@ int main(int argc, char** argv) {
                 texture->memoryBytes());
     // A footprint squeezed 8:1 along a diagonal, as a renderer derives from ray differentials.
     tex::Footprint fp{0.37f, 0.61f, 0.08f, 0.08f, -0.01f, 0.01f};
-    const tex::FilterMode modes[] = {
-        tex::FilterMode::Point,         tex::FilterMode::Bilinear,
-        tex::FilterMode::Trilinear,     tex::FilterMode::Ewa,
-        tex::FilterMode::EwaWeightMap,  tex::FilterMode::EwaWeightMapQuarter,
-        tex::FilterMode::EwaWeightMap1D};
-    for (tex::FilterMode mode : modes) {
+    for (const tex::FilterModeInfo& mode : tex::allFilterModes()) {
       tex::FilterOptions options;
-      options.mode = mode;
+      options.mode = mode.mode;
       tex::prepareFilter(options);
       const tex::Rgba c = tex::sample(*texture, fp, options);
       if (!std::isfinite(c.r) || !std::isfinite(c.a)) return 1;
-      std::printf("%-22s %.5f %.5f %.5f %.5f\n", tex::filterModeName(mode), c.r, c.g, c.b, c.a);
+      std::printf("%-22s %.5f %.5f %.5f %.5f\n", mode.name, c.r, c.g, c.b, c.a);
     }
     return 0;
   } catch (const std::exception& e) {

@@ -1,4 +1,6 @@
 // sample(): footprint sanitising (the degenerate-footprint rules) and dispatch to the filters.
+// Each FilterMode's implementation is chosen here; its weight-map kind comes from its row in
+// kFilterModeTable (filter_modes.h).
 #include <algorithm>
 #include <cmath>
 
@@ -21,15 +23,15 @@ FilterOptions sanitisedOptions(const FilterOptions& o) {
   return s;
 }
 
-WeightMapKind mapKindForMode(FilterMode mode) {
-  if (mode == FilterMode::EwaWeightMapQuarter) return WeightMapKind::Quarter;
-  if (mode == FilterMode::EwaWeightMap1D) return WeightMapKind::Radial1D;
-  return WeightMapKind::Full2D;
-}
-
-bool isWeightMapMode(FilterMode mode) {
-  return mode == FilterMode::EwaWeightMap || mode == FilterMode::EwaWeightMapQuarter ||
-         mode == FilterMode::EwaWeightMap1D;
+// The cached Gaussian weight map of a weight-map mode (its kind from the mode's table row);
+// null for the other modes, for values outside the enum and when the cache is full (all three
+// then get exact EWA).
+const WeightMap* gaussianMapFor(FilterMode mode, const FilterOptions& sanitised) {
+  if (static_cast<std::size_t>(mode) >= allFilterModes().size()) return nullptr;
+  const FilterModeInfo& info = filterModeInfo(mode);
+  if (!info.gaussianWeightMap) return nullptr;
+  return cachedGaussianWeightMap(info.weightMapKind, sanitised.weightMapResolution,
+                                 sanitised.gaussianAlpha);
 }
 
 Rgba finiteRgba(const detail::Rgba4& c) {
@@ -63,10 +65,7 @@ Rgba filter(const Texture& texture, const Footprint& fp, const FilterOptions& ra
   if (infinite) return finiteRgba(mean);
   if (mode == FilterMode::Trilinear) return finiteRgba(detail::trilinearSample(tex, u, v, fp));
   const FilterOptions options = sanitisedOptions(rawOptions);
-  const WeightMap* map = customMap;
-  if (map == nullptr && isWeightMapMode(mode))
-    map = cachedGaussianWeightMap(mapKindForMode(mode), options.weightMapResolution,
-                                  options.gaussianAlpha);
+  const WeightMap* map = customMap ? customMap : gaussianMapFor(mode, options);
   return finiteRgba(detail::ewaFilter(tex, u, v, fp, options, map));
 }
 
@@ -83,9 +82,7 @@ Rgba sample(const Texture& texture, const Footprint& footprint, const FilterOpti
 
 void prepareFilter(const FilterOptions& rawOptions) {
   const FilterOptions options = sanitisedOptions(rawOptions);
-  if (isWeightMapMode(options.mode))
-    cachedGaussianWeightMap(mapKindForMode(options.mode), options.weightMapResolution,
-                            options.gaussianAlpha);
+  gaussianMapFor(options.mode, options);
 }
 
 }  // namespace tessera::tex

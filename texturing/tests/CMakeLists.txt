@@ -1,16 +1,19 @@
-# Texturing tests. Label `filtering`: correctness of textures and filters; `unit`: plain unit
-# tests; `package`: install + find_package from an outside project.
+# Texturing tests. Label `filtering`: correctness of textures and filters (all of them); `unit`
+# as well: the plain unit tests (not the accuracy sweep against the brute-force reference nor
+# the `texture compare` tool runs); `package`: install + find_package from an outside project.
 set(_tex_src ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 
-tessera_add_test(texturing_texture_test LABELS filtering
+tessera_add_test(texturing_texture_test LABELS filtering unit
   SOURCES texture_test.cpp LIBS tessera::texturing)
-tessera_add_test(texturing_image_loading_test LABELS filtering
+tessera_add_test(texturing_image_loading_test LABELS filtering unit
   SOURCES image_loading_test.cpp LIBS tessera::texturing OpenImageIO::OpenImageIO)
-tessera_add_test(texturing_filter_behaviour_test LABELS filtering
+tessera_add_test(texturing_filter_modes_test LABELS filtering unit
+  SOURCES filter_modes_test.cpp LIBS tessera::texturing)
+tessera_add_test(texturing_filter_behaviour_test LABELS filtering unit
   SOURCES filter_behaviour_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_filter_accuracy_test LABELS filtering
   SOURCES filter_accuracy_test.cpp LIBS tessera_texture_compare)
-tessera_add_test(texturing_weight_map_test LABELS filtering
+tessera_add_test(texturing_weight_map_test LABELS filtering unit
   SOURCES weight_map_test.cpp LIBS tessera::texturing OpenImageIO::OpenImageIO)
 target_include_directories(texturing_weight_map_test PRIVATE ${_tex_src})
 tessera_add_test(texturing_compare_tool_test LABELS filtering

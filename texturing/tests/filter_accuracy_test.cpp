@@ -15,10 +15,8 @@
 namespace tessera::tex {
 namespace {
 
-constexpr FilterMode kModes[] = {FilterMode::Point,         FilterMode::Bilinear,
-                                 FilterMode::Trilinear,     FilterMode::Ewa,
-                                 FilterMode::EwaWeightMap,  FilterMode::EwaWeightMapQuarter,
-                                 FilterMode::EwaWeightMap1D};
+const std::vector<FilterMode> kModes = testing::allModes();
+const std::vector<FilterMode> kWeightMapModes = testing::weightMapModes();
 
 double squaredError(const Rgba& a, const Rgba& b) {
   return (a.r - b.r) * (a.r - b.r) + (a.g - b.g) * (a.g - b.g) + (a.b - b.b) * (a.b - b.b);
@@ -102,8 +100,7 @@ TEST_F(FilterAccuracy, ErrorOrderingPointWorstEwaBest) {
   }
   EXPECT_LT(aniso[FilterMode::Ewa], 0.5 * aniso[FilterMode::Trilinear]);
   // The weight maps stay as accurate as exact EWA.
-  for (FilterMode m :
-       {FilterMode::EwaWeightMap, FilterMode::EwaWeightMapQuarter, FilterMode::EwaWeightMap1D})
+  for (FilterMode m : kWeightMapModes)
     EXPECT_LT(aniso[m], 1.05 * aniso[FilterMode::Ewa]) << filterModeName(m);
 }
 
@@ -164,8 +161,7 @@ TEST(WeightMapAccuracy, WithinThesisRmseOfExactEwa) {
   const int defaultResolution = FilterOptions{}.weightMapResolution;
   for (const WeightMapCase& c : eightBitTextures(size)) {
     auto texture = Texture::fromPixels(size, size, 3, c.pixels.data(), TextureDesc{});
-    for (FilterMode m :
-         {FilterMode::EwaWeightMap, FilterMode::EwaWeightMapQuarter, FilterMode::EwaWeightMap1D}) {
+    for (FilterMode m : kWeightMapModes) {
       for (int resolution : {128, 256}) {
         double r = 0, maxAbs = 0;
         errorVsEwa(*texture, fps, m, resolution, r, maxAbs);

@@ -17,12 +17,8 @@ using testing::finite;
 using testing::makeTexture;
 using testing::noisePixels8;
 
-constexpr FilterMode kModes[] = {FilterMode::Point,         FilterMode::Bilinear,
-                                 FilterMode::Trilinear,     FilterMode::Ewa,
-                                 FilterMode::EwaWeightMap,  FilterMode::EwaWeightMapQuarter,
-                                 FilterMode::EwaWeightMap1D};
-constexpr FilterMode kEwaModes[] = {FilterMode::Ewa, FilterMode::EwaWeightMap,
-                                    FilterMode::EwaWeightMapQuarter, FilterMode::EwaWeightMap1D};
+const std::vector<FilterMode> kModes = testing::allModes();
+const std::vector<FilterMode> kEwaModes = testing::ewaModes();
 
 FilterOptions withMode(FilterMode m) {
   FilterOptions o;
@@ -224,7 +220,7 @@ TEST(DegenerateFootprints, RandomBitPatternsNeverCrashOrReturnNaN) {
   FilterOptions o;
   for (int i = 0; i < 3000; ++i) {
     const Footprint fp{garbage(), garbage(), garbage(), garbage(), garbage(), garbage()};
-    o.mode = kModes[i % 7];
+    o.mode = kModes[i % kModes.size()];
     o.maxAnisotropy = (i % 11 == 0) ? garbage() : 16.0f;
     o.gaussianAlpha = (i % 13 == 0) ? garbage() : 2.0f;
     const int resolutions[] = {-5, 0, 7, 9, 100000, 128};

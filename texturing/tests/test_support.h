@@ -21,6 +21,27 @@ inline std::vector<float> noisePixels8(int width, int height, int channels, std:
   return pixels;
 }
 
+// Modes from the filter-mode table, so every test that loops over them covers a new mode too.
+// All modes, in table order:
+inline std::vector<FilterMode> allModes() {
+  std::vector<FilterMode> modes;
+  for (const FilterModeInfo& m : allFilterModes()) modes.push_back(m.mode);
+  return modes;
+}
+// The modes reading a Gaussian weight map:
+inline std::vector<FilterMode> weightMapModes() {
+  std::vector<FilterMode> modes;
+  for (const FilterModeInfo& m : allFilterModes())
+    if (m.gaussianWeightMap) modes.push_back(m.mode);
+  return modes;
+}
+// Exact EWA and the weight-map modes (same ellipse, levels and texel set):
+inline std::vector<FilterMode> ewaModes() {
+  std::vector<FilterMode> modes = weightMapModes();
+  modes.insert(modes.begin(), FilterMode::Ewa);
+  return modes;
+}
+
 inline std::shared_ptr<const Texture> makeTexture(int width, int height, int channels,
                                                   const std::vector<float>& pixels,
                                                   TextureDesc desc = {}) {

@@ -126,20 +126,5 @@ TEST(WrapModes, TexelAddressingPerAxis) {
   EXPECT_FLOAT_EQ(value(WrapMode::Black, WrapMode::Repeat, 1, 3).r, 1);
 }
 
-TEST(FilterMode, NamesRoundTrip) {
-  const FilterMode modes[] = {FilterMode::Point,         FilterMode::Bilinear,
-                              FilterMode::Trilinear,     FilterMode::Ewa,
-                              FilterMode::EwaWeightMap,  FilterMode::EwaWeightMapQuarter,
-                              FilterMode::EwaWeightMap1D};
-  for (FilterMode m : modes) {
-    FilterMode parsed = FilterMode::Point;
-    ASSERT_TRUE(parseFilterMode(filterModeName(m), parsed)) << filterModeName(m);
-    EXPECT_EQ(parsed, m);
-  }
-  FilterMode unused;
-  EXPECT_FALSE(parseFilterMode("anisotropic", unused));
-  EXPECT_STREQ(filterModeName(FilterMode::EwaWeightMap1D), "ewa-weightmap-1d");
-}
-
 }  // namespace
 }  // namespace tessera::tex

@@ -169,18 +169,16 @@ std::vector<CompareRow> runFilters(const CompareArgs& args, const CompareInputs&
                                    const std::vector<Footprint>& footprints,
                                    const std::vector<Rgba>& reference) {
   const Texture& texture = *in.texture;
-  const FilterMode modes[] = {FilterMode::Point,         FilterMode::Bilinear,
-                              FilterMode::Trilinear,     FilterMode::Ewa,
-                              FilterMode::EwaWeightMap,  FilterMode::EwaWeightMapQuarter,
-                              FilterMode::EwaWeightMap1D};
   // Step 1: time every filter (results kept for the error columns).
   std::vector<CompareRow> rows;
   std::vector<Lookup> lookups;
-  for (FilterMode mode : modes) {
+  std::size_t ewaIndex = 0;
+  for (const FilterModeInfo& mode : allFilterModes()) {
     FilterOptions options;
-    options.mode = mode;
+    options.mode = mode.mode;
     prepareFilter(options);
-    rows.push_back(CompareRow{filterModeName(mode)});
+    if (mode.mode == FilterMode::Ewa) ewaIndex = rows.size();
+    rows.push_back(CompareRow{mode.name});
     lookups.push_back(
         [&texture, options](const Footprint& fp) { return sample(texture, fp, options); });
   }
@@ -192,7 +190,7 @@ std::vector<CompareRow> runFilters(const CompareArgs& args, const CompareInputs&
       medianNsPerLookup(footprints, static_cast<int>(args.repeats), lookups, results);
   for (std::size_t i = 0; i < rows.size(); ++i) rows[i].nsPerLookup = ns[i];
   // Step 2: errors against the reference (prefix) and against exact EWA (all lookups).
-  const std::vector<Rgba>& ewa = results[3];
+  const std::vector<Rgba>& ewa = results[ewaIndex];
   for (std::size_t i = 0; i < rows.size(); ++i) {
     double unused = 0;
     rows[i].lookupsPerSecond = 1e9 / rows[i].nsPerLookup;

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "tessera/texturing/filter_modes.h"
+
 namespace tessera::tex {
 
 // Raised for unreadable files, unsupported data or NaN/Inf texels.
@@ -34,16 +36,7 @@ struct Footprint {
   float dudy = 0, dvdy = 0;
 };
 
-enum class FilterMode {
-  Point,
-  Bilinear,
-  Trilinear,
-  Ewa,
-  EwaWeightMap,
-  EwaWeightMapQuarter,
-  EwaWeightMap1D,
-};
-
+// How sample() filters; the modes and their names are in filter_modes.h.
 struct FilterOptions {
   FilterMode mode = FilterMode::EwaWeightMap;
   float maxAnisotropy = 16.0f;  // excess eccentricity widens the minor axis
@@ -116,10 +109,5 @@ FootprintLod footprintLod(const Texture& texture, const Footprint& footprint,
 
 // Builds (once, thread-safely) whatever sample() needs for these options, e.g. the weight map.
 void prepareFilter(const FilterOptions& options);
-
-// Names used in scene files and on the command line: "point", "bilinear", "trilinear", "ewa",
-// "ewa-weightmap", "ewa-weightmap-quarter", "ewa-weightmap-1d".
-const char* filterModeName(FilterMode mode);
-bool parseFilterMode(std::string_view name, FilterMode& mode);
 
 }  // namespace tessera::tex

@@ -9,7 +9,7 @@
 //             cell (i, j) = f((i + 0.5) 2/N, (j + 0.5) 2/N), looked up at i = floor(|x| N / 2).
 //  - Radial1D N cells over r^2 = x^2 + y^2 = Q/F in [0, 1] for radial functions:
 //             cell k = f(sqrt((k + 0.5) / N), 0), looked up at k = floor(r^2 N) (no square root).
-// Indices past the last cell are clamped to it.
+// Indices past the last cell are clamped to it. WeightMapKind is declared in filter_modes.h.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +20,6 @@
 #include "tessera/texturing/texture.h"
 
 namespace tessera::tex {
-
-enum class WeightMapKind { Full2D, Quarter, Radial1D };
 
 // A weight as a function of the ellipse-frame coordinates (x, y); it is evaluated over the whole
 // square [-1, 1]^2 (the filter itself truncates at the ellipse, x^2 + y^2 <= 1).
