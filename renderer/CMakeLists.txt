@@ -24,10 +24,15 @@ add_library(tessera_renderer
   cli/default_scene.cpp
   cli/render_command.cpp
   cli/compare_filters_command.cpp
+  cli/reference_cache.cpp
+  cli/scene_inputs.cpp
+  cli/version.cpp
   cli/contact_sheet.cpp
   render/image_metrics.cpp
 )
 add_library(tessera::renderer ALIAS tessera_renderer)
+set_source_files_properties(cli/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS TESSERA_VERSION="${PROJECT_VERSION}")
 target_include_directories(tessera_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tessera_renderer
   PUBLIC tessera::materials tessera::texturing tessera::geometry glm::glm nlohmann_json::nlohmann_json

@@ -1,8 +1,7 @@
 // `tessera compare-filters`: renders a scene once per texture filter at low spp and compares
-// each render with a cached point-sampled high-spp reference (docs/filtering.md).
+// each render with a point-sampled high-spp reference, cached by everything it depends on
+// (reference_cache.h; docs/filtering.md).
 #include "cli/compare_filters_command.h"
-
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -15,6 +14,7 @@
 #include "cli/cli_args.h"
 #include "cli/contact_sheet.h"
 #include "cli/progress_reporter.h"
+#include "cli/reference_cache.h"
 #include "core/error.h"
 #include "io/atomic_output.h"
 #include "io/image_output.h"
@@ -33,7 +33,6 @@ using nlohmann::json;
 // The reference uses an independent random sequence: seed + this offset.
 constexpr uint64_t kReferenceSeedOffset = 0x5eed0001;
 constexpr int kEqualErrorMaxSpp = 64;  // E* = RMSE of point sampling at this spp
-constexpr const char* kCacheTag = "tessera-compare-filters-reference-v1";
 
 std::vector<tex::FilterMode> allFilters() {
   std::vector<tex::FilterMode> modes;
@@ -167,18 +166,6 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
-// 64-bit FNV-1a, as 16 hex digits.
-std::string fnv1aHex(const std::string& data) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : data) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
 struct Context {
   Options options;
   SceneDesc desc;  // with the command-line overrides applied
@@ -244,34 +231,6 @@ RenderResult renderWith(const Context& ctx, tex::FilterMode mode, int spp, uint6
   return r;
 }
 
-std::string referencePath(const Context& ctx) {
-  const SceneDesc& d = ctx.desc;
-  std::ostringstream key;
-  key << kCacheTag << '\n'
-      << ctx.sceneText << '\n'
-      << d.camera.width << 'x' << d.camera.height << " spp " << ctx.options.referenceSpp << " seed "
-      << ctx.seed + kReferenceSeedOffset << " max_depth " << d.render.maxDepth;
-  return (fs::path(ctx.outDir) / ("reference-" + fnv1aHex(key.str()) + ".exr")).string();
-}
-
-// Reads the beauty (R, G, B) of a cached reference; nullopt if unreadable or of another size.
-std::optional<Film> readReference(const std::string& path, int width, int height) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) return std::nullopt;
-  const OIIO::ImageSpec& spec = in->spec();
-  const int r = spec.channelindex("R"), g = spec.channelindex("G"), b = spec.channelindex("B");
-  if (spec.width != width || spec.height != height || r < 0 || g < 0 || b < 0) return std::nullopt;
-  std::vector<float> data(static_cast<std::size_t>(width) * height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
-    return std::nullopt;
-  Film film(width, height);
-  for (std::size_t i = 0; i < film.beauty.size(); ++i) {
-    const float* p = &data[i * spec.nchannels];
-    film.beauty[i] = glm::vec3(p[r], p[g], p[b]);
-  }
-  return film;
-}
-
 struct Reference {
   Film film;
   std::string path;
@@ -281,9 +240,12 @@ struct Reference {
 
 Reference loadOrRenderReference(const Context& ctx) {
   Reference ref;
-  ref.path = referencePath(ctx);
+  const uint64_t seed = ctx.seed + kReferenceSeedOffset;
+  const std::string key =
+      referenceCacheKey(ctx.sceneText, ctx.desc, ctx.options.referenceSpp, seed);
+  ref.path = referenceCachePath(ctx.outDir, key);
   const int w = ctx.desc.camera.width, h = ctx.desc.camera.height;
-  if (std::optional<Film> cached = readReference(ref.path, w, h)) {
+  if (std::optional<Film> cached = readReferenceImage(ref.path, w, h)) {
     progressLine(ctx, "reusing reference %s", ref.path.c_str());
     ref.film = std::move(*cached);
     ref.cached = true;
@@ -291,9 +253,8 @@ Reference loadOrRenderReference(const Context& ctx) {
   }
   progressLine(ctx, "rendering reference (point, %d spp, %dx%d)", ctx.options.referenceSpp, w, h);
   ProgressReporter progress("reference", !ctx.options.quiet);
-  RenderResult r =
-      renderWith(ctx, tex::FilterMode::Point, ctx.options.referenceSpp,
-                 ctx.seed + kReferenceSeedOffset, [&](double f) { progress.update(f); });
+  RenderResult r = renderWith(ctx, tex::FilterMode::Point, ctx.options.referenceSpp, seed,
+                              [&](double f) { progress.update(f); });
   progress.finish();
   writeExr(ref.path, r.film, {"beauty"}, false);  // atomic: temporary file, then rename
   ref.film = std::move(r.film);

@@ -6,12 +6,11 @@
 
 #include "cli/compare_filters_command.h"
 #include "cli/render_command.h"
+#include "cli/version.h"
 #include "core/error.h"
 #include "texture_compare.h"
 
 namespace {
-
-constexpr const char* kVersion = "0.1.0";
 
 void printUsage(std::FILE* out) {
   std::fprintf(
@@ -31,7 +30,7 @@ int dispatch(const std::vector<std::string>& args, int argc, char** argv) {
     return args.empty() ? 2 : 0;
   }
   if (args[0] == "--version") {
-    std::printf("tessera %s\n", kVersion);
+    std::printf("tessera %s\n", tessera::tesseraVersion());
     return 0;
   }
   if (args[0] == "render") return tessera::runRenderCommand({args.begin() + 1, args.end()});

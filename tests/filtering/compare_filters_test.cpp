@@ -1,15 +1,19 @@
 // `tessera compare-filters` on the scenes in scenes/filtering/ (docs/filtering.md): the filter
 // ordering the comparison is meant to show, the mirror's filtered reflections, the reference
-// cache, the time-to-equal-error sweep and the command's input errors.
+// cache and its key (the scene's files included), the time-to-equal-error sweep and the
+// command's input errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "../test_support.h"
+#include "cli/scene_inputs.h"
 #include "render/image_metrics.h"
 #include "render/render_job.h"
 #include "scene/scene.h"
@@ -175,6 +179,105 @@ TEST(CompareFilters, ReferenceIsCachedAndRunsAreReproducible) {
   other[7] = "8";
   ASSERT_EQ(test::runTessera(other).exitCode, 0);
   EXPECT_FALSE(readJson(dir.file("results.json"))["reference"]["cached"].get<bool>());
+}
+
+std::string readBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const char* const kPlaneObj =
+    "v -100 0 -100\nv -100 0 100\nv 100 0 100\nv 100 0 -100\n"
+    "vt 0 100\nvt 0 0\nvt 100 0\nvt 100 100\nvn 0 1 0\n"
+    "usemtl ground\nf 1/1/1 2/2/1 3/3/1 4/4/1\n";
+
+// A scene whose image depends on a scene texture (tex.png, on the sphere) and on a plane OBJ
+// whose .mtl supplies its material and texture map (map.png).
+void writeFileScene(const test::TempDir& dir) {
+  const std::string assets = std::string(TESSERA_SOURCE_DIR) + "/scenes/assets/";
+  dir.write("tex.png", readBytes(assets + "bricks_height.png"));
+  dir.write("map.png", readBytes(assets + "stones_height.png"));
+  dir.write("plane.obj", std::string("mtllib plane.mtl\n") + kPlaneObj);
+  dir.write("plane.mtl", "newmtl ground\nKd 0.8 0.8 0.8\nmap_Kd map.png\n");
+  dir.write("scene.json", R"({
+  "camera": {"position": [0, 1, 0], "look_at": [0, 0, -8], "fov_y": 40, "resolution": [24, 16]},
+  "render": {"spp": 1, "max_depth": 1, "seed": 7},
+  "textures": {"t": {"file": "tex.png"}},
+  "materials": {"ball": {"type": "diffuse", "base_color": "t"}},
+  "shapes": [
+    {"type": "mesh", "file": "plane.obj"},
+    {"type": "sphere", "material": "ball", "transform": {"position": [0, 0.5, -4], "scale": 0.5}}
+  ],
+  "lights": [{"type": "directional", "direction": [-0.4, -1, -0.3], "irradiance": 3}]
+})");
+}
+
+// Runs compare-filters on dir/scene.json (cache in dir/out) and says whether it reused the
+// cached reference.
+bool referenceWasCached(const test::TempDir& dir) {
+  const test::CommandResult r = test::runTessera(
+      {"compare-filters", dir.file("scene.json"), "--out", dir.file("out"), "--reference-spp", "4",
+       "--spp", "1", "--filters", "point", "--no-equal-error", "-q"});
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  return readJson(dir.file("out/results.json"))["reference"]["cached"].get<bool>();
+}
+
+// The cache key covers the files the scene references, directly and through its mesh files:
+// rewriting any of them with other content renders the reference again; the same content
+// (a touch) and an unchanged scene reuse it.
+TEST(CompareFilters, ReferenceCacheFollowsTheSceneFiles) {
+  test::TempDir dir;
+  writeFileScene(dir);
+  const std::string assets = std::string(TESSERA_SOURCE_DIR) + "/scenes/assets/";
+  EXPECT_FALSE(referenceWasCached(dir));
+  EXPECT_TRUE(referenceWasCached(dir)) << "unchanged scene";
+  dir.write("tex.png", readBytes(assets + "stones_height.png"));
+  EXPECT_FALSE(referenceWasCached(dir)) << "scene texture rewritten";
+  EXPECT_TRUE(referenceWasCached(dir));
+  dir.write("tex.png", readBytes(dir.file("tex.png")));
+  EXPECT_TRUE(referenceWasCached(dir)) << "same bytes written again";
+  dir.write("map.png", readBytes(assets + "bricks_height.png"));
+  EXPECT_FALSE(referenceWasCached(dir)) << "the .mtl's texture map rewritten";
+  dir.write("plane.mtl", "newmtl ground\nKd 0.5 0.5 0.5\nmap_Kd map.png\n");
+  EXPECT_FALSE(referenceWasCached(dir)) << ".mtl rewritten";
+  dir.write("plane.obj", std::string("mtllib plane.mtl\n") + kPlaneObj + "# edited\n");
+  EXPECT_FALSE(referenceWasCached(dir)) << "OBJ rewritten";
+  EXPECT_TRUE(referenceWasCached(dir));
+}
+
+// sceneInputFiles resolves what OBJ and glTF files pull in as their loaders do: mtllib beside
+// the OBJ, texture maps after their options, glTF buffers and percent-decoded images (not data
+// URIs), missing files listed as named.
+TEST(CompareFilters, SceneInputFilesFollowMeshReferences) {
+  test::TempDir dir;
+  dir.write("a.obj", "mtllib a.mtl gone.mtl\nv 0 0 0\n");
+  dir.write("a.mtl", "newmtl m\nmap_Kd -s 2 2 1 -bm 1 albedo.png\nbump bump.png\nKd 1 1 1\n");
+  dir.write("albedo.png", "x");
+  dir.write("m.gltf", R"({"asset": {"version": "2.0"},
+    "buffers": [{"uri": "m.bin", "byteLength": 1}, {"uri": "data:application/octet-stream;base64,AA==", "byteLength": 1}],
+    "images": [{"uri": "my%20tex.png"}]})");
+  SceneDesc desc;
+  TextureDecl image, checker;
+  image.file = dir.file("t.exr");
+  checker.type = "checker";
+  desc.textures = {image, checker};
+  ShapeDecl obj, gltf, sphere;
+  obj.type = gltf.type = "mesh";
+  obj.file = dir.file("a.obj");
+  gltf.file = dir.file("m.gltf");
+  sphere.type = "sphere";
+  desc.shapes = {obj, gltf, sphere};
+  LightDecl env;
+  env.type = "environment";
+  env.file = dir.file("sky.exr");
+  desc.lights = {env};
+  std::vector<std::string> expected = {"a.mtl", "a.obj",  "albedo.png", "bump.png", "gone.mtl",
+                                       "m.bin", "m.gltf", "my tex.png", "sky.exr",  "t.exr"};
+  for (std::string& f : expected) f = std::filesystem::path(dir.file(f)).lexically_normal();
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(sceneInputFiles(desc), expected);
 }
 
 TEST(CompareFilters, EqualErrorSweep) {
