@@ -26,11 +26,21 @@ if(TESSERA_BUILD_TESTS)
   include(GoogleTest)
 endif()
 
-add_subdirectory(texturing)
-add_subdirectory(core)
-add_subdirectory(materials)
-add_subdirectory(renderer)
+# The libraries, each depending only on those above it (docs/ARCHITECTURE.md), then the CLI.
+add_subdirectory(texturing)  # tessera::texturing (embeddable, installable)
+add_subdirectory(core)       # tessera::core: errors, shared math
+add_subdirectory(materials)  # tessera::materials
+add_subdirectory(geometry)   # tessera::geometry
+add_subdirectory(renderer)   # tessera::renderer
+add_subdirectory(cli)        # the `tessera` program
+
+# Every library keeps its unit tests in its own tests/ folder; tests/ holds the integration
+# tests of the whole program and the helpers they share.
 if(TESSERA_BUILD_TESTS)
+  add_subdirectory(tests/support)
+  foreach(_lib texturing materials geometry renderer cli)
+    add_subdirectory(${_lib}/tests)
+  endforeach()
   add_subdirectory(tests)
 endif()
 if(TESSERA_BUILD_BENCH)

@@ -15,11 +15,4 @@ target_include_directories(tessera_materials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(tessera_materials PUBLIC tessera::core glm::glm)
 tessera_warnings(tessera_materials)
 
-if(TESSERA_BUILD_TESTS)
-  tessera_add_test(materials_chi2_test LABELS chi2 SOURCES tests/chi2_test.cpp
-    LIBS tessera::materials)
-  tessera_add_test(materials_furnace_test LABELS furnace SOURCES tests/furnace_test.cpp
-    LIBS tessera::materials)
-  tessera_add_test(materials_unit_test LABELS unit SOURCES tests/unit_test.cpp
-    LIBS tessera::materials)
-endif()
+# Its tests (materials/tests) are added by the top-level CMakeLists with every library's.

@@ -1,50 +1,35 @@
-# The renderer: scene loading, Embree, camera, integrator, film, output, CLI.
-# Dependencies flow one way: renderer -> materials -> texturing.
-add_subdirectory(geometry)
-
-add_library(tessera_renderer
-  scene/json_reader.cpp
-  scene/scene_parser.cpp
-  scene/material_parser.cpp
-  scene/layer_mask.cpp
-  scene/transform_parser.cpp
-  scene/scene_builder.cpp
-  scene/light_types.cpp
-  scene/shape_types.cpp
-  scene/texture_types.cpp
-  render/camera.cpp
-  render/distribution.cpp
-  render/environment_light.cpp
-  render/lights.cpp
-  render/light_sampler.cpp
-  render/embree_scene.cpp
-  render/differentials.cpp
-  render/aov.cpp
-  render/shading.cpp
-  render/path_integrator.cpp
-  render/render_job.cpp
-  io/atomic_output.cpp
-  io/image_output.cpp
-  cli/cli_args.cpp
-  cli/progress_reporter.cpp
-  cli/default_scene.cpp
-  cli/render_command.cpp
-  cli/compare_filters_command.cpp
-  cli/reference_cache.cpp
-  cli/scene_inputs.cpp
-  cli/version.cpp
-  cli/contact_sheet.cpp
-  render/image_metrics.cpp
+# tessera::renderer — scene parsing and building, the Embree scene, camera, lights, the path
+# integrator, the film and image output. Embree is private: only src/render/embree_scene.cpp
+# includes it.
+add_library(tessera_renderer STATIC
+  src/io/atomic_output.cpp
+  src/io/image_output.cpp
+  src/render/aov.cpp
+  src/render/camera.cpp
+  src/render/differentials.cpp
+  src/render/distribution.cpp
+  src/render/embree_scene.cpp
+  src/render/environment_light.cpp
+  src/render/image_metrics.cpp
+  src/render/light_sampler.cpp
+  src/render/lights.cpp
+  src/render/path_integrator.cpp
+  src/render/render_job.cpp
+  src/render/shading.cpp
+  src/scene/json_reader.cpp
+  src/scene/layer_mask.cpp
+  src/scene/light_types.cpp
+  src/scene/material_parser.cpp
+  src/scene/scene_builder.cpp
+  src/scene/scene_parser.cpp
+  src/scene/shape_types.cpp
+  src/scene/texture_types.cpp
+  src/scene/transform_parser.cpp
 )
 add_library(tessera::renderer ALIAS tessera_renderer)
-set_source_files_properties(cli/version.cpp PROPERTIES
-  COMPILE_DEFINITIONS TESSERA_VERSION="${PROJECT_VERSION}")
-target_include_directories(tessera_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(tessera_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tessera_renderer
-  PUBLIC tessera::materials tessera::texturing tessera::geometry glm::glm nlohmann_json::nlohmann_json
+  PUBLIC tessera::core tessera::materials tessera::texturing tessera::geometry glm::glm
+    nlohmann_json::nlohmann_json
   PRIVATE tessera::embree TBB::tbb OpenImageIO::OpenImageIO OpenEXR::OpenEXR Threads::Threads)
 tessera_warnings(tessera_renderer)
-
-add_executable(tessera cli/main.cpp)
-target_link_libraries(tessera PRIVATE tessera_renderer tessera_texture_compare)
-tessera_warnings(tessera)

@@ -1,32 +1,23 @@
-# Integration tests of the renderer (unit tests of each module live beside the module).
-add_library(tessera_test_support STATIC test_support.cpp)
-target_link_libraries(tessera_test_support PUBLIC tessera::renderer GTest::gtest OpenEXR::OpenEXR)
-target_compile_definitions(tessera_test_support PUBLIC
-  TESSERA_BINARY="$<TARGET_FILE:tessera>"
-  TESSERA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(tessera_test_support tessera)
-tessera_warnings(tessera_test_support)
-
+# Integration tests of the whole renderer: statistical checks of the estimator, determinism,
+# scene errors, peers, watertightness, the filter comparison and the example scenes' images.
 tessera_add_test(furnace_test LABELS furnace SOURCES furnace_test.cpp LIBS tessera_test_support)
-tessera_add_test(convergence_test LABELS convergence SOURCES convergence_test.cpp LIBS tessera_test_support)
-tessera_add_test(determinism_test LABELS determinism SOURCES determinism_test.cpp LIBS tessera_test_support)
-tessera_add_test(scene_errors_test LABELS scene-errors SOURCES scene_errors_test.cpp LIBS tessera_test_support)
-tessera_add_test(renderer_unit_test LABELS unit
-  SOURCES exr_output_test.cpp scene_parser_test.cpp distribution_test.cpp camera_test.cpp cli_test.cpp
-    shading_test.cpp lambert_vertex_test.cpp aov_test.cpp spot_light_test.cpp scene_kinds_test.cpp
+tessera_add_test(convergence_test LABELS convergence SOURCES convergence_test.cpp
+  LIBS tessera_test_support)
+tessera_add_test(determinism_test LABELS determinism SOURCES determinism_test.cpp
+  LIBS tessera_test_support tessera::cli)
+tessera_add_test(scene_errors_test LABELS scene-errors SOURCES scene_errors_test.cpp
   LIBS tessera_test_support)
 tessera_add_test(peer_cornell_test LABELS convergence SOURCES peer_cornell_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
-
-# Further integration-test folders (one per feature area), each with its own CMakeLists.txt.
-foreach(_sub geometry filtering)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_sub}/CMakeLists.txt)
-    add_subdirectory(${_sub})
-  endif()
-endforeach()
-tessera_add_test(differentials_test LABELS filtering unit SOURCES differentials_test.cpp LIBS tessera_test_support)
-tessera_add_test(materials_render_test LABELS furnace unit SOURCES materials_render_test.cpp LIBS tessera_test_support)
-tessera_add_test(embree_packets_test LABELS unit SOURCES embree_packets_test.cpp
-  LIBS tessera::renderer tessera::geometry tessera::embree)
-tessera_add_test(embree_quads_test LABELS unit SOURCES embree_quads_test.cpp
-  LIBS tessera::renderer tessera::geometry tessera::embree)
+tessera_add_test(watertight_test LABELS watertight SOURCES watertight_test.cpp
+  LIBS tessera::renderer tessera::geometry)
+# `tessera compare-filters` on the scenes in scenes/filtering/ (docs/filtering.md).
+tessera_add_test(filtering_compare_test LABELS filtering SOURCES compare_filters_test.cpp
+  LIBS tessera_test_support tessera::cli)
+# The example scenes' images, bit for bit, against tests/golden/image-hashes.txt: a change that
+# must not alter any pixel keeps them; one that alters images on purpose re-records them
+# (scripts/image-hashes.sh record build/bin/tessera) in the same commit, saying why. Skipped on
+# another CPU model (the fast reciprocal square root differs in the last bits across vendors).
+add_test(NAME golden_images
+  COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/image-hashes.sh check $<TARGET_FILE:tessera>)
+set_tests_properties(golden_images PROPERTIES LABELS golden SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -5,10 +5,10 @@
 #include <cstring>
 #include <string>
 
-#include "cli/default_scene.h"
-#include "scene/json_reader.h"
-#include "scene/scene.h"
-#include "scene/scene_parser.h"
+#include "tessera/cli/default_scene.h"
+#include "tessera/renderer/scene/json_reader.h"
+#include "tessera/renderer/scene/scene.h"
+#include "tessera/renderer/scene/scene_parser.h"
 #include "test_support.h"
 
 namespace tessera::test {

@@ -12,8 +12,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "scene/scene.h"
-#include "scene/scene_parser.h"
+#include "tessera/renderer/scene/scene.h"
+#include "tessera/renderer/scene/scene_parser.h"
 #include "test_support.h"
 
 namespace tessera::test {

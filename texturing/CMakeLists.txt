@@ -37,6 +37,4 @@ add_executable(tessera-texture-embed-example examples/embed.cpp)
 target_link_libraries(tessera-texture-embed-example PRIVATE tessera::texturing)
 tessera_warnings(tessera-texture-embed-example)
 
-if(TESSERA_BUILD_TESTS)
-  add_subdirectory(tests)
-endif()
+# Its tests (texturing/tests) are added by the top-level CMakeLists with every library's.

@@ -13,8 +13,8 @@
 #include <cstring>
 #include <string>
 
-#include "geometry/subdivision.h"
-#include "render/embree_scene.h"
+#include "tessera/geometry/subdivision.h"
+#include "tessera/renderer/render/embree_scene.h"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <string>
 
-#include "geometry/control_mesh.h"
-#include "geometry/displacement.h"
+#include "tessera/geometry/control_mesh.h"
+#include "tessera/geometry/displacement.h"
 
 namespace {
 

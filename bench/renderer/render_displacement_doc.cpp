@@ -7,10 +7,10 @@
 #include <cstdio>
 #include <fstream>
 
-#include "geometry/subdivision.h"
-#include "io/image_output.h"
-#include "render/render_job.h"
-#include "scene/scene_parser.h"
+#include "tessera/geometry/subdivision.h"
+#include "tessera/renderer/io/image_output.h"
+#include "tessera/renderer/render/render_job.h"
+#include "tessera/renderer/scene/scene_parser.h"
 
 using namespace tessera;
 

@@ -1,0 +1,63 @@
+// tessera: command-line entry point. Exit codes: 0 ok, 2 bad input or usage, 1 internal error.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "tessera/cli/compare_filters_command.h"
+#include "tessera/cli/render_command.h"
+#include "tessera/cli/version.h"
+#include "tessera/core/error.h"
+#include "texture_compare.h"
+
+namespace {
+
+void printUsage(std::FILE* out) {
+  std::fprintf(
+      out,
+      "usage: tessera <command> [options]\n"
+      "commands:\n"
+      "  render [SCENE.json] [options]   render a scene to EXR (tessera render --help)\n"
+      "  texture compare [options]       compare texture filters (tessera texture compare --help)\n"
+      "  compare-filters SCENE.json      render a scene with every texture filter against a "
+      "reference\n"
+      "  --help, --version\n");
+}
+
+int dispatch(const std::vector<std::string>& args, int argc, char** argv) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    printUsage(args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::printf("tessera %s\n", tessera::tesseraVersion());
+    return 0;
+  }
+  if (args[0] == "render") return tessera::runRenderCommand({args.begin() + 1, args.end()});
+  if (args[0] == "compare-filters")
+    return tessera::runCompareFiltersCommand({args.begin() + 1, args.end()});
+  if (args[0] == "texture") {
+    if (args.size() >= 2 && args[1] == "compare")
+      return tessera::tex::runTextureCompare(argc - 2, argv + 2);
+    std::fprintf(stderr, "tessera texture: expected 'compare'\n");
+    return 2;
+  }
+  std::fprintf(stderr, "tessera: unknown command '%s'\n", args[0].c_str());
+  printUsage(stderr);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    return dispatch(args, argc, argv);
+  } catch (const tessera::InputError& e) {
+    std::fprintf(stderr, "tessera: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tessera: internal error: %s\n", e.what());
+    return 1;
+  }
+}

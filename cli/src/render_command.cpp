@@ -1,0 +1,223 @@
+#include "tessera/cli/render_command.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "tessera/cli/cli_args.h"
+#include "tessera/cli/default_scene.h"
+#include "tessera/cli/progress_reporter.h"
+#include "tessera/core/error.h"
+#include "tessera/renderer/io/atomic_output.h"
+#include "tessera/renderer/io/image_output.h"
+#include "tessera/renderer/render/render_job.h"
+#include "tessera/renderer/scene/json_reader.h"
+#include "tessera/renderer/scene/scene.h"
+#include "tessera/renderer/scene/scene_parser.h"
+
+namespace tessera {
+
+namespace {
+
+struct RenderOptions {
+  std::string scenePath;  // empty = the embedded default scene
+  std::string output;
+  std::optional<int> spp, threads, maxDepth, width, height;
+  std::optional<uint64_t> seed;
+  std::string statsJson;
+  std::string filter;
+  std::string lodPng;
+  bool preview = false;
+  bool quiet = false;
+  float exposure = 0.0f;
+};
+
+RenderOptions parseOptions(const std::vector<std::string>& args) {
+  RenderOptions o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw InputError(a + ": missing value");
+      return args[++i];
+    };
+    if (a == "-o" || a == "--output") {
+      o.output = value();
+    } else if (a == "--spp") {
+      o.spp = static_cast<int>(parseIntegerOption(a, value(), 1, 1 << 20));
+    } else if (a == "--threads") {
+      o.threads = static_cast<int>(parseIntegerOption(a, value(), 0, 4096));
+    } else if (a == "--seed") {
+      o.seed = static_cast<uint64_t>(parseIntegerOption(a, value(), 0, (1ll << 53)));
+    } else if (a == "--max-depth") {
+      o.maxDepth = static_cast<int>(parseIntegerOption(a, value(), 1, 1024));
+    } else if (a == "--resolution") {
+      const std::string v = value();
+      const auto x = v.find('x');
+      if (x == std::string::npos) throw InputError("--resolution: expected WxH, got '" + v + "'");
+      o.width = static_cast<int>(parseIntegerOption(a, v.substr(0, x), 1, 32768));
+      o.height = static_cast<int>(parseIntegerOption(a, v.substr(x + 1), 1, 32768));
+    } else if (a == "--stats-json") {
+      o.statsJson = value();
+    } else if (a == "--filter") {
+      o.filter = value();
+      tex::FilterMode m;
+      if (!tex::parseFilterMode(o.filter, m))
+        throw InputError("--filter: unknown filter '" + o.filter + "'");
+    } else if (a == "--exposure") {
+      const std::string v = value();
+      char* end = nullptr;
+      o.exposure = std::strtof(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !std::isfinite(o.exposure) ||
+          std::abs(o.exposure) > 30.0f) {
+        throw InputError("--exposure: expected a number of stops in -30..30, got '" + v + "'");
+      }
+    } else if (a == "--lod-png") {
+      o.lodPng = value();
+    } else if (a == "--preview") {
+      o.preview = true;
+    } else if (a == "--quiet" || a == "-q") {
+      o.quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      throw InputError("unknown option '" + a + "' (see tessera render --help)");
+    } else if (o.scenePath.empty()) {
+      o.scenePath = a;
+    } else {
+      throw InputError("more than one scene given: '" + o.scenePath + "' and '" + a + "'");
+    }
+  }
+  return o;
+}
+
+SceneDesc loadDesc(const RenderOptions& o) {
+  if (o.scenePath.empty())
+    return parseScene(parseJsonText(kDefaultSceneJson, "(default scene)"), "(default scene)", "");
+  if (!std::filesystem::exists(o.scenePath))
+    throw InputError(o.scenePath + ": scene file not found");
+  return parseSceneFile(o.scenePath);
+}
+
+void applyOverrides(const RenderOptions& o, SceneDesc& d) {
+  if (o.spp) d.render.spp = *o.spp;
+  if (o.threads) d.render.threads = *o.threads;
+  if (o.seed) d.render.seed = *o.seed;
+  if (o.maxDepth) d.render.maxDepth = *o.maxDepth;
+  if (o.width) {
+    d.camera.width = *o.width;
+    d.camera.height = *o.height;
+  }
+}
+
+std::string outputPath(const RenderOptions& o, const SceneDesc& d) {
+  if (!o.output.empty()) return o.output;
+  if (!d.output.path.empty()) return d.output.path;
+  if (o.scenePath.empty()) return "tessera-default.exr";
+  return std::filesystem::path(o.scenePath).stem().string() + ".exr";
+}
+
+void writeStats(const std::string& path, const RenderStats& s) {
+  nlohmann::json j = {{"seconds", s.seconds},
+                      {"build_seconds", s.buildSeconds},
+                      {"cpu_seconds", s.cpuSeconds},
+                      {"paths_per_cpu_s", s.cpuSeconds > 0 ? s.paths / s.cpuSeconds : 0.0},
+                      {"paths", s.paths},
+                      {"rays", s.rays},
+                      {"paths_per_s", s.seconds > 0 ? s.paths / s.seconds : 0.0},
+                      {"rays_per_s", s.seconds > 0 ? s.rays / s.seconds : 0.0},
+                      {"spp", s.spp},
+                      {"threads", s.threads},
+                      {"invalid_samples", s.invalidSamples}};
+  writeAtomically(path, [&](const std::string& temp) {
+    std::ofstream out(temp);
+    out << j.dump(2) << "\n";
+    if (!out) throw InputError(path + ": cannot write stats");
+  });
+}
+
+std::string extensionOf(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+}  // namespace
+
+void printRenderUsage(std::FILE* out) {
+  std::fprintf(
+      out,
+      "usage: tessera render [SCENE.json] [options]\n"
+      "  Renders SCENE.json (or the embedded default scene) to a multi-layer EXR.\n"
+      "  -o, --output FILE      output .exr (or .png); default: the scene's output.path,\n"
+      "                         else SCENE.exr (tessera-default.exr for the default scene)\n"
+      "  --spp N                samples per pixel\n"
+      "  --threads N            worker threads (0 = all cores)\n"
+      "  --seed S               random seed\n"
+      "  --resolution WxH       image size\n"
+      "  --max-depth N          maximum surface interactions per path\n"
+      "  --filter MODE          texture filter for textures without their own \"filter\":\n"
+      "%s"
+      "  --stats-json FILE      write timing and throughput as JSON\n"
+      "  --preview              also write an sRGB PNG next to the EXR\n"
+      "  --lod-png FILE         write a false-colour PNG of the texture MIP level (left) and\n"
+      "                         footprint anisotropy (right) at each pixel's first hit\n"
+      "  --exposure E           preview exposure in stops\n"
+      "  -q, --quiet            no progress output\n",
+      tex::filterModeHelp("    ", true).c_str());
+}
+
+int runRenderCommand(const std::vector<std::string>& args) {
+  for (const auto& a : args) {
+    if (a == "-h" || a == "--help") {
+      printRenderUsage(stdout);
+      return 0;
+    }
+  }
+  const RenderOptions options = parseOptions(args);
+  SceneDesc desc = loadDesc(options);
+  applyOverrides(options, desc);
+  const std::string out = outputPath(options, desc);
+  const std::string ext = extensionOf(out);
+  if (ext != ".exr" && ext != ".png") throw InputError(out + ": output must end in .exr or .png");
+  const auto outDir = std::filesystem::path(out).parent_path();
+  if (!outDir.empty() && !std::filesystem::is_directory(outDir)) {
+    throw InputError(out + ": output directory does not exist");
+  }
+
+  tex::FilterOptions filter;
+  if (!options.filter.empty()) tex::parseFilterMode(options.filter, filter.mode);
+  Scene scene = buildScene(desc, filter);
+
+  ProgressReporter progress("render", !options.quiet);
+  RenderStats stats;
+  const Film film = renderScene(scene, stats, [&](double f) { progress.update(f); });
+  progress.finish();
+
+  if (ext == ".png") {
+    writePreviewPng(out, film, options.exposure);
+  } else {
+    writeExr(out, film, scene.output.aovs, scene.output.half);
+    if (options.preview) {
+      writePreviewPng(std::filesystem::path(out).replace_extension(".png").string(), film,
+                      options.exposure);
+    }
+  }
+  if (!options.statsJson.empty()) writeStats(options.statsJson, stats);
+  if (!options.lodPng.empty()) {
+    // Colour scale: MIP levels 0 .. the highest level any pixel uses (at least 1).
+    float maxLevel = 1.0f;
+    for (float l : film.plane(Aov::MipLevel)) maxLevel = std::max(maxLevel, l);
+    writeLodPng(options.lodPng, film, maxLevel, filter.maxAnisotropy);
+  }
+  if (!options.quiet) {
+    std::fprintf(stderr, "wrote %s (%dx%d, %d spp, %.2f s, %.3g paths/s, %d threads)\n",
+                 out.c_str(), film.width, film.height, stats.spp, stats.seconds,
+                 stats.seconds > 0 ? stats.paths / stats.seconds : 0.0, stats.threads);
+  }
+  return 0;
+}
+
+}  // namespace tessera

@@ -1,0 +1,28 @@
+// glTF 2.0 (.gltf with external or embedded buffers, and binary .glb) loading.
+#pragma once
+
+#include "tessera/geometry/mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace tessera {
+
+// Loads the default scene (else scene 0, else every root node) of a glTF file into one mesh in
+// scene space: every primitive of mode TRIANGLES (also strips and fans) reachable through the
+// node hierarchy, with node transforms (matrix or TRS) accumulated; a mesh used by several
+// nodes is instanced by copying. Reads POSITION, NORMAL (by the inverse transpose), TEXCOORD_0
+// (already top-left, unchanged), COLOR_0 (vec3/vec4, float or normalised u8/u16; alpha
+// dropped) and u8/u16/u32 indices or non-indexed vertices. Materials become importedMaterials
+// in file order: baseColorFactor -> diffuse, baseColorTexture's image URI -> diffuseMap
+// (resolved relative to the file; embedded images are not decoded: diffuseMap stays empty
+// with a warning), emissiveFactor (x KHR_materials_emissive_strength) -> emission.
+// Image pixels are never decoded here; the texturing module loads them.
+//
+// Format is detected from the content ("glTF" magic = binary). Throws InputError for missing
+// files, parse errors, invalid references or data, Draco/meshopt-compressed files, or a scene
+// without any usable triangle primitive. Skipped primitives (points, lines) and other non-fatal
+// problems go to `warnings` (stderr when null). Degenerate triangles are removed.
+TriangleMesh loadGltf(const std::string& path, std::vector<std::string>* warnings = nullptr);
+
+}  // namespace tessera

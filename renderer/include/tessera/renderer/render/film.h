@@ -1,0 +1,48 @@
+// The film: per-pixel means of the beauty and the AOVs (render/aov.h), stored as planar float
+// images: the beauty as RGB, each AOV channel as one plane of width x height floats.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <span>
+#include <vector>
+
+#include "tessera/renderer/render/aov.h"
+
+namespace tessera {
+
+struct Film {
+  int width = 0, height = 0;
+  std::vector<glm::vec3> beauty;
+  std::vector<float> aovs;  // kAovFloats planes in table order (AovInfo::offset + channel)
+
+  Film() = default;
+  Film(int w, int h)
+      : width(w),
+        height(h),
+        beauty(static_cast<std::size_t>(w) * h),
+        aovs(static_cast<std::size_t>(kAovFloats) * beauty.size(), 0.0f) {}
+  std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
+
+  // One channel of an AOV (channel 0 of a one-float AOV; layer k of the masks).
+  std::span<float> plane(Aov aov, int channel = 0) {
+    return {aovs.data() + planeStart(aov, channel), beauty.size()};
+  }
+  std::span<const float> plane(Aov aov, int channel = 0) const {
+    return {aovs.data() + planeStart(aov, channel), beauty.size()};
+  }
+  // A three-float AOV (albedo, normal) at pixel i.
+  glm::vec3 vec3(Aov aov, std::size_t i) const {
+    return {plane(aov, 0)[i], plane(aov, 1)[i], plane(aov, 2)[i]};
+  }
+  void setVec3(Aov aov, std::size_t i, const glm::vec3& v) {
+    for (int c = 0; c < 3; ++c) plane(aov, c)[i] = v[c];
+  }
+
+ private:
+  std::size_t planeStart(Aov aov, int channel) const {
+    return static_cast<std::size_t>(aovInfo(aov).offset + channel) * beauty.size();
+  }
+};
+
+}  // namespace tessera

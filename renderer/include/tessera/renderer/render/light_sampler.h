@@ -1,0 +1,42 @@
+// All the scene's lights behind one interface for next-event estimation: the declared lights
+// (scene/light_types.h: point, spot, directional, environment) and every emissive triangle
+// (Scene::emitters, area lights). A light is chosen with probability proportional to an
+// estimate of its power. Each kind's record and sampling are in render/lights.h.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <vector>
+
+#include "tessera/renderer/render/distribution.h"
+#include "tessera/renderer/render/environment_light.h"
+#include "tessera/renderer/render/lights.h"
+#include "tessera/renderer/scene/scene.h"
+
+namespace tessera {
+
+class LightSampler {
+ public:
+  // Reads the scene's lights and emitters (assigned by buildScene); the scene is not changed.
+  explicit LightSampler(const Scene& scene);
+
+  bool empty() const { return lights_.empty(); }
+  bool sample(const glm::vec3& p, float uSelect, const glm::vec2& u, LightSample& out) const;
+  // Solid-angle pdf that sample() would produce for hitting emissive triangle `emitter`
+  // (a Scene::emitters index) from p, landing at q with geometric normal n.
+  float pdfArea(int emitter, const glm::vec3& p, const glm::vec3& q, const glm::vec3& n) const;
+  float pdfEnvironment(const glm::vec3& direction) const;
+  const EnvironmentLight* environment() const { return environment_.get(); }
+  // Emitted radiance of an area light seen from direction wo (zero on its back side).
+  glm::vec3 areaRadiance(int emitter, const glm::vec3& n, const glm::vec3& wo) const;
+
+ private:
+  std::vector<LightRecord> lights_;  // declared lights in file order, then the emitters
+  int firstEmitter_ = 0;             // lights_ index of Scene::emitters[0]
+  Distribution1D selection_;
+  std::unique_ptr<EnvironmentLight> environment_;
+  int environmentIndex_ = -1;
+};
+
+}  // namespace tessera

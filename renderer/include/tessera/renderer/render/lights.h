@@ -1,0 +1,137 @@
+// The renderer's side of each light kind (scene/light_types.h and Scene::emitters): the flat
+// record LightSampler keeps per light, each kind's record + power estimate (makeLight), and
+// each kind's sampling, inline for LightSampler::sample's switch (no virtual calls, no
+// allocation per sample).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+#include "tessera/renderer/scene/light_types.h"
+#include "tessera/renderer/scene/scene.h"
+#include "tessera/core/frame.h"
+#include "tessera/core/math.h"
+
+namespace tessera {
+
+struct LightSample {
+  glm::vec3 direction{0.0f};  // unit, from the shading point towards the light
+  float distance = 0.0f;      // to the light point (infinity for distant lights)
+  glm::vec3 radiance{0.0f};   // arriving radiance (or intensity / d² for point lights)
+  float pdf = 0.0f;           // solid angle, selection probability included
+  bool delta = false;         // point light / sharp directional: no MIS
+};
+
+enum class LightRecordKind : uint8_t { Point, Spot, Directional, Environment, Triangle };
+
+// One light as the sampler stores it; which fields matter depends on the kind.
+struct LightRecord {
+  LightRecordKind kind = LightRecordKind::Point;
+  glm::vec3 position{0.0f};   // point, spot
+  glm::vec3 direction{0.0f};  // directional: towards the light; spot: where it points
+  glm::vec3 power{0.0f};      // intensity, radiance or emission
+  glm::vec3 p0{0.0f}, e1{0.0f}, e2{0.0f}, normal{0.0f};  // triangle
+  float area = 0.0f;                                     // triangle
+  float cosMax = 1.0f;                                   // directional cone
+  float spotScale = 0.0f, spotOffset = 0.0f;  // spot falloff: clamp(cos θ · scale + offset)²
+};
+
+// A record and its power estimate (relative selection weight; the scene radius sizes
+// distant lights).
+struct LightEntry {
+  LightRecord record;
+  float weight = 0.0f;
+};
+
+LightEntry makeLight(const PointLight& d, float sceneRadius);
+LightEntry makeLight(const SpotLight& d, float sceneRadius);
+LightEntry makeLight(const DirectionalLight& d, float sceneRadius);
+LightEntry makeLight(const AreaEmitter& e);
+// The environment's weight needs its sampler (built by LightSampler from the scene's map).
+LightEntry makeEnvironmentLight(float averageLuminance, float sceneRadius);
+
+namespace lights {
+
+// Towards a point at `position`: direction, distance and 1 / d²; false at the point itself.
+inline bool towardsPoint(const glm::vec3& position, const glm::vec3& p, LightSample& out,
+                         float& invDistance2) {
+  const glm::vec3 d = position - p;
+  const float dist2 = glm::dot(d, d);
+  if (dist2 <= 0.0f) return false;
+  const float invDistance = fastRsqrt(dist2);
+  out.distance = dist2 * invDistance;
+  out.direction = d * invDistance;
+  invDistance2 = invDistance * invDistance;
+  return true;
+}
+
+inline bool samplePoint(const LightRecord& l, const glm::vec3& p, LightSample& out) {
+  float invDistance2 = 0.0f;
+  if (!towardsPoint(l.position, p, out, invDistance2)) return false;
+  out.radiance = l.power * invDistance2;
+  out.pdf = 1.0f;
+  out.delta = true;
+  return true;
+}
+
+// A point light times KHR_lights_punctual's angular falloff; false outside the outer cone.
+inline bool sampleSpot(const LightRecord& l, const glm::vec3& p, LightSample& out) {
+  float invDistance2 = 0.0f;
+  if (!towardsPoint(l.position, p, out, invDistance2)) return false;
+  const float cosTheta = -glm::dot(out.direction, l.direction);
+  const float a = std::clamp(cosTheta * l.spotScale + l.spotOffset, 0.0f, 1.0f);
+  if (a <= 0.0f) return false;
+  out.radiance = l.power * (invDistance2 * (a * a));
+  out.pdf = 1.0f;
+  out.delta = true;
+  return true;
+}
+
+inline bool sampleDirectional(const LightRecord& l, const glm::vec2& u, LightSample& out) {
+  out.distance = std::numeric_limits<float>::infinity();
+  if (l.cosMax >= 1.0f) {
+    out.direction = l.direction;
+    out.radiance = l.power;
+    out.pdf = 1.0f;
+    out.delta = true;
+    return true;
+  }
+  // Uniform direction in the cone around the light direction.
+  const float cosTheta = 1.0f - u.x * (1.0f - l.cosMax);
+  const float sinTheta = std::sqrt(std::max(0.0f, 1.0f - cosTheta * cosTheta));
+  const float phi = 2.0f * kPi * u.y;
+  const Frame f = Frame::fromNormal(l.direction);
+  out.direction = f.toWorld({sinTheta * std::cos(phi), sinTheta * std::sin(phi), cosTheta});
+  out.radiance = l.power;
+  out.pdf = 1.0f / (2.0f * kPi * (1.0f - l.cosMax));
+  // Only next-event estimation reaches this light (BSDF rays never count it): no MIS.
+  out.delta = true;
+  return true;
+}
+
+inline bool sampleTriangle(const LightRecord& l, const glm::vec3& p, const glm::vec2& u,
+                           LightSample& out) {
+  // Uniform point on the triangle (square-root parametrisation, Turk 1990).
+  const float su = std::sqrt(u.x);
+  const float b1 = 1.0f - su, b2 = u.y * su;
+  const glm::vec3 q = l.p0 + b1 * l.e1 + b2 * l.e2;
+  const glm::vec3 d = q - p;
+  const float dist2 = glm::dot(d, d);
+  if (dist2 <= 0.0f) return false;
+  const float dist = std::sqrt(dist2);
+  out.direction = d * (1.0f / dist);
+  const float cosLight = -glm::dot(out.direction, l.normal);
+  if (cosLight <= 0.0f) return false;  // back side of a one-sided emitter
+  out.distance = dist;
+  out.radiance = l.power;
+  out.pdf = dist2 / (cosLight * l.area);
+  out.delta = false;
+  return true;
+}
+
+}  // namespace lights
+
+}  // namespace tessera

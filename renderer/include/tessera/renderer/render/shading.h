@@ -1,0 +1,56 @@
+// Evaluating a scene material at a surface hit: texture lookups with the hit's footprint,
+// normal and bump maps, layer masks (texture, vertex colour, ambient occlusion, cavity,
+// curvature, normal direction) and the top-down layer blend — the result is one mat::Bsdf in a
+// shading frame, plus the mask values for the mask AOVs.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <array>
+
+#include "tessera/renderer/render/differentials.h"
+#include "tessera/renderer/render/sampler.h"
+#include "tessera/renderer/render/surface_hit.h"
+#include "tessera/renderer/scene/scene.h"
+#include "tessera/materials/ambient_occlusion.h"
+#include "tessera/materials/bsdf.h"
+
+namespace tessera {
+
+struct ShadingContext {
+  const Scene& scene;
+  const SurfaceHit& hit;
+  glm::vec3 normal;                           // shading normal, flipped to the viewer's side
+  glm::vec3 geometricNormal;                  // flipped to the viewer's side
+  const SurfaceDifferentials* differentials;  // null: no footprint (zero derivatives)
+  const mat::SceneQuery* query;               // for ambient-occlusion masks (may be null: AO = 1)
+  PathSampler* sampler;                       // for ambient-occlusion rays
+};
+
+struct ShadedSurface {
+  mat::Bsdf bsdf;
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};          // final shading normal (world, viewer's side)
+  std::array<float, mat::kMaxLayers> masks{};  // per layer, bottom to top (base = 1)
+  // The values of the last ambient-occlusion and cavity/curvature masks evaluated (layers
+  // bottom to top, a mask's multiply chain before the mask), if any (scene/layer_mask.h).
+  float ambientOcclusion = 1.0f;
+  float cavity = 0.0f;
+};
+
+ShadedSurface shadeSurface(const Material& material, const ShadingContext& ctx);
+
+// Materials whose BSDF is the same at every hit but for the vertex-colour tint: one layer, no
+// texture input, not emissive. For them `constantBsdf` gives that BSDF (untinted) once, and
+// shadeConstant gives at a hit exactly what shadeSurface would, without evaluating inputs.
+bool constantBsdf(const Material& material, mat::Bsdf& out);
+inline ShadedSurface shadeConstant(const mat::Bsdf& bsdf, const glm::vec3& vertexColor,
+                                   const glm::vec3& facingNormal) {
+  ShadedSurface out;
+  out.bsdf = bsdf;
+  out.bsdf.baseColor = glm::clamp(bsdf.baseColor * vertexColor, 0.0f, 1.0f);
+  out.normal = facingNormal;
+  out.masks[0] = 1.0f;
+  return out;
+}
+
+}  // namespace tessera

@@ -1,0 +1,188 @@
+// Layer masks (docs/scene-format.md, "layered"): where a layer of a layered material covers
+// the ones below. A mask is a source — one of the alternatives of MaskSource, each defined
+// here with its JSON `type`, its parameters, its parsing and validation (layer_mask.cpp) and its
+// value at a hit — followed by the operators of mat::MaskOps (invert, bias, contrast,
+// threshold) and optionally multiplied by a second mask.
+//
+// Adding a mask source: a struct below (kType, parameters, parse, evaluate; kReadsCurvature if
+// it reads the mesh curvature; a `texture` member is a texture slot for forEachTexture), its
+// name in the MaskSource variant, and its parse/evaluate bodies in layer_mask.cpp.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <concepts>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <variant>
+#include <vector>
+
+#include "tessera/renderer/scene/json_reader.h"
+#include "tessera/renderer/scene/texture_ref.h"
+#include "tessera/materials/ambient_occlusion.h"
+#include "tessera/materials/layering.h"
+#include "tessera/texturing/texture.h"
+
+namespace tessera {
+
+struct Scene;
+class PathSampler;
+
+// What a mask may read at a surface hit.
+struct MaskHit {
+  const Scene& scene;
+  tex::Footprint footprint;  // texture lookups
+  glm::vec3 vertexColor;
+  glm::vec3 position;
+  glm::vec3 geometricNormal;            // flipped to the viewer's side
+  glm::vec3 normal;                     // shading normal, flipped to the viewer's side
+  const std::vector<float>* curvature;  // per vertex of the hit mesh (empty: none)
+  glm::uvec3 triangle;                  // the hit triangle's vertices
+  glm::vec2 barycentrics;               // of vertices 1 and 2
+  const mat::SceneQuery* query;         // ambient-occlusion rays (null: AO = 1)
+  PathSampler* sampler;                 // ... and their random numbers (null: AO = 1)
+
+  glm::vec4 texture(int index) const;   // the texture's filtered value at the footprint
+  float interpolatedCurvature() const;  // mean curvature at the hit (0 without curvature)
+};
+
+// Values some sources leave for the AOVs: the last ambient-occlusion and cavity/curvature
+// values evaluated.
+struct MaskReadings {
+  float ambientOcclusion = 1.0f;
+  float cavity = 0.0f;
+};
+
+// What parsing a mask source needs from the material parser.
+class MaskParseContext {
+ public:
+  // The texture named by the required string `key`, checked against the declared textures.
+  virtual TextureRef texture(JsonObject& o, const std::string& key) const = 0;
+  // A channel: 0..3 or one of "r", "g", "b", "a" (0 when absent).
+  virtual int channel(JsonObject& o, const std::string& key) const = 0;
+
+ protected:
+  ~MaskParseContext() = default;
+};
+
+// "constant": {"value": v} (default 1).
+struct ConstantMask {
+  static constexpr std::string_view kType = "constant";
+  static constexpr bool kReadsCurvature = false;
+  float value = 1.0f;
+  static ConstantMask parse(JsonObject& o, const MaskParseContext& ctx);
+  float evaluate(const MaskHit& hit, MaskReadings& readings) const;
+};
+
+// "texture": {"texture": name, "channel": c} — one channel of a texture (default r).
+struct TextureMask {
+  static constexpr std::string_view kType = "texture";
+  static constexpr bool kReadsCurvature = false;
+  TextureRef texture;
+  int channel = 0;
+  static TextureMask parse(JsonObject& o, const MaskParseContext& ctx);
+  float evaluate(const MaskHit& hit, MaskReadings& readings) const;
+};
+
+// "vertex_color": {"channel": c} — one channel of the vertex colour (alpha, c = 3: 1).
+struct VertexColorMask {
+  static constexpr std::string_view kType = "vertex_color";
+  static constexpr bool kReadsCurvature = false;
+  int channel = 0;
+  static VertexColorMask parse(JsonObject& o, const MaskParseContext& ctx);
+  float evaluate(const MaskHit& hit, MaskReadings& readings) const;
+};
+
+// "ao": {"radius": r > 0 (default 1), "rays": 1..256 (default 8)} — ambient occlusion at the
+// hit (mat::ambientOcclusion); draws `rays` uniform2 numbers from the path's sampler.
+struct AmbientOcclusionMask {
+  static constexpr std::string_view kType = "ao";
+  static constexpr bool kReadsCurvature = false;
+  float radius = 1.0f;
+  int rays = 8;
+  static AmbientOcclusionMask parse(JsonObject& o, const MaskParseContext& ctx);
+  float evaluate(const MaskHit& hit, MaskReadings& readings) const;
+};
+
+// "cavity": {"scale": s} — concave parts: clamp(-H x s, 0, 1) with H the mean curvature.
+struct CavityMask {
+  static constexpr std::string_view kType = "cavity";
+  static constexpr bool kReadsCurvature = true;
+  float scale = 1.0f;  // curvature (1/length) -> mask units
+  static CavityMask parse(JsonObject& o, const MaskParseContext& ctx);
+  float evaluate(const MaskHit& hit, MaskReadings& readings) const;
+};
+
+// "curvature": {"scale": s} — convex parts: clamp(H x s, 0, 1).
+struct CurvatureMask {
+  static constexpr std::string_view kType = "curvature";
+  static constexpr bool kReadsCurvature = true;
+  float scale = 1.0f;
+  static CurvatureMask parse(JsonObject& o, const MaskParseContext& ctx);
+  float evaluate(const MaskHit& hit, MaskReadings& readings) const;
+};
+
+// "normal": {"direction": d} (non-zero, default up) — max(0, n . d/|d|), n the shading normal.
+struct NormalDirectionMask {
+  static constexpr std::string_view kType = "normal";
+  static constexpr bool kReadsCurvature = false;
+  glm::vec3 direction{0.0f, 1.0f, 0.0f};  // unit
+  static NormalDirectionMask parse(JsonObject& o, const MaskParseContext& ctx);
+  float evaluate(const MaskHit& hit, MaskReadings& readings) const;
+};
+
+// The first alternative is the default `type`.
+using MaskSource = std::variant<ConstantMask, TextureMask, VertexColorMask, AmbientOcclusionMask,
+                                CavityMask, CurvatureMask, NormalDirectionMask>;
+
+// An owned optional value that copies with its owner (a copied material gets its own mask
+// chain, whose texture indices the scene builder then resolves).
+template <class T>
+class DeepCopied {
+ public:
+  DeepCopied() = default;
+  explicit DeepCopied(T value) : p_(std::make_unique<T>(std::move(value))) {}
+  DeepCopied(const DeepCopied& o) : p_(o.p_ ? std::make_unique<T>(*o.p_) : nullptr) {}
+  DeepCopied(DeepCopied&&) noexcept = default;
+  DeepCopied& operator=(const DeepCopied& o) {
+    if (this != &o) p_ = o.p_ ? std::make_unique<T>(*o.p_) : nullptr;
+    return *this;
+  }
+  DeepCopied& operator=(DeepCopied&&) noexcept = default;
+  explicit operator bool() const { return p_ != nullptr; }
+  T& operator*() const { return *p_; }
+  T* get() const { return p_.get(); }
+
+ private:
+  std::unique_ptr<T> p_;
+};
+
+struct MaskInput {
+  MaskSource source;
+  mat::MaskOps ops;
+  DeepCopied<MaskInput> multiply;  // optional second mask
+};
+
+// Parses a mask object: "type" (one of the sources' kType), the source's parameters, the
+// operators (invert, bias, contrast, threshold, softness) and an optional "multiply" mask.
+MaskInput parseMask(JsonObject o, const MaskParseContext& ctx);
+
+// Whether any mask down the chain reads the mesh curvature.
+bool readsCurvature(const MaskInput& mask);
+
+// fn(TextureRef&) for the texture of every source down the chain that has one, outer first.
+template <class Mask, class Fn>
+requires std::same_as<std::remove_const_t<Mask>, MaskInput>
+void forEachTexture(Mask& mask, Fn&& fn) {
+  for (Mask* k = &mask; k; k = k->multiply.get()) {
+    std::visit(
+        [&](auto& source) {
+          if constexpr (requires { source.texture; }) fn(source.texture);
+        },
+        k->source);
+  }
+}
+
+}  // namespace tessera

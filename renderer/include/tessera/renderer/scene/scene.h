@@ -1,0 +1,65 @@
+// The renderable scene: world-space meshes, resolved materials, loaded textures and lights.
+// Built from a SceneDesc by buildScene(); immutable while rendering.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tessera/geometry/mesh.h"
+#include "tessera/renderer/scene/material.h"
+#include "tessera/renderer/scene/scene_desc.h"
+#include "tessera/texturing/texture.h"
+
+namespace tessera {
+
+struct SceneTexture {
+  std::string name;
+  std::shared_ptr<const tex::Texture> image;
+  tex::FilterOptions filter;
+};
+
+// One shape in world space. triangleMaterial holds a scene material index per triangle.
+struct Shape {
+  std::string jsonPath;
+  TriangleMesh mesh;
+  std::vector<int> triangleMaterial;
+  int emitterOffset = -1;            // first Scene::emitters index of this shape, or -1
+  std::vector<int> triangleEmitter;  // per triangle: Scene::emitters index or -1; empty = none
+  std::vector<float> curvature;      // per vertex mean curvature (when a material needs it)
+};
+
+// One emissive triangle of positive area: an area light, in world space.
+struct AreaEmitter {
+  int shape = -1, triangle = -1;
+  glm::vec3 p0{0.0f}, e1{0.0f}, e2{0.0f};  // vertex 0 and the edges to vertices 1 and 2
+  glm::vec3 normal{0.0f};                  // unit, counter-clockwise front (the emitting side)
+  float area = 0.0f;
+  glm::vec3 emission{0.0f};  // radiance leaving the front side
+};
+
+struct Scene {
+  std::string fileName;
+  CameraDesc camera;
+  RenderSettings render;
+  OutputSettings output;
+  std::vector<SceneTexture> textures;
+  std::vector<Material> materials;
+  std::vector<Shape> shapes;
+  std::vector<LightDecl> lights;      // declared lights (light_types.h), in file order
+  std::vector<AreaEmitter> emitters;  // emissive triangles, shape by shape, triangle order
+  std::shared_ptr<const tex::Texture> environmentMap;  // for the environment light, if any
+  glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
+};
+
+// Loads meshes and textures, resolves names and assigns the emitters. Throws InputError naming
+// the key at fault. `defaultFilter` applies to textures without their own "filter".
+Scene buildScene(const SceneDesc& desc, const tex::FilterOptions& defaultFilter);
+
+// (Re)builds Scene::emitters and each shape's triangleEmitter / emitterOffset from the meshes
+// and materials; buildScene() calls it, code that edits meshes afterwards calls it again.
+void assignEmitters(Scene& scene);
+
+}  // namespace tessera

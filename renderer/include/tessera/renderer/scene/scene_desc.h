@@ -1,0 +1,89 @@
+// The scene as described by the JSON file (format v1, docs/scene-format.md): plain data, with
+// file paths already resolved against the scene's directory. Building it into something
+// renderable happens in scene_builder.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tessera/geometry/subdivision.h"
+#include "tessera/renderer/scene/light_types.h"
+#include "tessera/renderer/scene/material.h"
+#include "tessera/renderer/scene/shape_types.h"
+#include "tessera/renderer/scene/texture_types.h"
+#include "tessera/texturing/texture.h"
+
+namespace tessera {
+
+struct CameraDesc {
+  glm::vec3 position{0.0f, 1.0f, 5.0f};
+  glm::vec3 lookAt{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fovYDegrees = 40.0f;
+  int width = 640, height = 480;
+  float aperture = 0.0f;       // lens radius in scene units; 0 = pinhole
+  float focusDistance = 0.0f;  // 0 = distance to look_at
+};
+
+struct RenderSettings {
+  int spp = 16;
+  int maxDepth = 8;  // maximum number of bounces (scattering events) along a path
+  uint64_t seed = 0;
+  int threads = 0;      // 0 = all cores
+  bool shadows = true;  // false: look-development mode (shadow rays never blocked)
+};
+
+struct OutputSettings {
+  std::string path;  // .exr (or .png); empty = decided by the CLI
+  std::vector<std::string> aovs{"beauty"};
+  bool half = false;
+};
+
+struct TextureDecl {
+  std::string name;
+  TextureSource source;   // image file or procedural (texture_types.h)
+  std::string jsonPath;   // e.g. "textures.wood" (for error messages)
+  tex::TextureDesc desc;  // wrap modes; the colour space is the source's
+  std::string filter;     // filter mode name; empty = global default
+};
+
+// One displacement layer of a subdivided shape (texture by name; resolved by the builder).
+struct DisplacementDecl {
+  std::string texture;
+  int channel = 0;
+  float scale = 1.0f;
+  float midlevel = 0.5f;
+};
+
+struct ShapeDecl {
+  ShapeSource source;    // mesh file or built-in (shape_types.h)
+  std::string jsonPath;  // e.g. "shapes[2]"
+  std::string material;  // empty = the mesh file's materials, or the default grey
+  glm::mat4 transform{1.0f};
+  bool flipNormals = false;  // reverse winding and normals (e.g. to light a room from inside)
+  bool subdivided = false;   // tessellated with OpenSubdiv (geometry/subdivision.h)
+  SubdivisionDesc subdivision;
+  std::vector<DisplacementDecl> displacement;
+};
+
+struct LightDecl {
+  LightKind kind;  // point, spot, directional or environment (light_types.h)
+  std::string jsonPath;
+};
+
+struct SceneDesc {
+  std::string fileName;  // for messages
+  std::string baseDir;
+  CameraDesc camera;
+  RenderSettings render;
+  OutputSettings output;
+  std::vector<TextureDecl> textures;
+  std::vector<Material> materials;  // texture names not yet resolved
+  std::vector<ShapeDecl> shapes;
+  std::vector<LightDecl> lights;
+};
+
+}  // namespace tessera

@@ -1,0 +1,348 @@
+#include "tessera/renderer/render/path_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tessera/materials/microfacet.h"
+
+namespace tessera {
+
+namespace {
+
+float powerHeuristic(float a, float b) {
+  const float a2 = a * a, b2 = b * b;
+  return a2 + b2 > 0.0f ? a2 / (a2 + b2) : 0.0f;
+}
+
+float maxComponent(const glm::vec3& v) {
+  return std::max({v.x, v.y, v.z});
+}
+
+// Ambient-occlusion rays for materials go through Embree, counted with the path's rays.
+class EmbreeQuery : public mat::SceneQuery {
+ public:
+  EmbreeQuery(const EmbreeScene& embree, uint32_t& rays) : embree_(embree), rays_(rays) {}
+  bool occluded(const glm::vec3& origin, const glm::vec3& dir, float maxDistance) const override {
+    ++rays_;
+    return embree_.occluded(origin, dir, maxDistance);
+  }
+
+ private:
+  const EmbreeScene& embree_;
+  uint32_t& rays_;
+};
+
+// Shadow ray of a next-event sample, shortened at the light end by a relative epsilon.
+Ray shadowRay(const SurfaceHit& hit, const LightSample& ls) {
+  Ray r;
+  r.origin = offsetRayOrigin(hit.position, hit.geometricNormal, ls.direction);
+  r.direction = ls.direction;
+  r.tMax = std::isinf(ls.distance) ? ls.distance : ls.distance * (1.0f - 1e-4f);
+  return r;
+}
+
+// The end of every scattering vertex: the path leaves `hit` along the unit direction wi, one
+// bounce deeper, through Russian roulette after three bounces (survival probability from the
+// throughput). Returns whether it goes on.
+inline bool leaveVertex(PathState& path, const SurfaceHit& hit, const glm::vec3& wi,
+                        PathSampler& sampler) {
+  path.previous = hit.position;
+  path.ray.origin = offsetRayOrigin(hit.position, hit.geometricNormal, wi);
+  path.ray.direction = wi;
+  path.ray.tMax = std::numeric_limits<float>::infinity();
+  ++path.depth;
+  if (path.depth > 3) {
+    const float q = std::min(0.95f, maxComponent(path.beta));
+    if (q <= 0.0f || sampler.uniform() >= q) return false;
+    path.beta *= 1.0f / q;
+  }
+  return maxComponent(path.beta) > 0.0f;
+}
+
+}  // namespace
+
+PathIntegrator::PathIntegrator(const Scene& scene, const EmbreeScene& embree,
+                               const LightSampler& lights, const Camera& camera,
+                               const IntegratorSettings& settings)
+    : scene_(scene), embree_(embree), lights_(lights), camera_(camera), settings_(settings) {
+  for (const Material& m : scene.materials) {
+    mat::Bsdf b;
+    const bool constant = constantBsdf(m, b);
+    constantBsdfs_.push_back(constant ? std::optional<mat::Bsdf>(b) : std::nullopt);
+    lambertMaterials_.push_back(settings.lambertVertices && constant && mat::isLambertOnly(b) &&
+                                !m.transmissive);
+  }
+}
+
+bool PathIntegrator::surfaceDifferentials(const Ray& ray, const RayDifferential& rd, bool followRay,
+                                          const SurfaceHit& hit, SurfaceDifferentials& sd) const {
+  glm::vec3 dpdx, dpdy;
+  // Step 1 of render/differentials.h: the ray's own differentials while the path is specular,
+  // otherwise pbrt-v4's camera approximation.
+  const bool ok = followRay
+                      ? transferToSurface(ray, rd, hit.position, hit.geometricNormal, dpdx, dpdy)
+                      : camera_.approximateDpDxy(hit.position, hit.geometricNormal,
+                                                 settings_.differentialScale, dpdx, dpdy);
+  if (!ok) return false;
+  const Shape& shape = scene_.shapes[hit.shape];
+  const glm::uvec3 tri = shape.mesh.triangles[hit.triangle];
+  const glm::vec3 n = shape.mesh.normals.empty()
+                          ? hit.shadingNormal
+                          : interpolateAt(shape.mesh.normals, tri, hit.barycentrics);
+  sd = attributeDifferentials(shape.mesh, tri, dpdx, dpdy, n);
+  return true;
+}
+
+void PathIntegrator::directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf,
+                                 const Frame& frame, const glm::vec3& woLocal,
+                                 const LightSample& ls, ShadowQuery& shadow) const {
+  // Next-event estimation: one light chosen by power, one point/direction on it. The shadow
+  // ray is left to the caller (one by one, or as a packet), which keeps `contribution` only
+  // when the segment is unoccluded.
+  const glm::vec3 wiLocal = frame.toLocal(ls.direction);
+  const glm::vec3 f = mat::evalBsdf(bsdf, woLocal, wiLocal);
+  if (maxComponent(f) <= 0.0f) return;
+  const float cosTheta = std::abs(wiLocal.z);
+  const float weight =
+      ls.delta ? 1.0f : powerHeuristic(ls.pdf, mat::pdfBsdf(bsdf, woLocal, wiLocal));
+  shadow.contribution = f * ls.radiance * (cosTheta * weight / ls.pdf);
+  shadow.test = settings_.shadows;
+  if (shadow.test) shadow.ray = shadowRay(hit, ls);
+}
+
+void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& s, const Ray& ray,
+                                    const SurfaceDifferentials* sd, PathResult& result) const {
+  result.setAov(Aov::Albedo, mat::albedoOf(s.bsdf));
+  result.setAov(Aov::Normal, s.normal);
+  result.setAov(Aov::Depth, glm::dot(hit.position - ray.origin, camera_.forward()));
+  static_assert(aovInfo(Aov::Mask).floats == mat::kMaxLayers);
+  std::copy(s.masks.begin(), s.masks.end(), result.aov(Aov::Mask));
+  result.setAov(Aov::AmbientOcclusion, s.ambientOcclusion);
+  result.setAov(Aov::Cavity, s.cavity);
+  // Level-of-detail AOVs: the material's first texture (scene/material.h, forEachTexture order).
+  const Material& m = scene_.materials[hit.material];
+  if (!m.usesTextures || !sd) return;
+  bool found = false;
+  forEachTexture(m, [&](const TextureRef& r) {
+    if (found || r.index < 0) return;
+    found = true;
+    const SceneTexture& t = scene_.textures[r.index];
+    const tex::FootprintLod lod = tex::footprintLod(*t.image, footprintAt(hit.uv, *sd), t.filter);
+    result.setAov(Aov::MipLevel, lod.mipLevel);
+    result.setAov(Aov::Anisotropy, lod.anisotropy);
+  });
+}
+
+PathResult PathIntegrator::trace(Ray ray, RayDifferential rd, PathSampler& sampler) const {
+  PathResult result;
+  tracePacket(&ray, &rd, &sampler, 1, &result);
+  return result;
+}
+
+void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, PathSampler* samplers,
+                                 int count, PathResult* results) const {
+  std::array<PathState, kPacketSize> paths;
+  std::array<int, kPacketSize> live;  // indices of the paths still going, in order
+  for (int i = 0; i < count; ++i) {
+    paths[i] = PathState(rays[i], rds[i]);
+    results[i] = PathResult{};
+    live[i] = i;
+  }
+  RayPacket segments, shadowRays;
+  std::array<RayHit, kPacketSize> hits;
+  std::array<SurfaceHit, kPacketSize> surfaces;
+  std::array<LightSample, kPacketSize> lightSamples;
+  std::array<bool, kPacketSize> lightFound;
+  std::array<bool, kPacketSize> found, blocked;
+  std::array<int, kPacketSize> shadowOwner;
+  std::array<glm::vec3, kPacketSize> shadowContribution;
+  // One round per path vertex: the next segment of every live path as one Embree packet, the
+  // vertices (hit reconstruction and light sample for all of them first, then each vertex
+  // shaded on its own), then the vertices' shadow rays as one packet (both packets compacted to
+  // the live paths). The camera rays of the first round are coherent (one pixel) and go with
+  // Embree's coherent flag; later rounds, and all shadow rays, leave from scattered points in
+  // scattered directions and go as incoherent packets (Embree's coherent mode is slower on
+  // them), which Embree still traces faster than single rays.
+  int liveCount = count;
+  for (bool coherent = true; liveCount > 0; coherent = false) {
+    for (int j = 0; j < liveCount; ++j) segments.set(j, paths[live[j]].ray);
+    embree_.intersectPacket(segments, liveCount, coherent, hits.data(), found.data());
+    int shadowCount = 0, next = 0;
+    // Hit reconstruction and the next-event light sample of all vertices first: independent
+    // short loop iterations, whose dependent loads and square roots the CPU overlaps across
+    // vertices; the other steps of scatter are not staged this way (their state is large and
+    // they are long). The light sample takes the vertex's first three random numbers, used or
+    // not.
+    for (int j = 0; j < liveCount; ++j) {
+      if (!found[j]) continue;
+      surfaces[j] = makeSurfaceHit(scene_, hits[j]);
+      PathSampler& sampler = samplers[live[j]];
+      const float uSelect = sampler.uniform();
+      const glm::vec2 u = sampler.uniform2();
+      lightFound[j] = lights_.sample(surfaces[j].position, uSelect, u, lightSamples[j]);
+    }
+    for (int j = 0; j < liveCount; ++j) {
+      const int i = live[j];
+      ++results[i].rays;
+      ShadowQuery shadow;
+      const LightSample* light = lightFound[j] ? &lightSamples[j] : nullptr;
+      const bool more =
+          found[j] && lambertMaterials_[surfaces[j].material]
+              ? scatterLambert(paths[i], surfaces[j], light, samplers[i], results[i], shadow)
+              : scatter(paths[i], found[j], surfaces[j], light, samplers[i], results[i], shadow);
+      if (shadow.test) {
+        shadowRays.set(shadowCount, shadow.ray);
+        shadowOwner[shadowCount] = i;
+        shadowContribution[shadowCount++] = shadow.contribution;
+      } else {
+        results[i].radiance += shadow.contribution;
+      }
+      if (more) live[next++] = i;
+    }
+    liveCount = next;
+    embree_.occludedPacket(shadowRays, shadowCount, /*coherent=*/false, blocked.data());
+    for (int k = 0; k < shadowCount; ++k) {
+      PathResult& r = results[shadowOwner[k]];
+      ++r.rays;
+      if (!blocked[k]) r.radiance += shadowContribution[k];
+    }
+  }
+}
+
+ShadedSurface PathIntegrator::shade(const Material& material, const SurfaceHit& hit,
+                                    const glm::vec3& nsFacing, const glm::vec3& ng,
+                                    const SurfaceDifferentials* sd, PathSampler& sampler,
+                                    uint32_t& rays) const {
+  if (const auto& constant = constantBsdfs_[hit.material])
+    return shadeConstant(*constant, hit.vertexColor, nsFacing);
+  EmbreeQuery query(embree_, rays);
+  const ShadingContext ctx{scene_, hit, nsFacing, ng, sd, &query, &sampler};
+  return shadeSurface(material, ctx);
+}
+
+bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
+                             const LightSample* light, PathSampler& sampler, PathResult& result,
+                             ShadowQuery& shadow) const {
+  Ray& ray = path.ray;
+  if (!found) {
+    // Escaped: environment emission, MIS-weighted against environment sampling.
+    if (const EnvironmentLight* env = lights_.environment()) {
+      const float w = path.specular
+                          ? 1.0f
+                          : powerHeuristic(path.bsdfPdf, lights_.pdfEnvironment(ray.direction));
+      result.radiance += path.beta * env->radiance(ray.direction) * w;
+    }
+    return false;
+  }
+  const glm::vec3 wo = -ray.direction;
+  if (hit.emitter >= 0) addEmission(path, hit, wo, result);
+  const Material& material = scene_.materials[hit.material];
+  // Two-sided shading: flip both normals towards the viewer -- except for transmissive
+  // materials, whose frame keeps the outward orientation so that wo.z < 0 means "inside".
+  const bool front = glm::dot(hit.geometricNormal, wo) >= 0.0f;
+  const bool flip = !front && !material.transmissive;
+  const glm::vec3 ng = flip ? -hit.geometricNormal : hit.geometricNormal;
+  const glm::vec3 nsFacing = flip ? -hit.shadingNormal : hit.shadingNormal;
+  // Footprint for texture lookups (and dn/dx for specular transfer) from ray differentials.
+  SurfaceDifferentials sd;
+  bool haveDifferentials =
+      material.usesTextures && surfaceDifferentials(ray, path.rd, path.followRay, hit, sd);
+  const ShadedSurface shaded =
+      shade(material, hit, nsFacing, ng, haveDifferentials ? &sd : nullptr, sampler, result.rays);
+  const Frame frame = Frame::fromNormal(shaded.normal);
+  const glm::vec3 woLocal = frame.toLocal(wo);
+  if (path.depth == 0) recordFirstHit(hit, shaded, ray, haveDifferentials ? &sd : nullptr, result);
+  // pbrt-v4 convention: max_depth bounces. Emission at vertex max_depth + 1 still counts (above),
+  // so NEE at vertex max_depth and its MIS partner (the BSDF hit) are always paired.
+  if (path.depth == settings_.maxDepth || material.kind == MaterialKind::Emissive) return false;
+  if (!mat::isPurelySpecular(shaded.bsdf)) {
+    if (light) directLight(hit, shaded.bsdf, frame, woLocal, *light, shadow);
+    shadow.contribution *= path.beta;
+  }
+  // Continue the path by sampling the BSDF.
+  mat::BsdfSample bs;
+  const float uLobe = sampler.uniform();
+  if (!mat::sampleBsdf(shaded.bsdf, woLocal, uLobe, sampler.uniform2(), bs) || bs.pdf <= 0.0f)
+    return false;
+  path.beta *= bs.weight;
+  path.specular = bs.delta;
+  path.bsdfPdf = bs.pdf;
+  const glm::vec3 wi = frame.toWorld(bs.wi);  // unit: orthonormal frame, unit bs.wi
+  // Differentials through a perfectly specular bounce (Igehy 1999); any other lobe hands the
+  // footprint over to the camera approximation for the rest of the path.
+  if (bs.delta && path.followRay && !haveDifferentials)
+    haveDifferentials = surfaceDifferentials(ray, path.rd, true, hit, sd);
+  if (bs.delta && path.followRay && haveDifferentials) {
+    const glm::vec3 facing = woLocal.z >= 0.0f ? shaded.normal : -shaded.normal;
+    if (bs.wi.z * woLocal.z > 0.0f) {
+      path.rd = reflectDifferential(ray.direction, facing, sd, path.rd);
+    } else {
+      const float eta = front ? 1.0f / shaded.bsdf.ior : shaded.bsdf.ior;
+      path.rd = refractDifferential(ray.direction, facing, eta, wi, sd, path.rd);
+    }
+  } else {
+    path.followRay = false;
+  }
+  return leaveVertex(path, hit, wi, sampler);
+}
+
+void PathIntegrator::addEmission(const PathState& path, const SurfaceHit& hit, const glm::vec3& wo,
+                                 PathResult& result) const {
+  const glm::vec3 le = lights_.areaRadiance(hit.emitter, hit.geometricNormal, wo);
+  const float w =
+      path.specular
+          ? 1.0f
+          : powerHeuristic(path.bsdfPdf, lights_.pdfArea(hit.emitter, path.previous, hit.position,
+                                                         hit.geometricNormal));
+  result.radiance += path.beta * le * w;
+}
+
+// scatter() specialised to a constant Lambert BSDF: the same estimator with the same random
+// numbers and the same floating-point operations, hence the same result, without what the
+// general path spends on a BSDF it has to assemble and dispatch on. A Lambert lobe depends only
+// on the z components of the local directions (their cosines with the shading normal), so only
+// those are formed, and the shading frame only to turn the sampled direction into world space.
+bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
+                                    const LightSample* light, PathSampler& sampler,
+                                    PathResult& result, ShadowQuery& shadow) const {
+  const glm::vec3 wo = -path.ray.direction;
+  if (hit.emitter >= 0) addEmission(path, hit, wo, result);
+  // Two-sided shading (never transmissive): the shading normal flipped towards the viewer.
+  const bool front = glm::dot(hit.geometricNormal, wo) >= 0.0f;
+  const glm::vec3 normal = front ? hit.shadingNormal : -hit.shadingNormal;
+  const mat::Bsdf& bsdf = *constantBsdfs_[hit.material];
+  const glm::vec3 albedo = glm::clamp(bsdf.baseColor * hit.vertexColor, 0.0f, 1.0f);
+  if (path.depth == 0) {
+    recordFirstHit(hit, shadeConstant(bsdf, hit.vertexColor, normal), path.ray, nullptr, result);
+  }
+  if (path.depth == settings_.maxDepth) return false;
+  const float cosWo = glm::dot(wo, normal);
+  const bool scatters = luminance(albedo) > 0.0f;
+  // Next-event estimation (directLight with f = albedo / pi and pdf = cos / pi).
+  if (light) {
+    const float cosWi = glm::dot(light->direction, normal);
+    const glm::vec3 f = cosWo > 0.0f && cosWi > 0.0f ? albedo * kInvPi : glm::vec3(0.0f);
+    if (maxComponent(f) > 0.0f) {
+      const float weight = light->delta ? 1.0f : powerHeuristic(light->pdf, cosWi * kInvPi);
+      shadow.contribution = f * light->radiance * (std::abs(cosWi) * weight / light->pdf);
+      shadow.test = settings_.shadows;
+      if (shadow.test) shadow.ray = shadowRay(hit, *light);
+    }
+  }
+  shadow.contribution *= path.beta;
+  // BSDF sampling: a cosine-lobe direction, weight f cos / pdf = albedo. The lobe number is
+  // drawn, as in the general path, to keep the random sequence the same.
+  (void)sampler.uniform();
+  const glm::vec2 u = sampler.uniform2();
+  if (cosWo <= 0.0f || !scatters) return false;
+  const glm::vec3 wiLocal = sampleCosineHemisphere(u);
+  const float pdf = wiLocal.z * kInvPi;
+  if (!(pdf > 0.0f)) return false;
+  path.beta *= albedo;
+  path.specular = false;
+  path.bsdfPdf = pdf;
+  path.followRay = false;
+  return leaveVertex(path, hit, Frame::fromNormal(normal).toWorld(wiLocal), sampler);
+}
+
+}  // namespace tessera

@@ -1,0 +1,236 @@
+#include "tessera/renderer/render/shading.h"
+
+#include <algorithm>
+#include <cmath>
+#include <variant>
+#include <vector>
+
+#include "tessera/materials/layering.h"
+#include "tessera/materials/normal_mapping.h"
+
+namespace tessera {
+
+namespace {
+
+glm::vec4 lookup(const Scene& scene, int texture, const tex::Footprint& fp) {
+  const SceneTexture& t = scene.textures[texture];
+  const tex::Rgba c = tex::sample(*t.image, fp, t.filter);
+  return {c.r, c.g, c.b, c.a};
+}
+
+// A layer's BSDF from its input values alone: what it is before textures, the vertex-colour
+// tint and the clamp of the base colour (which shadeSurface and shadeConstant apply).
+mat::Bsdf inputValues(const SurfaceInputs& s) {
+  mat::Bsdf b;
+  b.baseColor = s.baseColor.value;
+  b.roughness = s.roughness.value;
+  b.metallic = s.metallic.value;
+  b.specular = s.specular.value;
+  b.transmission = s.transmission;
+  b.ior = s.ior;
+  return b;
+}
+
+class SurfaceShader {
+ public:
+  explicit SurfaceShader(const ShadingContext& ctx) : ctx_(ctx) {
+    const Shape& shape = ctx.scene.shapes[ctx.hit.shape];
+    mesh_ = &shape.mesh;
+    tri_ = shape.mesh.triangles[ctx.hit.triangle];
+    footprint_ = ctx.differentials ? footprintAt(ctx.hit.uv, *ctx.differentials) : tex::Footprint{};
+    footprint_.u = ctx.hit.uv.x;
+    footprint_.v = ctx.hit.uv.y;
+  }
+
+  ShadedSurface shade(const Material& m) {
+    ShadedSurface out;
+    if (m.kind == MaterialKind::Emissive) {
+      out.bsdf = mat::makeDiffuse(glm::vec3(0.0f));
+      out.normal = ctx_.normal;
+      out.masks[0] = 1.0f;
+      return out;
+    }
+    if (m.layers.size() == 1) {  // a single surface: nothing to blend
+      out.bsdf = parameters(m.layers[0], true);
+      out.bsdf.energyCompensation = m.energyCompensation;
+      out.normal = shadingNormal(m.layers[0]);
+      if (glm::dot(out.normal, ctx_.geometricNormal) <= 0.0f)
+        out.normal = ctx_.normal;  // maps never flip
+      out.masks[0] = 1.0f;
+      return out;
+    }
+    const bool layered = m.kind == MaterialKind::Layered;
+    std::array<mat::MaterialLayer, mat::kMaxLayers> layers;
+    const int n = static_cast<int>(m.layers.size());
+    const MaskHit maskHit = this->maskHit();
+    MaskReadings readings;
+    for (int i = 0; i < n; ++i) {
+      // mat::blendLayers wants the top layer first; the scene lists them bottom to top.
+      mat::MaterialLayer& l = layers[n - 1 - i];
+      l.bsdf = parameters(m.layers[i], !layered);
+      l.bsdf.energyCompensation = m.energyCompensation;
+      l.normal = shadingNormal(m.layers[i]);
+      l.mask = i == 0 ? 1.0f : maskValue(m.layers[i].mask, maskHit, readings);
+      out.masks[i] = l.mask;
+    }
+    out.ambientOcclusion = readings.ambientOcclusion;
+    out.cavity = readings.cavity;
+    const mat::BlendedSurface blended =
+        mat::blendLayers({layers.data(), static_cast<std::size_t>(n)}, ctx_.normal);
+    out.bsdf = blended.bsdf;
+    out.normal = blended.normal;
+    if (glm::dot(out.normal, ctx_.geometricNormal) <= 0.0f)
+      out.normal = ctx_.normal;  // maps never flip
+    return out;
+  }
+
+ private:
+  float scalar(const ScalarInput& s) const {
+    if (s.texture.index < 0) return s.value;
+    float t = lookup(ctx_.scene, s.texture.index, footprint_)[s.channel];
+    if (s.invert) t = 1.0f - t;
+    return std::clamp(s.value * t, 0.0f, 1.0f);
+  }
+
+  mat::Bsdf parameters(const SurfaceInputs& s, bool vertexColourTints) const {
+    mat::Bsdf b = inputValues(s);
+    glm::vec3 color = b.baseColor;
+    if (s.baseColor.texture.index >= 0)
+      color *= glm::vec3(lookup(ctx_.scene, s.baseColor.texture.index, footprint_));
+    if (vertexColourTints) color *= ctx_.hit.vertexColor;  // glTF: COLOR_0 multiplies base colour
+    b.baseColor = glm::clamp(color, glm::vec3(0.0f), glm::vec3(1.0f));
+    b.roughness = scalar(s.roughness);
+    b.metallic = scalar(s.metallic);
+    b.specular = scalar(s.specular);
+    return b;
+  }
+
+  // dp/du and dp/dv of the hit triangle (zero for degenerate UVs).
+  void surfaceTangents(glm::vec3& dpdu, glm::vec3& dpdv) const {
+    dpdu = dpdv = glm::vec3(0.0f);
+    if (mesh_->uvs.empty()) return;
+    const glm::vec3 e1 = mesh_->positions[tri_.y] - mesh_->positions[tri_.x];
+    const glm::vec3 e2 = mesh_->positions[tri_.z] - mesh_->positions[tri_.x];
+    const glm::vec2 t1 = mesh_->uvs[tri_.y] - mesh_->uvs[tri_.x],
+                    t2 = mesh_->uvs[tri_.z] - mesh_->uvs[tri_.x];
+    const float det = t1.x * t2.y - t1.y * t2.x;
+    if (!(std::abs(det) > 1e-20f)) return;
+    dpdu = (t2.y * e1 - t1.y * e2) / det;
+    dpdv = (t1.x * e2 - t2.x * e1) / det;
+  }
+
+  // The normal map's tangent frame at the hit, around the shading normal n: the mesh's vertex
+  // tangents (glTF TANGENT) when the triangle has them, interpolated and made orthogonal to n
+  // (Gram-Schmidt), the sign chosen so that the bitangent is the one the tangents define,
+  // w cross(N, T) with N the vertex normal, whichever way n faces; otherwise the frame from the
+  // triangle's UVs.
+  mat::TangentFrame tangentFrame(const glm::vec3& n) const {
+    if (!mesh_->tangents.empty()) {
+      const glm::vec4 &t0 = mesh_->tangents[tri_.x], &t1 = mesh_->tangents[tri_.y],
+                      &t2 = mesh_->tangents[tri_.z];
+      const glm::vec2 b = ctx_.hit.barycentrics;
+      const glm::vec3 t(interpolateAt(mesh_->tangents, tri_, b));
+      const glm::vec3 tangent = t - glm::dot(t, n) * n;
+      const float len2 = glm::dot(tangent, tangent);
+      if (t0.w != 0.0f && t1.w != 0.0f && t2.w != 0.0f && len2 > 1e-12f) {
+        const glm::vec3 vertexNormal = mesh_->normals.empty()
+                                           ? ctx_.hit.geometricNormal
+                                           : interpolateAt(mesh_->normals, tri_, b);
+        mat::TangentFrame frame;
+        frame.tangent = tangent / std::sqrt(len2);
+        const glm::vec3 bitangent = t0.w * glm::cross(vertexNormal, frame.tangent);
+        frame.bitangentSign =
+            glm::dot(glm::cross(n, frame.tangent), bitangent) >= 0.0f ? 1.0f : -1.0f;
+        return frame;
+      }
+    }
+    return mat::tangentFromTriangle(mesh_->positions[tri_.x], mesh_->positions[tri_.y],
+                                    mesh_->positions[tri_.z], mesh_->uvs[tri_.x],
+                                    mesh_->uvs[tri_.y], mesh_->uvs[tri_.z], n);
+  }
+
+  glm::vec3 shadingNormal(const SurfaceInputs& s) const {
+    if (s.normalMap.texture.index < 0 && s.bump.texture.index < 0) return ctx_.normal;
+    glm::vec3 n = ctx_.normal;
+    if (s.normalMap.texture.index >= 0 && !mesh_->uvs.empty()) {
+      const glm::vec3 rgb(lookup(ctx_.scene, s.normalMap.texture.index, footprint_));
+      const auto convention = s.normalMap.directX ? mat::NormalMapConvention::DirectX
+                                                  : mat::NormalMapConvention::OpenGL;
+      const glm::vec3 nt =
+          mat::scaleNormalStrength(mat::decodeNormalMap(rgb, convention), s.normalMap.strength);
+      const mat::TangentFrame frame = tangentFrame(n);
+      n = mat::perturbNormal(n, frame.tangent, frame.bitangentSign, nt);
+    }
+    if (s.bump.texture.index >= 0 && !mesh_->uvs.empty()) n = bumped(s.bump, n);
+    const bool finite = std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z);
+    return finite && glm::dot(n, n) > 0.0f ? glm::normalize(n) : ctx_.normal;
+  }
+
+  // Bump mapping: height differences over about half the footprint (pbrt-v4's choice of
+  // du = (|du/dx| + |du/dy|) / 2, or a small constant when the footprint is zero).
+  glm::vec3 bumped(const BumpInput& b, const glm::vec3& n) const {
+    glm::vec3 dpdu, dpdv;
+    surfaceTangents(dpdu, dpdv);
+    const tex::Texture& image = *ctx_.scene.textures[b.texture.index].image;
+    float du = 0.5f * (std::abs(footprint_.dudx) + std::abs(footprint_.dudy));
+    float dv = 0.5f * (std::abs(footprint_.dvdx) + std::abs(footprint_.dvdy));
+    du = std::max(du, 0.5f / image.width());
+    dv = std::max(dv, 0.5f / image.height());
+    tex::Footprint shifted = footprint_;
+    const float h0 = lookup(ctx_.scene, b.texture.index, footprint_)[b.channel];
+    shifted.u = footprint_.u + du;
+    const float hu = lookup(ctx_.scene, b.texture.index, shifted)[b.channel];
+    shifted.u = footprint_.u;
+    shifted.v = footprint_.v + dv;
+    const float hv = lookup(ctx_.scene, b.texture.index, shifted)[b.channel];
+    return mat::bumpNormal(n, dpdu, dpdv, (hu - h0) / du, (hv - h0) / dv, b.strength);
+  }
+
+  MaskHit maskHit() const {
+    return {ctx_.scene,
+            footprint_,
+            ctx_.hit.vertexColor,
+            ctx_.hit.position,
+            ctx_.geometricNormal,
+            ctx_.normal,
+            &ctx_.scene.shapes[ctx_.hit.shape].curvature,
+            tri_,
+            ctx_.hit.barycentrics,
+            ctx_.query,
+            ctx_.sampler};
+  }
+
+  // The mask's source (scene/layer_mask.h) through its operators, times its multiply chain
+  // (evaluated first, so its AO rays draw their random numbers first).
+  static float maskValue(const MaskInput& k, const MaskHit& hit, MaskReadings& readings) {
+    const float second = k.multiply ? maskValue(*k.multiply, hit, readings) : 1.0f;
+    const float raw =
+        std::visit([&](const auto& source) { return source.evaluate(hit, readings); }, k.source);
+    return mat::applyMaskOps(k.ops, raw, second);
+  }
+
+  const ShadingContext& ctx_;
+  const TriangleMesh* mesh_;
+  glm::uvec3 tri_;
+  tex::Footprint footprint_;
+};
+
+}  // namespace
+
+bool constantBsdf(const Material& m, mat::Bsdf& out) {
+  if (m.kind == MaterialKind::Emissive || m.layers.size() != 1 || m.usesTextures) return false;
+  const SurfaceInputs& s = m.layers[0];
+  bool textured = false;
+  forEachTexture(s,
+                 [&](const TextureRef& r) { textured = textured || r.index >= 0 || r.present(); });
+  if (textured) return false;
+  out = inputValues(s);  // the tint and clamp happen in shadeConstant
+  out.energyCompensation = m.energyCompensation;
+  return true;
+}
+
+ShadedSurface shadeSurface(const Material& material, const ShadingContext& ctx) {
+  return SurfaceShader(ctx).shade(material);
+}
+
+}  // namespace tessera

@@ -1,0 +1,147 @@
+// Layer-mask sources: parsing and validation of each alternative, its value at a hit, and the
+// mask object around it (operators, multiply chain) — scene/layer_mask.h.
+#include "tessera/renderer/scene/layer_mask.h"
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
+#include "tessera/renderer/render/sampler.h"
+#include "tessera/renderer/render/surface_hit.h"
+#include "tessera/renderer/scene/scene.h"
+
+namespace tessera {
+
+glm::vec4 MaskHit::texture(int index) const {
+  const SceneTexture& t = scene.textures[index];
+  const tex::Rgba c = tex::sample(*t.image, footprint, t.filter);
+  return {c.r, c.g, c.b, c.a};
+}
+
+float MaskHit::interpolatedCurvature() const {
+  if (curvature->empty()) return 0.0f;
+  const std::vector<float>& c = *curvature;
+  const float b1 = barycentrics.x, b2 = barycentrics.y;
+  return (1.0f - b1 - b2) * c[triangle.x] + b1 * c[triangle.y] + b2 * c[triangle.z];
+}
+
+ConstantMask ConstantMask::parse(JsonObject& o, const MaskParseContext&) {
+  return {static_cast<float>(o.getNumber("value", 1.0))};
+}
+float ConstantMask::evaluate(const MaskHit&, MaskReadings&) const {
+  return value;
+}
+
+TextureMask TextureMask::parse(JsonObject& o, const MaskParseContext& ctx) {
+  TextureMask m;
+  m.texture = ctx.texture(o, "texture");
+  m.channel = ctx.channel(o, "channel");
+  return m;
+}
+float TextureMask::evaluate(const MaskHit& hit, MaskReadings&) const {
+  return hit.texture(texture.index)[channel];
+}
+
+VertexColorMask VertexColorMask::parse(JsonObject& o, const MaskParseContext& ctx) {
+  return {ctx.channel(o, "channel")};
+}
+float VertexColorMask::evaluate(const MaskHit& hit, MaskReadings&) const {
+  return channel < 3 ? hit.vertexColor[channel] : 1.0f;
+}
+
+AmbientOcclusionMask AmbientOcclusionMask::parse(JsonObject& o, const MaskParseContext&) {
+  AmbientOcclusionMask m;
+  m.radius = static_cast<float>(o.getNumber("radius", 1.0));
+  m.rays = o.getInt("rays", 8);
+  if (m.radius <= 0.0f) o.fail("radius", "must be > 0");
+  if (m.rays < 1 || m.rays > 256) o.fail("rays", "must be in 1..256");
+  return m;
+}
+float AmbientOcclusionMask::evaluate(const MaskHit& hit, MaskReadings& readings) const {
+  if (!hit.query || !hit.sampler) return 1.0f;
+  std::array<glm::vec2, 256> u;
+  for (int i = 0; i < rays; ++i) u[i] = hit.sampler->uniform2();
+  const glm::vec3 origin = offsetRayOrigin(hit.position, hit.geometricNormal, hit.geometricNormal);
+  const float ao = mat::ambientOcclusion(*hit.query, origin, hit.normal, radius, rays,
+                                         {u.data(), static_cast<std::size_t>(rays)});
+  readings.ambientOcclusion = ao;
+  return ao;
+}
+
+CavityMask CavityMask::parse(JsonObject& o, const MaskParseContext&) {
+  return {static_cast<float>(o.getNumber("scale", 1.0))};
+}
+float CavityMask::evaluate(const MaskHit& hit, MaskReadings& readings) const {
+  const float h = hit.interpolatedCurvature() * scale;
+  readings.cavity = std::clamp(-h, 0.0f, 1.0f);
+  return readings.cavity;
+}
+
+CurvatureMask CurvatureMask::parse(JsonObject& o, const MaskParseContext&) {
+  return {static_cast<float>(o.getNumber("scale", 1.0))};
+}
+float CurvatureMask::evaluate(const MaskHit& hit, MaskReadings& readings) const {
+  const float h = hit.interpolatedCurvature() * scale;
+  readings.cavity = std::clamp(h, 0.0f, 1.0f);
+  return readings.cavity;
+}
+
+NormalDirectionMask NormalDirectionMask::parse(JsonObject& o, const MaskParseContext&) {
+  NormalDirectionMask m;
+  m.direction = o.getVec3("direction", glm::vec3(0, 1, 0));
+  if (glm::length(m.direction) < 1e-8f) o.fail("direction", "must be non-zero");
+  m.direction = glm::normalize(m.direction);
+  return m;
+}
+float NormalDirectionMask::evaluate(const MaskHit& hit, MaskReadings&) const {
+  return std::max(0.0f, glm::dot(hit.normal, direction));
+}
+
+namespace {
+
+// The sources' `type` names and parsers, in MaskSource order.
+using SourceParser = MaskSource (*)(JsonObject&, const MaskParseContext&);
+
+template <std::size_t... I>
+std::vector<std::string> sourceTypes(std::index_sequence<I...>) {
+  return {std::string(std::variant_alternative_t<I, MaskSource>::kType)...};
+}
+
+template <std::size_t... I>
+constexpr std::array<SourceParser, sizeof...(I)> sourceParsers(std::index_sequence<I...>) {
+  return {[](JsonObject& o, const MaskParseContext& ctx) -> MaskSource {
+    return std::variant_alternative_t<I, MaskSource>::parse(o, ctx);
+  }...};
+}
+
+constexpr auto kSourceIndices = std::make_index_sequence<std::variant_size_v<MaskSource>>();
+
+}  // namespace
+
+MaskInput parseMask(JsonObject o, const MaskParseContext& ctx) {
+  static const std::vector<std::string> types = sourceTypes(kSourceIndices);
+  static constexpr auto parsers = sourceParsers(kSourceIndices);
+  MaskInput m;
+  const std::string type = o.getChoice("type", types.front(), types);
+  const auto index = std::find(types.begin(), types.end(), type) - types.begin();
+  m.source = parsers[static_cast<std::size_t>(index)](o, ctx);
+  m.ops.invert = o.getBool("invert", false);
+  m.ops.bias = static_cast<float>(o.getNumber("bias", 0.5));
+  m.ops.contrast = static_cast<float>(o.getNumber("contrast", 1.0));
+  m.ops.threshold = static_cast<float>(o.getNumber("threshold", -1.0));
+  m.ops.thresholdSoftness = static_cast<float>(o.getNumber("softness", 0.0));
+  if (m.ops.bias <= 0.0f || m.ops.bias >= 1.0f) o.fail("bias", "must be in (0, 1)");
+  if (o.has("multiply"))
+    m.multiply = DeepCopied<MaskInput>(parseMask(o.getObject("multiply"), ctx));
+  o.finish();
+  return m;
+}
+
+bool readsCurvature(const MaskInput& mask) {
+  for (const MaskInput* k = &mask; k; k = k->multiply.get()) {
+    if (std::visit([](const auto& s) { return s.kReadsCurvature; }, k->source)) return true;
+  }
+  return false;
+}
+
+}  // namespace tessera

@@ -1,0 +1,81 @@
+// Parsing and validation of each light kind (light_types.h).
+#include "tessera/renderer/scene/light_types.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tessera {
+
+namespace {
+
+void requireNonNegative(JsonObject& o, const glm::vec3& power) {
+  if (power.x < 0 || power.y < 0 || power.z < 0) o.fail("", "light power must be >= 0");
+}
+
+glm::vec3 requireDirection(JsonObject& o) {
+  const glm::vec3 d = o.requireVec3("direction");
+  if (glm::length(d) < 1e-8f) o.fail("direction", "must be non-zero");
+  return glm::normalize(d);
+}
+
+}  // namespace
+
+PointLight PointLight::parse(JsonObject& o, const ParseContext&) {
+  PointLight l;
+  l.position = o.requireVec3("position");
+  l.intensity = o.requireVec3("intensity");
+  requireNonNegative(o, l.intensity);
+  return l;
+}
+
+SpotLight SpotLight::parse(JsonObject& o, const ParseContext&) {
+  SpotLight l;
+  l.position = o.requireVec3("position");
+  l.direction = requireDirection(o);
+  l.intensity = o.requireVec3("intensity");
+  l.outerConeDegrees = static_cast<float>(o.getNumber("outer_cone_angle_deg", l.outerConeDegrees));
+  l.innerConeDegrees = static_cast<float>(o.getNumber("inner_cone_angle_deg", l.innerConeDegrees));
+  if (!(l.outerConeDegrees > 0.0f && l.outerConeDegrees <= 90.0f))
+    o.fail("outer_cone_angle_deg", "must be in (0, 90]");
+  if (!(l.innerConeDegrees >= 0.0f && l.innerConeDegrees < l.outerConeDegrees))
+    o.fail("inner_cone_angle_deg", "must be >= 0 and less than outer_cone_angle_deg");
+  requireNonNegative(o, l.intensity);
+  return l;
+}
+
+float SpotLight::angleScale() const {
+  const float cosInner = std::cos(glm::radians(innerConeDegrees));
+  const float cosOuter = std::cos(glm::radians(outerConeDegrees));
+  return 1.0f / std::max(0.001f, cosInner - cosOuter);
+}
+
+float SpotLight::angleOffset() const {
+  return -std::cos(glm::radians(outerConeDegrees)) * angleScale();
+}
+
+DirectionalLight DirectionalLight::parse(JsonObject& o, const ParseContext&) {
+  DirectionalLight l;
+  l.direction = requireDirection(o);
+  l.irradiance = o.requireVec3("irradiance");
+  l.angularRadiusDegrees = static_cast<float>(o.getNumber("angular_radius_deg", 0.0));
+  if (l.angularRadiusDegrees < 0 || l.angularRadiusDegrees > 90) {
+    o.fail("angular_radius_deg", "must be in [0, 90]");
+  }
+  requireNonNegative(o, l.irradiance);
+  return l;
+}
+
+EnvironmentLightDesc EnvironmentLightDesc::parse(JsonObject& o, const ParseContext& context) {
+  EnvironmentLightDesc l;
+  if (o.has("file")) {
+    l.file = context.resolve(o.requireString("file"));
+    l.radiance = o.getVec3("radiance", glm::vec3(1.0f));
+  } else {
+    l.radiance = o.requireVec3("radiance");
+  }
+  l.rotationDegrees = static_cast<float>(o.getNumber("rotation_deg", 0.0));
+  requireNonNegative(o, l.radiance);
+  return l;
+}
+
+}  // namespace tessera

@@ -1,0 +1,208 @@
+#include "tessera/renderer/scene/material_parser.h"
+
+#include <algorithm>
+
+#include "tessera/core/error.h"
+
+namespace tessera {
+
+namespace {
+
+class MaterialParser : public MaskParseContext {
+ public:
+  MaterialParser(const std::vector<std::string>& textures, std::string file)
+      : textures_(textures), file_(std::move(file)) {}
+
+  Material parse(const std::string& name, JsonObject& o) {
+    Material m;
+    m.name = name;
+    m.jsonPath = o.path();
+    const std::string type =
+        o.getChoice("type", "diffuse",
+                    {"diffuse", "principled", "conductor", "dielectric", "emissive", "layered"});
+    m.emission = o.getVec3("emission", glm::vec3(0.0f)) *
+                 static_cast<float>(o.getNumber("emission_strength", 1.0));
+    if (m.emission.x < 0 || m.emission.y < 0 || m.emission.z < 0)
+      o.fail("emission", "components must be >= 0");
+    m.energyCompensation = o.getBool("energy_compensation", true);
+    if (type == "emissive") {
+      m.kind = MaterialKind::Emissive;
+      m.layers.emplace_back();
+      m.layers[0].baseColor.value = glm::vec3(0.0f);
+    } else if (type == "layered") {
+      m.kind = MaterialKind::Layered;
+      parseLayers(o, m);
+    } else {
+      m.kind = type == "diffuse" ? MaterialKind::Diffuse : MaterialKind::Principled;
+      m.layers.push_back(surface(o, type, false));
+    }
+    o.finish();
+    for (const auto& l : m.layers) noteUses(l, m);
+    return m;
+  }
+
+ private:
+  TextureRef textureName(JsonObject& o, const std::string& key, const std::string& name) const {
+    if (std::find(textures_.begin(), textures_.end(), name) == textures_.end()) {
+      std::string message = "unknown texture '" + name + "'";
+      const std::string s = closestMatch(name, textures_);
+      if (!s.empty()) message += " (did you mean '" + s + "'?)";
+      o.fail(key, message);
+    }
+    return TextureRef{name, -1};
+  }
+
+  TextureRef texture(JsonObject& o, const std::string& key) const override {
+    return textureName(o, key, o.requireString(key));
+  }
+
+  int channel(JsonObject& o, const std::string& key) const override {
+    if (!o.has(key)) return 0;
+    const auto& v = o.raw(key);
+    if (v.is_string()) {
+      const std::string c = v.get<std::string>();
+      const std::string names = "rgba";
+      if (c.size() == 1 && names.find(c[0]) != std::string::npos)
+        return static_cast<int>(names.find(c[0]));
+      o.fail(key, "expected 0..3 or one of r, g, b, a");
+    }
+    const int i = o.getInt(key, 0);
+    if (i < 0 || i > 3) o.fail(key, "expected 0..3 or one of r, g, b, a");
+    return i;
+  }
+
+  ColorInput color(JsonObject& o, const std::string& key, const glm::vec3& fallback) const {
+    ColorInput c;
+    c.value = fallback;
+    if (!o.has(key)) return c;
+    const auto& v = o.raw(key);
+    if (v.is_string()) {
+      c.texture = textureName(o, key, v.get<std::string>());
+      c.value = glm::vec3(1.0f);
+    } else if (v.is_object()) {
+      JsonObject t = o.getObject(key);
+      c.texture = textureName(t, "texture", t.requireString("texture"));
+      c.value = t.getVec3("scale", glm::vec3(1.0f));
+      t.finish();
+    } else {
+      c.value = checkedVec3(v, o.childPath(key), file_);
+      if (glm::any(glm::lessThan(c.value, glm::vec3(0.0f))) ||
+          glm::any(glm::greaterThan(c.value, glm::vec3(1.0f)))) {
+        o.fail(key, "components must be in [0, 1]");
+      }
+    }
+    return c;
+  }
+
+  ScalarInput scalar(JsonObject& o, const std::string& key, float fallback, float lo,
+                     float hi) const {
+    ScalarInput s;
+    s.value = fallback;
+    if (!o.has(key)) return s;
+    const auto& v = o.raw(key);
+    if (v.is_string()) {
+      s.texture = textureName(o, key, v.get<std::string>());
+      s.value = 1.0f;
+      return s;
+    }
+    if (v.is_object()) {
+      JsonObject t = o.getObject(key);
+      s.texture = textureName(t, "texture", t.requireString("texture"));
+      s.channel = channel(t, "channel");
+      s.value = static_cast<float>(t.getNumber("scale", 1.0));
+      s.invert = t.getBool("invert", false);
+      t.finish();
+      return s;
+    }
+    s.value = static_cast<float>(checkedNumber(v, o.childPath(key), file_));
+    if (s.value < lo || s.value > hi)
+      o.fail(key, "must be in [" + std::to_string(lo).substr(0, 4) + ", " +
+                      std::to_string(hi).substr(0, 4) + "]");
+    return s;
+  }
+
+  void maps(JsonObject& o, SurfaceInputs& s) const {
+    if (o.has("normal_map")) {
+      const auto& v = o.raw("normal_map");
+      if (v.is_string()) {
+        s.normalMap.texture = textureName(o, "normal_map", v.get<std::string>());
+      } else {
+        JsonObject n = o.getObject("normal_map");
+        s.normalMap.texture = textureName(n, "texture", n.requireString("texture"));
+        s.normalMap.directX =
+            n.getChoice("convention", "opengl", {"opengl", "directx"}) == "directx";
+        s.normalMap.strength = static_cast<float>(n.getNumber("strength", 1.0));
+        n.finish();
+      }
+    }
+    if (o.has("bump_map")) {
+      JsonObject b = o.getObject("bump_map");
+      s.bump.texture = textureName(b, "texture", b.requireString("texture"));
+      s.bump.channel = channel(b, "channel");
+      s.bump.strength = static_cast<float>(b.getNumber("strength", 0.01));
+      b.finish();
+    }
+  }
+
+  SurfaceInputs surface(JsonObject& o, const std::string& type, bool layer) const {
+    SurfaceInputs s;
+    // Defaults: conductors a bright metal, glass untinted (base_color is its transmission tint).
+    const float grey = type == "conductor" ? 0.9f : type == "dielectric" ? 1.0f : 0.8f;
+    s.baseColor = color(o, "base_color", glm::vec3(grey));
+    if (type == "diffuse") {
+      s.specular.value = 0.0f;
+      s.roughness.value = 1.0f;
+      maps(o, s);
+      return s;
+    }
+    s.roughness = scalar(o, "roughness", type == "dielectric" ? 0.0f : 0.5f, 0.0f, 1.0f);
+    s.metallic = type == "conductor" ? ScalarInput{1.0f} : scalar(o, "metallic", 0.0f, 0.0f, 1.0f);
+    s.specular = scalar(o, "specular", 0.04f, 0.0f, 1.0f);
+    s.transmission =
+        type == "dielectric" ? 1.0f : static_cast<float>(o.getNumber("transmission", 0.0));
+    s.ior = static_cast<float>(o.getNumber("ior", 1.5));
+    if (s.transmission < 0.0f || s.transmission > 1.0f) o.fail("transmission", "must be in [0, 1]");
+    if (s.ior < 1.0f || s.ior > 4.0f) o.fail("ior", "must be in [1, 4]");
+    maps(o, s);
+    if (layer) s.mask = o.has("mask") ? parseMask(o.getObject("mask"), *this) : MaskInput{};
+    return s;
+  }
+
+  void parseLayers(JsonObject& o, Material& m) const {
+    const auto& arr = o.raw("layers");
+    if (!arr.is_array() || arr.empty()) o.fail("layers", "expected an array of 1 to 5 layers");
+    if (arr.size() > static_cast<std::size_t>(mat::kMaxLayers)) {
+      o.fail("layers", "material '" + m.name + "' has " + std::to_string(arr.size()) +
+                           " layers; at most " + std::to_string(mat::kMaxLayers) +
+                           " are supported");
+    }
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+      JsonObject layer(arr[i], o.childPath("layers") + "[" + std::to_string(i) + "]", file_);
+      const std::string type = layer.getChoice(
+          "type", "principled", {"principled", "conductor", "dielectric", "diffuse"});
+      m.layers.push_back(surface(layer, type, true));
+      if (type == "diffuse")
+        m.layers.back().mask =
+            layer.has("mask") ? parseMask(layer.getObject("mask"), *this) : MaskInput{};
+      layer.finish();
+    }
+  }
+
+  static void noteUses(const SurfaceInputs& s, Material& m) {
+    m.transmissive = m.transmissive || s.transmission > 0.0f;
+    forEachTexture(s, [&](const TextureRef& r) { m.usesTextures = m.usesTextures || r.present(); });
+    m.usesCurvature = m.usesCurvature || readsCurvature(s.mask);
+  }
+
+  const std::vector<std::string>& textures_;
+  std::string file_;
+};
+
+}  // namespace
+
+Material parseMaterial(const std::string& name, JsonObject object,
+                       const std::vector<std::string>& textureNames, const std::string& fileName) {
+  return MaterialParser(textureNames, fileName).parse(name, object);
+}
+
+}  // namespace tessera

@@ -1,0 +1,366 @@
+// Builds the renderable Scene from a SceneDesc: loads and tessellates shapes, loads or
+// rasterises textures, resolves names, and maps emissive triangles to area-light indices.
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+#include "tessera/core/error.h"
+#include "tessera/geometry/control_mesh.h"
+#include "tessera/geometry/gltf_loader.h"
+#include "tessera/geometry/mesh_curvature.h"
+#include "tessera/geometry/mesh_transform.h"
+#include "tessera/geometry/mesh_validate.h"
+#include "tessera/geometry/obj_loader.h"
+#include "tessera/geometry/shapes.h"
+#include "tessera/geometry/subdivision.h"
+#include "tessera/renderer/scene/json_reader.h"
+#include "tessera/renderer/scene/kind_table.h"
+#include "tessera/renderer/scene/scene.h"
+#include "tessera/materials/bsdf.h"
+
+namespace tessera {
+
+namespace {
+
+// Rasterises a procedural checkerboard into a texture (type "checker").
+std::shared_ptr<const tex::Texture> makeChecker(const CheckerTexture& t, tex::TextureDesc desc) {
+  const int n = t.resolution;
+  std::vector<float> pixels(static_cast<std::size_t>(n) * n * 3);
+  for (int y = 0; y < n; ++y) {
+    for (int x = 0; x < n; ++x) {
+      const int cx = x * t.checks / n, cy = y * t.checks / n;
+      const glm::vec3 c = ((cx + cy) & 1) ? t.color1 : t.color0;
+      float* p = &pixels[(static_cast<std::size_t>(y) * n + x) * 3];
+      p[0] = c.x;
+      p[1] = c.y;
+      p[2] = c.z;
+    }
+  }
+  desc.colorSpace = tex::ColorSpace::Linear;
+  return tex::Texture::fromPixels(n, n, 3, pixels.data(), desc);
+}
+
+// Reverses triangle winding and shading normals; tangents keep their bitangent (image up) on
+// the surface, so their sign, relative to the normal, flips.
+void flipOrientation(TriangleMesh& m) {
+  for (auto& t : m.triangles) std::swap(t.y, t.z);
+  for (auto& n : m.normals) n = -n;
+  for (auto& t : m.tangents) t.w = -t.w;
+}
+
+class Builder {
+ public:
+  Builder(const SceneDesc& desc, const tex::FilterOptions& defaultFilter)
+      : desc_(desc), defaultFilter_(defaultFilter) {}
+
+  Scene build() {
+    scene_.fileName = desc_.fileName;
+    scene_.camera = desc_.camera;
+    scene_.render = desc_.render;
+    scene_.output = desc_.output;
+    for (const auto& t : desc_.textures) addTexture(t);
+    for (const auto& m : desc_.materials) addMaterial(m);
+    for (const auto& s : desc_.shapes) addShape(s);
+    for (const auto& l : desc_.lights) addLight(l);
+    computeBounds();
+    assignEmitters(scene_);
+    return std::move(scene_);
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& path, const std::string& message) const {
+    throw InputError(desc_.fileName + ": " + path + ": " + message);
+  }
+
+  tex::FilterOptions filterFor(const std::string& name) const {
+    tex::FilterOptions f = defaultFilter_;
+    if (!name.empty()) tex::parseFilterMode(name, f.mode);
+    return f;
+  }
+
+  int addTexture(const TextureDecl& t) {
+    SceneTexture st;
+    st.name = t.name;
+    st.filter = filterFor(t.filter);
+    tex::prepareFilter(st.filter);  // weight maps are built now, never while rendering
+    try {
+      st.image = std::visit(
+          Overloaded{[&](const ImageTexture& image) {
+                       tex::TextureDesc desc = t.desc;
+                       desc.colorSpace = image.colorSpace;
+                       return tex::loadTexture(image.file, desc);
+                     },
+                     [&](const CheckerTexture& checker) { return makeChecker(checker, t.desc); }},
+          t.source);
+    } catch (const tex::TextureError& e) {
+      fail(t.jsonPath + ".file", e.what());
+    }
+    textureIndex_[t.name] = static_cast<int>(scene_.textures.size());
+    scene_.textures.push_back(std::move(st));
+    return textureIndex_[t.name];
+  }
+
+  void resolve(TextureRef& ref) const {
+    if (ref.present()) ref.index = textureIndex_.at(ref.name);
+  }
+
+  void addMaterial(const Material& declared) {
+    Material m = declared;  // a deep copy, masks' multiply chains too: its own texture indices
+    forEachTexture(m, [&](TextureRef& r) { resolve(r); });
+    materialIndex_[m.name] = static_cast<int>(scene_.materials.size());
+    scene_.materials.push_back(std::move(m));
+  }
+
+  static Material diffuseMaterial(const std::string& name, const glm::vec3& color) {
+    Material m;
+    m.name = name;
+    m.kind = MaterialKind::Diffuse;
+    m.layers.emplace_back();
+    m.layers[0].baseColor.value = color;
+    m.layers[0].specular.value = 0.0f;
+    return m;
+  }
+
+  int defaultMaterial() {
+    if (defaultMaterial_ < 0) {
+      defaultMaterial_ = static_cast<int>(scene_.materials.size());
+      scene_.materials.push_back(diffuseMaterial("(default)", glm::vec3(0.8f)));
+    }
+    return defaultMaterial_;
+  }
+
+  // Materials that came inside a mesh file become scene materials (each image once).
+  int importMaterial(const ImportedMaterial& im, const std::string& shapePath) {
+    Material m = diffuseMaterial(im.name, glm::clamp(im.diffuse, glm::vec3(0.0f), glm::vec3(1.0f)));
+    m.emission = glm::max(im.emission, glm::vec3(0.0f));
+    if (!im.diffuseMap.empty()) {
+      auto it = textureIndex_.find("file:" + im.diffuseMap);
+      if (it == textureIndex_.end()) {
+        TextureDecl t;
+        t.name = "file:" + im.diffuseMap;
+        t.source = ImageTexture{im.diffuseMap, tex::ColorSpace::Srgb};
+        t.jsonPath = shapePath + " (material '" + im.name + "' map)";
+        addTexture(t);
+        it = textureIndex_.find(t.name);
+      }
+      m.layers[0].baseColor.texture = TextureRef{it->first, it->second};
+      m.layers[0].baseColor.value = glm::vec3(1.0f);
+      m.usesTextures = true;
+    }
+    scene_.materials.push_back(m);
+    return static_cast<int>(scene_.materials.size()) - 1;
+  }
+
+  TriangleMesh loadMeshFile(const ShapeDecl& s, const std::string& file) const {
+    if (!std::filesystem::exists(file)) fail(s.jsonPath + ".file", "file not found: " + file);
+    const std::string ext = std::filesystem::path(file).extension().string();
+    if (ext == ".obj" || ext == ".OBJ") return loadObj(file);
+    if (ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB") return loadGltf(file);
+    fail(s.jsonPath + ".file",
+         "unsupported mesh format '" + ext + "' (expected .obj, .gltf or .glb)");
+  }
+
+  // The triangles of a shape that is not subdivided, in object space.
+  TriangleMesh meshOf(const ShapeDecl& s) const {
+    try {
+      return std::visit(
+          Overloaded{[&](const MeshFile& m) { return loadMeshFile(s, m.file); },
+                     [](const QuadShape&) { return makeQuad(); },
+                     [](const BoxShape&) { return makeBox(); },
+                     [](const SphereShape& k) { return makeSphere(k.segments, k.rings); },
+                     [](const DiskShape& k) { return makeDisk(k.segments); },
+                     [](const BuiltinControlMesh&) -> TriangleMesh {
+                       throw std::logic_error("built-in subdivision shapes are always subdivided");
+                     }},
+          s.source);
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      if (what.rfind(desc_.fileName + ": ", 0) == 0) throw;
+      fail(s.jsonPath + ".file", what);
+    }
+  }
+
+  // Subdivision surfaces: control mesh -> OpenSubdiv tessellation (+ displacement), already in
+  // world space and validated by tessellate().
+  TriangleMesh tessellateShape(const ShapeDecl& s) const {
+    std::vector<DisplacementLayer> layers;
+    for (std::size_t i = 0; i < s.displacement.size(); ++i) {
+      const DisplacementDecl& d = s.displacement[i];
+      const auto it = textureIndex_.find(d.texture);
+      const std::string key = s.jsonPath + ".displacement[" + std::to_string(i) + "].texture";
+      if (it == textureIndex_.end()) {
+        std::vector<std::string> names;
+        for (const auto& [name, index] : textureIndex_) names.push_back(name);
+        const std::string sug = closestMatch(d.texture, names);
+        fail(key, "unknown texture '" + d.texture + "'" +
+                      (sug.empty() ? "" : " (did you mean '" + sug + "'?)"));
+      }
+      const SceneTexture& t = scene_.textures[it->second];
+      layers.push_back(DisplacementLayer{t.image, d.channel, d.scale, d.midlevel, t.filter});
+    }
+    try {
+      const ControlMesh control = controlMeshOf(s);
+      const CameraProjection camera{desc_.camera.position, desc_.camera.fovYDegrees,
+                                    desc_.camera.height};
+      return tessellate(control, s.transform, s.subdivision, layers, &camera, s.jsonPath);
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      if (what.rfind(desc_.fileName + ": ", 0) == 0) throw;
+      throw InputError(desc_.fileName + ": " + what);
+    }
+  }
+
+  // The subdivision control mesh of a subdivided shape.
+  ControlMesh controlMeshOf(const ShapeDecl& s) const {
+    return std::visit(
+        Overloaded{[](const SubdivCube&) { return makeControlCube(); },
+                   [](const SubdivSphere& k) { return makeControlCubeSphere(k.controlResolution); },
+                   [](const SubdivPlane& k) { return makeControlPlane(k.controlResolution); },
+                   [&](const MeshFile& m) {
+                     if (!std::filesystem::exists(m.file))
+                       fail(s.jsonPath + ".file", "file not found: " + m.file);
+                     const std::string ext = std::filesystem::path(m.file).extension().string();
+                     if (ext != ".obj" && ext != ".OBJ")
+                       fail(s.jsonPath + ".file", "subdivision needs an .obj control mesh");
+                     return loadControlMeshObj(m.file);
+                   },
+                   [](const BuiltinMesh&) -> ControlMesh {
+                     throw std::logic_error("only mesh and subdiv-* shapes are subdivided");
+                   }},
+        s.source);
+  }
+
+  // What mesh validation messages call the shape: its file, or its built-in type.
+  static std::string meshLabel(const ShapeDecl& s) {
+    if (const auto* m = std::get_if<MeshFile>(&s.source)) return m->file;
+    return std::string(typeName(s.source));
+  }
+
+  void addShape(const ShapeDecl& s) {
+    Shape shape;
+    shape.jsonPath = s.jsonPath;
+    shape.mesh = s.subdivided ? tessellateShape(s) : meshOf(s);
+    try {
+      if (!s.subdivided) transformMesh(shape.mesh, s.transform);
+      validateMesh(shape.mesh, meshLabel(s));
+    } catch (const InputError& e) {
+      fail(s.jsonPath, e.what());
+    }
+    removeDegenerateTriangles(shape.mesh);
+    if (s.flipNormals) flipOrientation(shape.mesh);
+    // Embree's padding (shared buffer).
+    shape.mesh.positions.reserve(shape.mesh.positions.size() + 1);
+    resolveMaterials(s, shape);
+    bool needsCurvature = false;
+    for (int m : shape.triangleMaterial)
+      needsCurvature = needsCurvature || scene_.materials[m].usesCurvature;
+    if (needsCurvature) shape.curvature = meanCurvature(shape.mesh);
+    scene_.shapes.push_back(std::move(shape));
+  }
+
+  void resolveMaterials(const ShapeDecl& s, Shape& shape) {
+    const std::size_t n = shape.mesh.triangles.size();
+    if (!s.material.empty()) {
+      shape.triangleMaterial.assign(n, materialIndex_.at(s.material));
+      return;
+    }
+    std::vector<int> imported;
+    for (const auto& im : shape.mesh.importedMaterials)
+      imported.push_back(importMaterial(im, s.jsonPath));
+    shape.triangleMaterial.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const int local =
+          i < shape.mesh.triangleMaterial.size() ? shape.mesh.triangleMaterial[i] : -1;
+      shape.triangleMaterial[i] = local >= 0 && local < static_cast<int>(imported.size())
+                                      ? imported[local]
+                                      : defaultMaterial();
+    }
+  }
+
+  void addLight(const LightDecl& l) {
+    const auto* environment = std::get_if<EnvironmentLightDesc>(&l.kind);
+    if (environment && !environment->file.empty()) {
+      try {
+        tex::TextureDesc d;
+        d.colorSpace = tex::ColorSpace::Linear;
+        d.wrapU = tex::WrapMode::Repeat;
+        d.wrapV = tex::WrapMode::Clamp;
+        scene_.environmentMap = tex::loadTexture(environment->file, d);
+      } catch (const tex::TextureError& e) {
+        fail(l.jsonPath + ".file", e.what());
+      }
+    }
+    scene_.lights.push_back(l);
+  }
+
+  void computeBounds() {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    for (const auto& s : scene_.shapes) {
+      for (const auto& p : s.mesh.positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+    }
+    // Lights with a position widen the bounds (the scene radius scales distant lights' power).
+    const auto include = [&](const glm::vec3& p) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    };
+    for (const auto& l : scene_.lights) {
+      std::visit(Overloaded{[&](const PointLight& k) { include(k.position); },
+                            [&](const SpotLight& k) { include(k.position); },
+                            [](const DirectionalLight&) {}, [](const EnvironmentLightDesc&) {}},
+                 l.kind);
+    }
+    if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
+    scene_.boundsMin = lo;
+    scene_.boundsMax = hi;
+  }
+
+  const SceneDesc& desc_;
+  tex::FilterOptions defaultFilter_;
+  Scene scene_;
+  std::map<std::string, int> textureIndex_;
+  std::map<std::string, int> materialIndex_;
+  int defaultMaterial_ = -1;
+};
+
+}  // namespace
+
+void assignEmitters(Scene& scene) {
+  scene.emitters.clear();
+  for (std::size_t s = 0; s < scene.shapes.size(); ++s) {
+    Shape& shape = scene.shapes[s];
+    shape.triangleEmitter.clear();
+    shape.emitterOffset = -1;
+    for (std::size_t t = 0; t < shape.mesh.triangles.size(); ++t) {
+      const Material& m = scene.materials[shape.triangleMaterial[t]];
+      if (!m.isEmissive()) continue;
+      const glm::uvec3 tri = shape.mesh.triangles[t];
+      AreaEmitter e;
+      e.shape = static_cast<int>(s);
+      e.triangle = static_cast<int>(t);
+      e.p0 = shape.mesh.positions[tri.x];
+      e.e1 = shape.mesh.positions[tri.y] - e.p0;
+      e.e2 = shape.mesh.positions[tri.z] - e.p0;
+      const glm::vec3 c = glm::cross(e.e1, e.e2);
+      e.area = 0.5f * glm::length(c);
+      if (e.area <= 0.0f) continue;
+      e.normal = glm::normalize(c);
+      e.emission = m.emission;
+      if (shape.triangleEmitter.empty()) {
+        shape.triangleEmitter.assign(shape.mesh.triangles.size(), -1);
+        shape.emitterOffset = static_cast<int>(scene.emitters.size());
+      }
+      shape.triangleEmitter[t] = static_cast<int>(scene.emitters.size());
+      scene.emitters.push_back(e);
+    }
+  }
+}
+
+Scene buildScene(const SceneDesc& desc, const tex::FilterOptions& defaultFilter) {
+  mat::prepareBsdfTables();  // energy-compensation tables, once per process, before rendering
+  return Builder(desc, defaultFilter).build();
+}
+
+}  // namespace tessera

@@ -1,0 +1,273 @@
+#include "tessera/renderer/scene/scene_parser.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "tessera/core/error.h"
+#include "tessera/renderer/render/aov.h"
+#include "tessera/renderer/scene/json_reader.h"
+#include "tessera/renderer/scene/kind_table.h"
+#include "tessera/renderer/scene/material_parser.h"
+#include "tessera/renderer/scene/transform_parser.h"
+
+namespace tessera {
+
+namespace {
+
+constexpr int kMaxResolution = 32768;
+
+struct Parser {
+  std::string file;
+  std::string baseDir;
+
+  ParseContext context() const { return ParseContext{file, baseDir}; }
+  std::string resolve(const std::string& p) const { return context().resolve(p); }
+
+  template <typename T>
+  [[noreturn]] void failAt(const std::string& path, const T& message) const {
+    throw InputError(file + ": " + path + ": " + message);
+  }
+
+  CameraDesc camera(JsonObject o) const {
+    CameraDesc c;
+    o.getChoice("type", "perspective", {"perspective"});
+    c.position = o.getVec3("position", c.position);
+    c.lookAt = o.getVec3("look_at", c.lookAt);
+    c.up = o.getVec3("up", c.up);
+    c.fovYDegrees = static_cast<float>(o.getNumber("fov_y", c.fovYDegrees));
+    if (c.fovYDegrees <= 0.0f || c.fovYDegrees >= 180.0f) o.fail("fov_y", "must be in (0, 180)");
+    if (o.has("resolution")) {
+      const auto r = o.getNumbers("resolution", 2);
+      for (int i = 0; i < 2; ++i) {
+        if (r[i] != static_cast<int>(r[i]) || r[i] <= 0 || r[i] > kMaxResolution) {
+          o.fail("resolution",
+                 "each side must be an integer in 1.." + std::to_string(kMaxResolution));
+        }
+      }
+      c.width = static_cast<int>(r[0]);
+      c.height = static_cast<int>(r[1]);
+    }
+    c.aperture = static_cast<float>(o.getNumber("aperture", 0.0));
+    c.focusDistance = static_cast<float>(o.getNumber("focus_distance", 0.0));
+    if (c.aperture < 0.0f) o.fail("aperture", "must be >= 0");
+    if (c.focusDistance < 0.0f) o.fail("focus_distance", "must be >= 0");
+    if (glm::length(c.lookAt - c.position) < 1e-8f) o.fail("look_at", "equals 'position'");
+    if (glm::length(glm::cross(c.lookAt - c.position, c.up)) < 1e-8f) {
+      o.fail("up", "is parallel to the viewing direction");
+    }
+    o.finish();
+    return c;
+  }
+
+  RenderSettings render(JsonObject o) const {
+    RenderSettings r;
+    r.spp = o.getInt("spp", r.spp);
+    r.maxDepth = o.getInt("max_depth", r.maxDepth);
+    const double seed = o.getNumber("seed", 0.0);
+    r.threads = o.getInt("threads", r.threads);
+    r.shadows = o.getBool("shadows", r.shadows);
+    if (r.spp < 1 || r.spp > 1 << 20) o.fail("spp", "must be in 1..1048576");
+    if (r.maxDepth < 1 || r.maxDepth > 1024) o.fail("max_depth", "must be in 1..1024");
+    if (seed < 0 || seed != static_cast<double>(static_cast<uint64_t>(seed))) {
+      o.fail("seed", "must be a non-negative integer");
+    }
+    r.seed = static_cast<uint64_t>(seed);
+    if (r.threads < 0) o.fail("threads", "must be >= 0 (0 = all cores)");
+    o.finish();
+    return r;
+  }
+
+  OutputSettings output(JsonObject o) const {
+    OutputSettings out;
+    if (o.has("path")) out.path = resolve(o.requireString("path"));
+    if (o.has("aovs")) {
+      const auto& a = o.raw("aovs");
+      if (!a.is_array() || a.empty()) o.fail("aovs", "expected a non-empty array of layer names");
+      out.aovs.clear();
+      const std::vector<std::string> allowed = outputLayerNames();  // render/aov.h
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        const std::string p = o.childPath("aovs") + "[" + std::to_string(i) + "]";
+        if (!a[i].is_string()) failAt(p, "expected a string");
+        const std::string name = a[i].get<std::string>();
+        if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+          std::string list;
+          for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+          failAt(p, "unknown AOV '" + name + "'; expected one of: " + list);
+        }
+        if (std::find(out.aovs.begin(), out.aovs.end(), name) == out.aovs.end()) {
+          out.aovs.push_back(name);
+        }
+      }
+    }
+    out.half = o.getBool("half", false);
+    o.finish();
+    return out;
+  }
+
+  tex::WrapMode wrap(JsonObject& o) const {
+    const std::string w = o.getChoice("wrap", "repeat", {"repeat", "clamp", "mirror", "black"});
+    if (w == "clamp") return tex::WrapMode::Clamp;
+    if (w == "mirror") return tex::WrapMode::Mirror;
+    if (w == "black") return tex::WrapMode::Black;
+    return tex::WrapMode::Repeat;
+  }
+
+  TextureDecl texture(const std::string& name, JsonObject o) const {
+    TextureDecl t;
+    t.name = name;
+    t.jsonPath = o.path();
+    t.source = KindTable<TextureSource>::parse(o, std::string(ImageTexture::kType), context());
+    t.desc.wrapU = t.desc.wrapV = wrap(o);
+    if (o.has("filter")) {
+      t.filter = o.requireString("filter");
+      tex::FilterMode mode;
+      if (!tex::parseFilterMode(t.filter, mode))
+        o.fail("filter", "unknown filter '" + t.filter + "'");
+    }
+    o.finish();
+    return t;
+  }
+
+  ShapeDecl shape(JsonObject o, const std::vector<Material>& materials) const {
+    ShapeDecl s;
+    s.jsonPath = o.path();
+    s.source = KindTable<ShapeSource>::parse(o, "", context());
+    if (o.has("material")) {
+      s.material = o.requireString("material");
+      std::vector<std::string> names;
+      for (const auto& m : materials) names.push_back(m.name);
+      if (std::find(names.begin(), names.end(), s.material) == names.end()) {
+        std::string message = "unknown material '" + s.material + "'";
+        const std::string sug = closestMatch(s.material, names);
+        if (!sug.empty()) message += " (did you mean '" + sug + "'?)";
+        o.fail("material", message);
+      }
+    }
+    s.flipNormals = o.getBool("flip_normals", false);
+    subdivision(o, s);
+    if (o.has("transform")) {
+      JsonObject t = o.getObject("transform");
+      s.transform = parseTransform(t);
+    }
+    o.finish();
+    return s;
+  }
+
+  // "subdivision" and "displacement" (docs/scene-format.md, "Subdivision and displacement").
+  void subdivision(JsonObject& o, ShapeDecl& s) const {
+    const bool builtin = isBuiltinSubdivision(s.source);
+    s.subdivided = builtin || o.has("subdivision");
+    if (builtin) s.subdivision.level = 3;
+    if (o.has("subdivision")) {
+      if (!std::holds_alternative<MeshFile>(s.source) && !builtin)
+        o.fail("subdivision", "only mesh and subdiv-* shapes can be subdivided");
+      JsonObject d = o.getObject("subdivision");
+      const std::string scheme =
+          d.getChoice("scheme", "catmull-clark", {"catmull-clark", "loop", "bilinear"});
+      parseSubdivisionScheme(scheme, s.subdivision.scheme);
+      s.subdivision.level = d.getInt("level", s.subdivision.level);
+      if (d.has("max_edge_pixels")) {
+        s.subdivision.adaptive = true;
+        s.subdivision.maxEdgePixels = static_cast<float>(d.getNumber("max_edge_pixels", 1.0));
+        if (!(s.subdivision.maxEdgePixels > 0.0f)) d.fail("max_edge_pixels", "must be > 0");
+      }
+      s.subdivision.maxLevel = d.getInt("max_level", s.subdivision.maxLevel);
+      const double budget =
+          d.getNumber("triangle_budget", static_cast<double>(s.subdivision.triangleBudget));
+      if (budget < 1 || budget > 2e9) d.fail("triangle_budget", "must be in 1..2e9");
+      s.subdivision.triangleBudget = static_cast<std::size_t>(budget);
+      if (s.subdivision.level < 0 || s.subdivision.level > 12) d.fail("level", "must be in 0..12");
+      if (s.subdivision.maxLevel < 0 || s.subdivision.maxLevel > 12)
+        d.fail("max_level", "must be in 0..12");
+      d.finish();
+    }
+    if (!o.has("displacement")) return;
+    if (!s.subdivided) o.fail("displacement", "needs a subdivided shape (add \"subdivision\")");
+    const auto& arr = o.raw("displacement");
+    if (!arr.is_array()) o.fail("displacement", "expected an array of layers");
+    if (arr.size() > 5)
+      o.fail("displacement", "at most 5 layers, got " + std::to_string(arr.size()));
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+      JsonObject l(arr[i], o.childPath("displacement") + "[" + std::to_string(i) + "]", file);
+      DisplacementDecl d;
+      d.texture = l.requireString("texture");
+      const std::string channel = l.getString("channel", "r");
+      const std::string names = "rgba";
+      if (channel.size() != 1 || names.find(channel[0]) == std::string::npos)
+        l.fail("channel", "expected r, g, b or a");
+      d.channel = static_cast<int>(names.find(channel[0]));
+      d.scale = static_cast<float>(l.getNumber("scale", 1.0));
+      d.midlevel = static_cast<float>(l.getNumber("midlevel", 0.5));
+      l.finish();
+      s.displacement.push_back(d);
+    }
+  }
+
+  LightDecl light(JsonObject o) const {
+    LightDecl l;
+    l.jsonPath = o.path();
+    l.kind = KindTable<LightKind>::parse(o, "", context());
+    o.finish();
+    return l;
+  }
+
+  template <typename F>
+  void eachNamed(JsonObject& root, const std::string& key, F&& f) const {
+    if (!root.has(key)) return;
+    JsonObject table = root.getObject(key);
+    const auto& raw = root.raw(key);
+    for (auto it = raw.begin(); it != raw.end(); ++it) {
+      if (it.key().empty()) table.fail("", "names must be non-empty");
+      f(it.key(), JsonObject(it.value(), table.childPath(it.key()), file));
+    }
+  }
+
+  template <typename F>
+  void eachListed(JsonObject& root, const std::string& key, F&& f) const {
+    if (!root.has(key)) return;
+    const auto& arr = root.raw(key);
+    if (!arr.is_array()) root.fail(key, std::string("expected an array, got ") + arr.type_name());
+    for (std::size_t i = 0; i < arr.size(); ++i) {
+      f(JsonObject(arr[i], key + "[" + std::to_string(i) + "]", file));
+    }
+  }
+};
+
+}  // namespace
+
+SceneDesc parseScene(const nlohmann::json& json, const std::string& fileName,
+                     const std::string& baseDir) {
+  Parser p{fileName, baseDir};
+  SceneDesc s;
+  s.fileName = fileName;
+  s.baseDir = baseDir;
+  JsonObject root(json, "", fileName);
+  if (root.has("camera")) s.camera = p.camera(root.getObject("camera"));
+  if (root.has("render")) s.render = p.render(root.getObject("render"));
+  if (root.has("output")) s.output = p.output(root.getObject("output"));
+  p.eachNamed(root, "textures", [&](const std::string& n, JsonObject o) {
+    s.textures.push_back(p.texture(n, std::move(o)));
+  });
+  std::vector<std::string> textureNames;
+  for (const auto& t : s.textures) textureNames.push_back(t.name);
+  p.eachNamed(root, "materials", [&](const std::string& n, JsonObject o) {
+    s.materials.push_back(parseMaterial(n, std::move(o), textureNames, fileName));
+  });
+  p.eachListed(root, "shapes",
+               [&](JsonObject o) { s.shapes.push_back(p.shape(std::move(o), s.materials)); });
+  p.eachListed(root, "lights", [&](JsonObject o) { s.lights.push_back(p.light(std::move(o))); });
+  root.finish();
+  int environments = 0;
+  for (const auto& l : s.lights)
+    environments += std::holds_alternative<EnvironmentLightDesc>(l.kind);
+  if (environments > 1) throw InputError(fileName + ": lights: at most one environment light");
+  return s;
+}
+
+SceneDesc parseSceneFile(const std::string& path) {
+  const nlohmann::json json = parseJsonFile(path);
+  const auto dir = std::filesystem::path(path).parent_path().string();
+  return parseScene(json, path, dir);
+}
+
+}  // namespace tessera

@@ -1,0 +1,49 @@
+// Camera (label: unit): the centre ray looks at look_at; corners span the field of view.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tessera/renderer/render/camera.h"
+
+namespace tessera {
+namespace {
+
+TEST(Camera, CentreRayLooksAtTarget) {
+  CameraDesc d;
+  d.position = {1, 2, 3};
+  d.lookAt = {1, 2, -7};
+  d.width = 200;
+  d.height = 100;
+  const Camera cam(d);
+  const Ray r = cam.generateRay({100.0f, 50.0f}, {0.5f, 0.5f});
+  EXPECT_NEAR(r.direction.z, -1.0f, 1e-6f);
+  EXPECT_EQ(r.origin, d.position);
+}
+
+TEST(Camera, TopEdgeIsHalfTheVerticalFieldOfView) {
+  CameraDesc d;
+  d.position = {0, 0, 0};
+  d.lookAt = {0, 0, -1};
+  d.fovYDegrees = 60.0f;
+  d.width = d.height = 100;
+  const Camera cam(d);
+  const Ray r = cam.generateRay({50.0f, 0.0f}, {0.5f, 0.5f});
+  EXPECT_NEAR(std::atan2(r.direction.y, -r.direction.z), glm::radians(30.0f), 1e-5f);
+}
+
+TEST(Camera, ThinLensRaysConvergeOnThePlaneOfFocus) {
+  CameraDesc d;
+  d.position = {0, 0, 0};
+  d.lookAt = {0, 0, -4};
+  d.aperture = 0.2f;
+  const Camera cam(d);
+  const Ray a = cam.generateRay({100.0f, 80.0f}, {0.1f, 0.9f});
+  const Ray b = cam.generateRay({100.0f, 80.0f}, {0.8f, 0.3f});
+  const glm::vec3 pa = a.origin + a.direction * ((-4.0f - a.origin.z) / a.direction.z);
+  const glm::vec3 pb = b.origin + b.direction * ((-4.0f - b.origin.z) / b.direction.z);
+  EXPECT_NEAR(glm::length(pa - pb), 0.0f, 1e-4f);
+  EXPECT_NE(a.origin, b.origin);
+}
+
+}  // namespace
+}  // namespace tessera

@@ -1,0 +1,90 @@
+// EXR round trip (label: unit): the requested layers, channel names, resolution and pixel type
+// read back with OpenEXR; pixel values survive exactly (float) or to half precision.
+#include <gtest/gtest.h>
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+
+#include <set>
+
+#include "tessera/renderer/io/image_output.h"
+#include "test_support.h"
+
+namespace tessera::test {
+namespace {
+
+Film makeFilm(int w, int h) {
+  Film f(w, h);
+  for (std::size_t i = 0; i < f.beauty.size(); ++i) {
+    f.beauty[i] = glm::vec3(0.25f * i, 0.5f, 1.5f);
+    f.setVec3(Aov::Albedo, i, glm::vec3(0.1f, 0.2f, 0.3f));
+    f.setVec3(Aov::Normal, i, glm::vec3(0.0f, 1.0f, 0.0f));
+    f.plane(Aov::Depth)[i] = 3.0f + i;
+  }
+  return f;
+}
+
+std::set<std::string> channelsOf(const Imf::InputFile& file, Imf::PixelType expectedType) {
+  std::set<std::string> names;
+  for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
+    names.insert(it.name());
+    EXPECT_EQ(it.channel().type, expectedType) << it.name();
+  }
+  return names;
+}
+
+TEST(ExrOutput, FloatLayersRoundTrip) {
+  TempDir dir;
+  const Film film = makeFilm(5, 3);
+  const std::string path = dir.file("out.exr");
+  writeExr(path, film, {"beauty", "albedo", "normal", "depth"}, false);
+  Imf::InputFile file(path.c_str());
+  const auto dw = file.header().dataWindow();
+  EXPECT_EQ(dw.max.x - dw.min.x + 1, 5);
+  EXPECT_EQ(dw.max.y - dw.min.y + 1, 3);
+  const std::set<std::string> expected{"R",        "G",        "B",        "albedo.R", "albedo.G",
+                                       "albedo.B", "normal.X", "normal.Y", "normal.Z", "depth.Z"};
+  EXPECT_EQ(channelsOf(file, Imf::FLOAT), expected);
+  std::vector<float> r(15), depth(15);
+  Imf::FrameBuffer fb;
+  fb.insert("R", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(r.data()), sizeof(float),
+                            5 * sizeof(float)));
+  fb.insert("depth.Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(depth.data()), sizeof(float),
+                                  5 * sizeof(float)));
+  file.setFrameBuffer(fb);
+  file.readPixels(dw.min.y, dw.max.y);
+  for (int i = 0; i < 15; ++i) {
+    EXPECT_EQ(r[i], film.beauty[i].x);
+    EXPECT_EQ(depth[i], film.plane(Aov::Depth)[i]);
+  }
+}
+
+TEST(ExrOutput, HalfAndSubsetOfLayers) {
+  TempDir dir;
+  const Film film = makeFilm(4, 4);
+  const std::string path = dir.file("half.exr");
+  writeExr(path, film, {"albedo", "depth"}, true);
+  Imf::InputFile file(path.c_str());
+  const std::set<std::string> expected{"albedo.R", "albedo.G", "albedo.B", "depth.Z"};
+  EXPECT_EQ(channelsOf(file, Imf::HALF), expected);
+  std::vector<float> g(16);
+  Imf::FrameBuffer fb;
+  fb.insert("albedo.G", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(g.data()), sizeof(float),
+                                   4 * sizeof(float)));
+  file.setFrameBuffer(fb);
+  file.readPixels(0, 3);
+  for (float v : g) EXPECT_NEAR(v, 0.2f, 1e-3f);
+}
+
+TEST(ExrOutput, ReplacesAnExistingFileAtomically) {
+  TempDir dir;
+  const std::string path = dir.write("out.exr", "old");
+  writeExr(path, makeFilm(2, 2), {"beauty"}, false);
+  Imf::InputFile file(path.c_str());
+  EXPECT_EQ(file.header().dataWindow().max.x, 1);
+}
+
+}  // namespace
+}  // namespace tessera::test
