@@ -43,28 +43,7 @@ bool LightSampler::sample(const glm::vec3& p, float uSelect, const glm::vec2& u,
   const int index = selection_.sampleDiscrete(uSelect, &pmf);
   if (index < 0 || pmf <= 0.0f) return false;
   const LightRecord& l = lights_[index];
-  bool ok = false;
-  switch (l.kind) {
-    case LightRecordKind::Point:
-      ok = lights::samplePoint(l, p, out);
-      break;
-    case LightRecordKind::Spot:
-      ok = lights::sampleSpot(l, p, out);
-      break;
-    case LightRecordKind::Directional:
-      ok = lights::sampleDirectional(l, u, out);
-      break;
-    case LightRecordKind::Environment:
-      out.radiance = environment_->sample(u, &out.direction, &out.pdf);
-      out.distance = std::numeric_limits<float>::infinity();
-      out.delta = false;
-      ok = out.pdf > 0.0f;
-      break;
-    case LightRecordKind::Triangle:
-      ok = lights::sampleTriangle(l, p, u, out);
-      break;
-  }
-  if (!ok) return false;
+  if (!lights::sampleLight(l, environment_.get(), p, u, out)) return false;
   out.pdf *= pmf;
   return out.pdf > 0.0f;
 }

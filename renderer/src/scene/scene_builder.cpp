@@ -13,10 +13,10 @@
 #include "tessera/geometry/obj_loader.h"
 #include "tessera/geometry/shapes.h"
 #include "tessera/geometry/subdivision.h"
+#include "tessera/materials/bsdf.h"
 #include "tessera/renderer/scene/json_reader.h"
 #include "tessera/renderer/scene/kind_table.h"
 #include "tessera/renderer/scene/scene.h"
-#include "tessera/materials/bsdf.h"
 
 namespace tessera {
 
@@ -307,10 +307,11 @@ class Builder {
       hi = glm::max(hi, p);
     };
     for (const auto& l : scene_.lights) {
-      std::visit(Overloaded{[&](const PointLight& k) { include(k.position); },
-                            [&](const SpotLight& k) { include(k.position); },
-                            [](const DirectionalLight&) {}, [](const EnvironmentLightDesc&) {}},
-                 l.kind);
+      std::visit(
+          [&](const auto& k) {
+            if (const glm::vec3* p = k.location()) include(*p);
+          },
+          l.kind);
     }
     if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
     scene_.boundsMin = lo;

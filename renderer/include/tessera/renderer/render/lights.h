@@ -1,7 +1,7 @@
 // The renderer's side of each light kind (scene/light_types.h and Scene::emitters): the flat
 // record LightSampler keeps per light, each kind's record + power estimate (makeLight), and
-// each kind's sampling, inline for LightSampler::sample's switch (no virtual calls, no
-// allocation per sample).
+// each kind's sampling, inline, dispatched by lights::sampleLight's switch on the record's kind
+// (no virtual calls, no allocation per sample).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -10,10 +10,11 @@
 #include <cstdint>
 #include <limits>
 
-#include "tessera/renderer/scene/light_types.h"
-#include "tessera/renderer/scene/scene.h"
 #include "tessera/core/frame.h"
 #include "tessera/core/math.h"
+#include "tessera/renderer/render/environment_light.h"
+#include "tessera/renderer/scene/light_types.h"
+#include "tessera/renderer/scene/scene.h"
 
 namespace tessera {
 
@@ -130,6 +131,29 @@ inline bool sampleTriangle(const LightRecord& l, const glm::vec3& p, const glm::
   out.pdf = dist2 / (cosLight * l.area);
   out.delta = false;
   return true;
+}
+
+// Next-event sample of light `l` from p (u: two uniform numbers; `environment`: the scene's
+// environment sampler, for an Environment record). Step 2 of LightSampler::sample, after the
+// light's selection; false when the light sends nothing towards p.
+inline bool sampleLight(const LightRecord& l, const EnvironmentLight* environment,
+                        const glm::vec3& p, const glm::vec2& u, LightSample& out) {
+  switch (l.kind) {
+    case LightRecordKind::Point:
+      return samplePoint(l, p, out);
+    case LightRecordKind::Spot:
+      return sampleSpot(l, p, out);
+    case LightRecordKind::Directional:
+      return sampleDirectional(l, u, out);
+    case LightRecordKind::Environment:
+      out.radiance = environment->sample(u, &out.direction, &out.pdf);
+      out.distance = std::numeric_limits<float>::infinity();
+      out.delta = false;
+      return out.pdf > 0.0f;
+    case LightRecordKind::Triangle:
+      return sampleTriangle(l, p, u, out);
+  }
+  return false;
 }
 
 }  // namespace lights

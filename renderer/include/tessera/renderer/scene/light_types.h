@@ -21,6 +21,8 @@ struct PointLight {
   glm::vec3 intensity{0.0f};  // "intensity", required: W/sr (>= 0)
 
   static PointLight parse(JsonObject& o, const ParseContext& context);
+  // Where the light sits (it widens the scene bounds); null for distant lights.
+  const glm::vec3* location() const { return &position; }
 };
 
 // "spot": a point light restricted to a cone, with KHR_lights_punctual's angular falloff:
@@ -35,6 +37,7 @@ struct SpotLight {
   float outerConeDegrees = 45.0f;          // "outer_cone_angle_deg", in (0, 90]
 
   static SpotLight parse(JsonObject& o, const ParseContext& context);
+  const glm::vec3* location() const { return &position; }
   // The falloff as clamp(cos θ · angleScale() + angleOffset(), 0, 1)² (the glTF reference form):
   float angleScale() const;   // 1 / max(0.001, cos inner − cos outer)
   float angleOffset() const;  // −cos outer · angleScale()
@@ -48,6 +51,7 @@ struct DirectionalLight {
   float angularRadiusDegrees = 0.0f;  // "angular_radius_deg", [0, 90]; 0 = delta light
 
   static DirectionalLight parse(JsonObject& o, const ParseContext& context);
+  const glm::vec3* location() const { return nullptr; }
 };
 
 // "environment" (at most one per scene): constant radiance, or an equirectangular image
@@ -59,10 +63,12 @@ struct EnvironmentLightDesc {
   float rotationDegrees = 0.0f;  // "rotation_deg": about +Y
 
   static EnvironmentLightDesc parse(JsonObject& o, const ParseContext& context);
+  const glm::vec3* location() const { return nullptr; }
 };
 
-// Adding a light: a struct above, an alternative here, its makeLight() and sampling case in
-// render/lights.h/.cpp (the compiler points at every std::visit left to update).
+// Adding a light: a struct above (kType, fields, parse, location) and an alternative here; its
+// record, power estimate (makeLight) and sampling (a case of lights::sampleLight) in
+// render/lights.h/.cpp. The compiler points at what is missing.
 using LightKind = std::variant<PointLight, DirectionalLight, EnvironmentLightDesc, SpotLight>;
 
 }  // namespace tessera
