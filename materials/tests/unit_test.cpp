@@ -100,7 +100,7 @@ TEST(MaterialsEnergy, ReflectionIsReciprocal) {
 }
 
 TEST(MaterialsFastMath, RsqrtWithinOneMillionthOverEveryMagnitude) {
-  // fastRsqrt's claim (fast_math.h): relative error below 1e-6 for every positive normal float;
+  // fastRsqrt's claim (tessera/core/math.h): relative error below 1e-6 for every positive normal float;
   // checked in double on a geometric sweep of 1e-30 .. 1e30 plus random mantissas.
   Rng rng(11);
   double worst = 0.0;
