@@ -12,12 +12,12 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "test_support.h"
 #include "tessera/cli/scene_inputs.h"
 #include "tessera/renderer/render/image_metrics.h"
 #include "tessera/renderer/render/render_job.h"
 #include "tessera/renderer/scene/scene.h"
 #include "tessera/renderer/scene/scene_parser.h"
+#include "test_support.h"
 
 namespace tessera {
 namespace {

@@ -12,7 +12,6 @@
 #include "tessera/renderer/render/embree_scene.h"
 #include "tessera/renderer/render/ray.h"
 
-
 namespace tessera {
 namespace {
 

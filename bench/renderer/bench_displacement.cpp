@@ -140,7 +140,8 @@ int main(int argc, char** argv) {
   const bool large = mesh.triangles.size() > kLargeSceneTriangles;
   const BvhResult renderer = buildBvh(
       mesh, true, large ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_HIGH,
-      large ? RTCSceneFlags(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT) : RTC_SCENE_FLAG_ROBUST, threads);
+      large ? RTCSceneFlags(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT) : RTC_SCENE_FLAG_ROBUST,
+      threads);
   const double rendererBpt = (double(arrays) + double(renderer.embreePeakBytes)) / tris;
   const double leanBpt = (double(arrays) + double(lean.embreePeakBytes)) / tris;
   const double rendererFinal = double(renderer.embreeFinalBytes) / tris;

@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <string>
 
+#include "obj_reader.h"
 #include "tessera/core/error.h"
 #include "tessera/geometry/control_mesh.h"
 #include "tessera/geometry/load_util.h"
-#include "obj_reader.h"
 
 namespace tessera {
 namespace {

@@ -1,7 +1,7 @@
 #include "tessera/geometry/gltf_loader.h"
 
-#include "tessera/core/error.h"
 #include "gltf_accessor.h"
+#include "tessera/core/error.h"
 #include "tessera/geometry/load_util.h"
 #include "tessera/geometry/mesh_merge.h"
 #include "tessera/geometry/mesh_transform.h"

@@ -1,9 +1,9 @@
 #include "tessera/geometry/obj_loader.h"
 
+#include "obj_reader.h"
 #include "tessera/core/error.h"
 #include "tessera/geometry/load_util.h"
 #include "tessera/geometry/mesh_validate.h"
-#include "obj_reader.h"
 
 #include <tiny_obj_loader.h>
 

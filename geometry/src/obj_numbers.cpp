@@ -10,8 +10,8 @@
 #include <string>
 #include <string_view>
 
-#include "tessera/core/error.h"
 #include "obj_reader.h"
+#include "tessera/core/error.h"
 
 namespace tessera::geometry_detail {
 

@@ -18,8 +18,8 @@
 #include <cmath>
 #include <unordered_map>
 
-#include "tessera/core/error.h"
 #include "subdivision_detail.h"
+#include "tessera/core/error.h"
 
 namespace tessera {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <mutex>
 
-#include "tessera/core/error.h"
 #include "subdivision_detail.h"
+#include "tessera/core/error.h"
 
 namespace tessera::subdivision_detail {
 namespace {

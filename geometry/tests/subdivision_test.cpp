@@ -9,9 +9,9 @@
 #include <cmath>
 #include <map>
 
+#include "subdivision_detail.h"
 #include "tessera/core/error.h"
 #include "tessera/geometry/subdivision.h"
-#include "subdivision_detail.h"
 
 namespace tessera {
 namespace {

@@ -2,10 +2,10 @@
 // reciprocity, the exact-Lambert contract, table accuracy, mask operations, layer blending,
 // normal/bump mapping and the ambient-occlusion mask.
 #include "sphere_quadrature.h"
+#include "tessera/core/math.h"
 #include "tessera/materials/ambient_occlusion.h"
 #include "tessera/materials/bsdf.h"
 #include "tessera/materials/energy_compensation.h"
-#include "tessera/core/math.h"
 #include "tessera/materials/layering.h"
 #include "tessera/materials/microfacet.h"
 #include "tessera/materials/normal_mapping.h"
@@ -100,8 +100,8 @@ TEST(MaterialsEnergy, ReflectionIsReciprocal) {
 }
 
 TEST(MaterialsFastMath, RsqrtWithinOneMillionthOverEveryMagnitude) {
-  // fastRsqrt's claim (tessera/core/math.h): relative error below 1e-6 for every positive normal float;
-  // checked in double on a geometric sweep of 1e-30 .. 1e30 plus random mantissas.
+  // fastRsqrt's claim (tessera/core/math.h): relative error below 1e-6 for every positive normal
+  // float; checked in double on a geometric sweep of 1e-30 .. 1e30 plus random mantissas.
   Rng rng(11);
   double worst = 0.0;
   for (double x = 1e-30; x < 1e30; x *= 1.0 + 0.25 * rng.uniform()) {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "tessera/renderer/render/light_sampler.h"
 #include "tessera/core/math.h"
+#include "tessera/renderer/render/light_sampler.h"
 #include "test_support.h"
 
 namespace tessera {

@@ -93,9 +93,9 @@ bool PathIntegrator::surfaceDifferentials(const Ray& ray, const RayDifferential&
   return true;
 }
 
-void PathIntegrator::directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf,
-                                 const Frame& frame, const glm::vec3& woLocal,
-                                 const LightSample& ls, ShadowQuery& shadow) const {
+void PathIntegrator::directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf, const Frame& frame,
+                                 const glm::vec3& woLocal, const LightSample& ls,
+                                 ShadowQuery& shadow) const {
   // Next-event estimation: one light chosen by power, one point/direction on it. The shadow
   // ray is left to the caller (one by one, or as a packet), which keeps `contribution` only
   // when the segment is unoccluded.

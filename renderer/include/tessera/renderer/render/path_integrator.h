@@ -13,6 +13,7 @@
 #include <optional>
 #include <vector>
 
+#include "tessera/materials/bsdf.h"
 #include "tessera/renderer/render/aov.h"
 #include "tessera/renderer/render/camera.h"
 #include "tessera/renderer/render/differentials.h"
@@ -23,7 +24,6 @@
 #include "tessera/renderer/render/shading.h"
 #include "tessera/renderer/render/surface_hit.h"
 #include "tessera/renderer/scene/scene.h"
-#include "tessera/materials/bsdf.h"
 
 namespace tessera {
 

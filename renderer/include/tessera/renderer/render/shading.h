@@ -8,12 +8,12 @@
 
 #include <array>
 
+#include "tessera/materials/ambient_occlusion.h"
+#include "tessera/materials/bsdf.h"
 #include "tessera/renderer/render/differentials.h"
 #include "tessera/renderer/render/sampler.h"
 #include "tessera/renderer/render/surface_hit.h"
 #include "tessera/renderer/scene/scene.h"
-#include "tessera/materials/ambient_occlusion.h"
-#include "tessera/materials/bsdf.h"
 
 namespace tessera {
 

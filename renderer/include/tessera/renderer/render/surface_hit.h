@@ -8,9 +8,9 @@
 #include <cmath>
 #include <vector>
 
+#include "tessera/core/math.h"
 #include "tessera/renderer/render/ray.h"
 #include "tessera/renderer/scene/scene.h"
-#include "tessera/core/math.h"
 
 namespace tessera {
 

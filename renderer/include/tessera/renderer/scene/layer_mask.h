@@ -19,10 +19,10 @@
 #include <variant>
 #include <vector>
 
-#include "tessera/renderer/scene/json_reader.h"
-#include "tessera/renderer/scene/texture_ref.h"
 #include "tessera/materials/ambient_occlusion.h"
 #include "tessera/materials/layering.h"
+#include "tessera/renderer/scene/json_reader.h"
+#include "tessera/renderer/scene/texture_ref.h"
 #include "tessera/texturing/texture.h"
 
 namespace tessera {
