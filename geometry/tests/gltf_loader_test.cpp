@@ -165,7 +165,7 @@ TEST(LoadGltf, DataUriHierarchyColoursAndMaterial) {
   EXPECT_EQ(mat.name, "paint");
   EXPECT_EQ(mat.diffuse, glm::vec3(0.5f, 0.25f, 1.0f));
   EXPECT_EQ(mat.emission, glm::vec3(4.0f, 2.0f, 0.0f));
-  EXPECT_EQ(mat.diffuseMap, dir.file("tex/albedo map.png"));
+  EXPECT_EQ(mat.baseColorMap.path, dir.file("tex/albedo map.png"));
   EXPECT_EQ(m.triangleMaterial, (std::vector<int32_t>{0, 0}));
 }
 
@@ -387,12 +387,14 @@ TEST(LoadGltf, SparsePositionsU16ColoursAndEmbeddedImage) {
   EXPECT_EQ(m.positions[2], glm::vec3(0, 1, 0));
   EXPECT_EQ(m.colors[1], glm::vec3(0, 1, 0));
   ASSERT_EQ(m.importedMaterials.size(), 1u);
-  EXPECT_TRUE(m.importedMaterials[0].diffuseMap.empty());
+  // The data URI's image keeps its (here undecodable) bytes; the texturing library decodes.
+  const ImportedTexture& map = m.importedMaterials[0].baseColorMap;
+  ASSERT_NE(map.bytes, nullptr);
+  EXPECT_EQ(*map.bytes, (std::vector<unsigned char>{0, 0, 0}));
+  EXPECT_TRUE(map.path.empty());
+  EXPECT_EQ(map.name, dir.file("sparse.gltf") + "#image0");
   EXPECT_EQ(m.importedMaterials[0].diffuse, glm::vec3(1.0f));  // glTF's default base colour
-  bool warnedEmbedded = false;
-  for (const std::string& msg : warnings)
-    warnedEmbedded |= msg.find("embedded") != std::string::npos;
-  EXPECT_TRUE(warnedEmbedded);
+  EXPECT_TRUE(m.importedMaterials[0].principled);
 }
 
 TEST(LoadGltf, Errors) {

@@ -1,5 +1,7 @@
-// loadTexture(): reads any image OpenImageIO can open, including the stored MIP levels of tiled
-// .tx files made by maketx / ImageBufAlgo::make_texture.
+// loadTexture() / loadTextureFromMemory(): read any image OpenImageIO can open, from a file or
+// from encoded bytes in memory, including the stored MIP levels of tiled .tx files made by
+// maketx / ImageBufAlgo::make_texture.
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -22,12 +24,10 @@ MipLevel readLevel(OIIO::ImageInput& in, const OIIO::ImageSpec& spec, int miplev
   return detail::expandToRgba(spec.width, spec.height, channels, pixels.data(), path);
 }
 
-}  // namespace
-
-std::shared_ptr<const Texture> loadTexture(const std::string& path, const TextureDesc& desc) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw TextureError(path + ": cannot open image: " + OIIO::geterror());
-  OIIO::ImageSpec spec = in->spec();
+// Reads every level of an opened image; `path` names it in messages.
+std::shared_ptr<const Texture> readOpened(OIIO::ImageInput& in, const std::string& path,
+                                          const TextureDesc& desc) {
+  OIIO::ImageSpec spec = in.spec();
   if (spec.width < 1 || spec.height < 1 || spec.depth > 1)
     throw TextureError(path + ": not a 2D image");
   if (static_cast<long long>(spec.width) * spec.height > (1LL << 28))
@@ -37,18 +37,57 @@ std::shared_ptr<const Texture> loadTexture(const std::string& path, const Textur
 
   // Level 0, then every stored MIP level that keeps shrinking (a maketx pyramid).
   std::vector<MipLevel> levels;
-  levels.push_back(readLevel(*in, spec, 0, channels, path));
-  for (int m = 1; in->seek_subimage(0, m); ++m) {
-    spec = in->spec();
+  levels.push_back(readLevel(in, spec, 0, channels, path));
+  for (int m = 1; in.seek_subimage(0, m); ++m) {
+    spec = in.spec();
     const MipLevel& previous = levels.back();
     const bool shrinks = spec.width <= previous.width && spec.height <= previous.height &&
                          (spec.width < previous.width || spec.height < previous.height) &&
                          spec.width >= 1 && spec.height >= 1;
     if (!shrinks || std::min(spec.nchannels, 4) != channels) break;
-    levels.push_back(readLevel(*in, spec, m, channels, path));
+    levels.push_back(readLevel(in, spec, m, channels, path));
   }
-  in->close();
+  in.close();
   return detail::buildTexture(std::move(levels), channels, desc);
+}
+
+// A file name whose extension picks OpenImageIO's reader for encoded bytes: from the bytes'
+// signature (PNG, JPEG, ...), else the name given for messages.
+std::string readerName(const unsigned char* b, std::size_t size, std::string_view name) {
+  const auto starts = [&](std::string_view magic) {
+    return size >= magic.size() &&
+           std::equal(magic.begin(), magic.end(), b,
+                      [](char m, unsigned char c) { return static_cast<unsigned char>(m) == c; });
+  };
+  if (starts("\x89PNG")) return "memory.png";
+  if (starts("\xFF\xD8\xFF")) return "memory.jpg";
+  if (starts("RIFF") && size >= 12 && std::equal(b + 8, b + 12, "WEBP")) return "memory.webp";
+  if (starts("GIF8")) return "memory.gif";
+  if (starts("BM")) return "memory.bmp";
+  if (starts("\x76\x2F\x31\x01")) return "memory.exr";
+  if (starts("#?")) return "memory.hdr";
+  return std::string(name);
+}
+
+}  // namespace
+
+std::shared_ptr<const Texture> loadTexture(const std::string& path, const TextureDesc& desc) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw TextureError(path + ": cannot open image: " + OIIO::geterror());
+  return readOpened(*in, path, desc);
+}
+
+std::shared_ptr<const Texture> loadTextureFromMemory(const void* bytes, std::size_t size,
+                                                     std::string_view nameForMessages,
+                                                     const TextureDesc& desc) {
+  const std::string name(nameForMessages);
+  if (bytes == nullptr || size == 0) throw TextureError(name + ": image has no bytes");
+  const auto* b = static_cast<const unsigned char*>(bytes);
+  // The reader sees the bytes through a proxy; they are neither copied nor written to disk.
+  OIIO::Filesystem::IOMemReader proxy(b, size);
+  auto in = OIIO::ImageInput::open(readerName(b, size, name), nullptr, &proxy);
+  if (!in) throw TextureError(name + ": cannot decode image: " + OIIO::geterror());
+  return readOpened(*in, name, desc);
 }
 
 }  // namespace tessera::tex

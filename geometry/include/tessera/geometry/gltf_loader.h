@@ -14,10 +14,15 @@ namespace tessera {
 // nodes is instanced by copying. Reads POSITION, NORMAL (by the inverse transpose), TEXCOORD_0
 // (already top-left, unchanged), COLOR_0 (vec3/vec4, float or normalised u8/u16; alpha
 // dropped) and u8/u16/u32 indices or non-indexed vertices. Materials become importedMaterials
-// in file order: baseColorFactor -> diffuse, baseColorTexture's image URI -> diffuseMap
-// (resolved relative to the file; embedded images are not decoded: diffuseMap stays empty
-// with a warning), emissiveFactor (x KHR_materials_emissive_strength) -> emission.
-// Image pixels are never decoded here; the texturing module loads them.
+// in file order (docs/gltf.md): baseColorFactor (RGB) -> diffuse, baseColorTexture ->
+// baseColorMap, metallicFactor / roughnessFactor -> metallic / roughness,
+// metallicRoughnessTexture -> metallicRoughnessMap, normalTexture (+ scale) -> normalMap
+// (normalScale), emissiveFactor (x KHR_materials_emissive_strength) -> emission; textures carry
+// their sampler's wrap modes. Images may be external files (resolved relative to the file) or
+// embedded (buffer view, data URI): those keep their encoded bytes, shared by every material
+// using them. Pixels are never decoded here; the texturing library decodes them. Only
+// TEXCOORD_0 is read (a texture naming another set warns); emissive textures are ignored with a
+// warning.
 //
 // Format is detected from the content ("glTF" magic = binary). Throws InputError for missing
 // files, parse errors, invalid references or data, Draco/meshopt-compressed files, or a scene

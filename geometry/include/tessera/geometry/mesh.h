@@ -4,17 +4,41 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "tessera/texturing/texture.h"
+
 namespace tessera {
 
+// A texture a mesh file's material refers to: its image — an external file, or the encoded
+// bytes of an image embedded in the mesh file (a .glb buffer view, a data URI) — and its wrap
+// modes. Exactly one of `path` and `bytes` is set when the texture is present.
+struct ImportedTexture {
+  std::string path;                                         // resolved image file path
+  std::shared_ptr<const std::vector<unsigned char>> bytes;  // encoded image (PNG, JPEG, ...)
+  std::string name;  // embedded image's identity and name in messages, e.g. "model.glb#image3"
+  tex::WrapMode wrapU = tex::WrapMode::Repeat;
+  tex::WrapMode wrapV = tex::WrapMode::Repeat;
+  bool present() const { return !path.empty() || bytes != nullptr; }
+};
+
 // A material found inside a mesh file (OBJ .mtl or glTF), used when the scene names none.
+// `principled` materials (glTF metallic-roughness with a texture or a metal/rough factor) use
+// every field; the others are diffuse: diffuse x diffuseMap, plus emission.
 struct ImportedMaterial {
   std::string name;
-  glm::vec3 diffuse{0.8f};
-  std::string diffuseMap;  // absolute or scene-relative-resolved path; empty = none
-  glm::vec3 emission{0.0f};
+  glm::vec3 diffuse{0.8f};   // base colour (linear RGB)
+  std::string diffuseMap;    // OBJ map_Kd: absolute or scene-relative-resolved path; empty = none
+  glm::vec3 emission{0.0f};  // linear RGB radiance
+  bool principled = false;
+  ImportedTexture baseColorMap;  // sRGB, multiplies `diffuse`
+  float metallic = 0.0f;
+  float roughness = 1.0f;
+  ImportedTexture metallicRoughnessMap;  // linear: G x roughness, B x metallic
+  ImportedTexture normalMap;             // linear, tangent space, +Y up (OpenGL)
+  float normalScale = 1.0f;              // normal map strength
 };
 
 // Indexed triangles. Optional attributes are either empty or have one entry per position.

@@ -88,6 +88,14 @@ class Texture {
 // MIP levels). Throws TextureError naming the file on failure.
 std::shared_ptr<const Texture> loadTexture(const std::string& path, const TextureDesc& desc);
 
+// Decodes an encoded image held in memory (PNG, JPEG, EXR, ... — whatever OpenImageIO reads
+// from memory), e.g. one embedded in a glTF file. The format is recognised from the bytes'
+// signature; `nameForMessages` (e.g. "model.glb#image3") names it in errors. The bytes are only
+// read during the call. The same bytes give the same texels as loadTexture() of their file.
+std::shared_ptr<const Texture> loadTextureFromMemory(const void* bytes, std::size_t size,
+                                                     std::string_view nameForMessages,
+                                                     const TextureDesc& desc);
+
 // Filters the texture over the footprint. Thread-safe, allocation-free; never returns NaN.
 // The Gaussian weight maps of the ewa-weightmap* modes come from a process-wide cache that is
 // filled on first use (call prepareFilter() up front to keep allocation off the hot path).
