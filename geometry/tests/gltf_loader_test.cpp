@@ -1,5 +1,6 @@
 #include "tessera/geometry/gltf_loader.h"
 
+#include "gltf_files.h"
 #include "tessera/geometry/mesh_loader.h"
 #include "test_util.h"
 
@@ -11,48 +12,11 @@
 namespace tessera {
 namespace {
 
+using test::base64;
+using test::ByteWriter;
 using test::expectInputError;
 using test::ScratchDir;
-
-// Little binary buffer builder: appends arrays at 4-byte aligned offsets.
-struct ByteWriter {
-  std::vector<unsigned char> bytes;
-  template <typename T>
-  size_t put(const std::vector<T>& values) {
-    while (bytes.size() % 4 != 0) bytes.push_back(0);
-    const size_t offset = bytes.size();
-    bytes.resize(offset + values.size() * sizeof(T));
-    std::memcpy(bytes.data() + offset, values.data(), values.size() * sizeof(T));
-    return offset;
-  }
-  std::string str() const { return std::string(bytes.begin(), bytes.end()); }
-};
-
-// RFC 4648 base64, for data URIs.
-std::string base64(const std::vector<unsigned char>& in) {
-  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < in.size(); i += 3) {
-    const uint32_t b0 = in[i];
-    const uint32_t b1 = i + 1 < in.size() ? in[i + 1] : 0;
-    const uint32_t b2 = i + 2 < in.size() ? in[i + 2] : 0;
-    const uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
-    out += table[(triple >> 18) & 63];
-    out += table[(triple >> 12) & 63];
-    out += i + 1 < in.size() ? table[(triple >> 6) & 63] : '=';
-    out += i + 2 < in.size() ? table[triple & 63] : '=';
-  }
-  return out;
-}
-
-// Replaces every "@KEY@" in `text`.
-std::string substitute(std::string text, const std::string& key, const std::string& value) {
-  const std::string marker = "@" + key + "@";
-  for (size_t pos; (pos = text.find(marker)) != std::string::npos;) {
-    text.replace(pos, marker.size(), value);
-  }
-  return text;
-}
+using test::substitute;
 
 // A unit quad in XY: float positions/normals/uvs, normalised u8 RGBA colours, u16 indices.
 struct QuadBuffer {
