@@ -1,11 +1,14 @@
-// loadTexture(): OpenImageIO formats (8/16-bit, half, float; 1-4 channels), sRGB decoding at
-// load, and tiled MIP-mapped .tx files whose stored levels are used as they are.
+// loadTexture() / loadTextureFromMemory(): OpenImageIO formats (8/16-bit, half, float; 1-4
+// channels), sRGB decoding at load, and tiled MIP-mapped .tx files whose stored levels are used as
+// they are.
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "tessera/texturing/color_space.h"
 #include "tessera/texturing/texture.h"
@@ -75,6 +78,42 @@ TEST(ImageLoading, MissingFileNamesThePath) {
   } catch (const TextureError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/texture.png"), std::string::npos);
   }
+}
+
+// The bytes of a file.
+std::vector<unsigned char> fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(ImageLoading, FromMemoryGivesTheFilesTexels) {
+  TempDir dir("tessera-memory");
+  for (const char* file : {"rgba8.png", "rgb8.jpg", "grey_half.exr"}) {
+    const int channels = file[0] == 'g' ? 1 : (file[3] == 'a' ? 4 : 3);
+    const std::vector<float> px = noisePixels8(9, 5, channels, 3);
+    const OIIO::TypeDesc format = file[0] == 'g' ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8;
+    writeImage(dir.file(file), 9, 5, channels, format, px);
+    TextureDesc desc;
+    desc.colorSpace = ColorSpace::Srgb;
+    desc.wrapU = WrapMode::Clamp;
+    const auto fromFile = loadTexture(dir.file(file), desc);
+    const std::vector<unsigned char> bytes = fileBytes(dir.file(file));
+    const auto fromMemory = loadTextureFromMemory(bytes.data(), bytes.size(), "x#image0", desc);
+    ASSERT_EQ(fromMemory->width(), 9) << file;
+    ASSERT_EQ(fromMemory->channels(), fromFile->channels()) << file;
+    EXPECT_EQ(fromMemory->desc().wrapU, WrapMode::Clamp);
+    ASSERT_EQ(fromMemory->levelCount(), fromFile->levelCount()) << file;
+    for (int l = 0; l < fromFile->levelCount(); ++l)
+      EXPECT_EQ(fromMemory->level(l).texels, fromFile->level(l).texels) << file << " level " << l;
+  }
+  const std::vector<unsigned char> garbage{1, 2, 3, 4, 5, 6, 7, 8};
+  try {
+    loadTextureFromMemory(garbage.data(), garbage.size(), "model.glb#image3", TextureDesc{});
+    ADD_FAILURE() << "expected a TextureError";
+  } catch (const TextureError& e) {
+    EXPECT_NE(std::string(e.what()).find("model.glb#image3"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(loadTextureFromMemory(nullptr, 0, "empty", TextureDesc{}), TextureError);
 }
 
 TEST(SrgbDecode, EightBitValuesDecodeToLinearOnceAtLoad) {
