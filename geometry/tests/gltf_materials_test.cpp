@@ -145,5 +145,20 @@ TEST(GltfMaterials, OtherTexCoordSetWarnsOnce) {
   EXPECT_TRUE(m.importedMaterials.at(0).baseColorMap.present());  // still used, on TEXCOORD_0
 }
 
+TEST(GltfMaterials, EmissionStrengthAndUnsupportedEmissiveTexture) {
+  ScratchDir dir;
+  TexturedQuad q;
+  q.images = {kImageA};
+  q.textures = {R"({"source": 0})"};
+  q.materials = {R"({"emissiveFactor": [1, 0.5, 0], "emissiveTexture": {"index": 0},
+                     "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}}})"};
+  std::vector<std::string> warnings;
+  const TriangleMesh m = loadGltf(q.write(dir.file(""), "glow", ImageSource::DataUri), &warnings);
+  EXPECT_EQ(m.importedMaterials.at(0).emission, glm::vec3(4.0f, 2.0f, 0.0f));
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("emissive texture is not supported"), std::string::npos)
+      << warnings[0];
+}
+
 }  // namespace
 }  // namespace tessera
