@@ -326,10 +326,9 @@ ImportedMaterial convertMaterial(const tinygltf::Material& mat, const std::strin
                        "metallic-roughness", context);
   m.normalMap =
       textures.convert(mat.normalTexture.index, mat.normalTexture.texCoord, "normal", context);
-  // A material without textures and with the default factors (metallic 1, roughness 1) stays
-  // diffuse, as untextured glTF materials always were here.
-  m.principled = m.baseColorMap.present() || m.metallicRoughnessMap.present() ||
-                 m.normalMap.present() || m.metallic != 1.0f || m.roughness != 1.0f;
+  // Every glTF material is a metallic-roughness one, with the specification's defaults where
+  // the file says nothing (metallic 1, roughness 1): what glTF viewers and Blender show.
+  m.principled = true;
   if (mat.emissiveFactor.size() >= 3) {
     m.emission = glm::vec3(mat.emissiveFactor[0], mat.emissiveFactor[1], mat.emissiveFactor[2]);
   }

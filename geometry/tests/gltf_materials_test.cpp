@@ -77,13 +77,16 @@ TEST(GltfMaterials, MetallicRoughnessAndNormalMap) {
   }
 }
 
-TEST(GltfMaterials, UntexturedDefaultFactorsStayDiffuse) {
+// The specification's defaults hold where the file gives no factor (metallic 1, roughness 1).
+TEST(GltfMaterials, UntexturedMaterialsKeepTheSpecDefaults) {
   ScratchDir dir;
   TexturedQuad q;
   q.materials = {R"({"name": "plain", "pbrMetallicRoughness": {"baseColorFactor": [1, 0, 0, 1]}})",
                  R"({"name": "dielectric", "pbrMetallicRoughness": {"metallicFactor": 0}})"};
   const TriangleMesh m = loadGltf(q.write(dir.file(""), "plain", ImageSource::DataUri));
-  EXPECT_FALSE(m.importedMaterials.at(0).principled);
+  EXPECT_TRUE(m.importedMaterials.at(0).principled);
+  EXPECT_EQ(m.importedMaterials[0].metallic, 1.0f);
+  EXPECT_EQ(m.importedMaterials[0].roughness, 1.0f);
   EXPECT_TRUE(m.importedMaterials.at(1).principled);
   EXPECT_EQ(m.importedMaterials[1].metallic, 0.0f);
   EXPECT_EQ(m.importedMaterials[1].roughness, 1.0f);

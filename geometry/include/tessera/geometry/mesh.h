@@ -25,8 +25,8 @@ struct ImportedTexture {
 };
 
 // A material found inside a mesh file (OBJ .mtl or glTF), used when the scene names none.
-// `principled` materials (glTF metallic-roughness with a texture or a metal/rough factor) use
-// every field; the others are diffuse: diffuse x diffuseMap, plus emission.
+// `principled` materials (every glTF material: metallic-roughness) use every field; the others
+// (OBJ) are diffuse: diffuse x diffuseMap, plus emission.
 struct ImportedMaterial {
   std::string name;
   glm::vec3 diffuse{0.8f};   // base colour (linear RGB)
