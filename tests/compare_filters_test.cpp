@@ -59,7 +59,8 @@ json compare(const std::string& scene, const test::TempDir& dir, std::vector<std
 // Grazing checkerboard at 4 spp against a 256-spp point reference (the reference's own noise
 // variance is 1/64 of point sampling's at 4 spp and adds to every filter alike, so it cannot
 // reorder them). Expected: EWA (every variant) < trilinear < point, in RMSE and above the
-// cut-off; the weight maps approximate exact EWA to within 5 % (issue 4).
+// cut-off; the weight maps approximate exact EWA to within 5 % (the thesis' claim,
+// docs/RESULTS.md).
 TEST(CompareFilters, GrazingPlaneOrdering) {
   test::TempDir dir;
   const json results =

@@ -19,28 +19,25 @@ namespace tessera {
 
 namespace {
 
+// One EXR channel as a view into the film: pixel i at data[i * stride].
 struct Plane {
   std::string name;
-  std::vector<float> data;
+  const float* data;
+  std::size_t stride;  // in floats: 1 for an AOV plane, 3 for a beauty channel
 };
 
 // The EXR channels of the requested layers, in the order requested (each AOV's channels in
 // table order); names the parser did not accept are not asked for.
 std::vector<Plane> planesOf(const Film& film, const std::vector<std::string>& aovs) {
+  static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
   std::vector<Plane> planes;
-  const std::size_t n = film.beauty.size();
   for (const auto& name : aovs) {
     if (name == kBeautyName) {
-      for (int c = 0; c < 3; ++c) {
-        Plane p{std::string(1, "RGB"[c]), std::vector<float>(n)};
-        for (std::size_t i = 0; i < n; ++i) p.data[i] = film.beauty[i][c];
-        planes.push_back(std::move(p));
-      }
+      for (int c = 0; c < 3; ++c)
+        planes.push_back({std::string(1, "RGB"[c]), &film.beauty.data()->x + c, 3});
     } else if (const AovInfo* aov = findAov(name)) {
-      for (int c = 0; c < aov->floats; ++c) {
-        const std::span<const float> plane = film.plane(aov->id, c);
-        planes.push_back({exrChannel(*aov, c), std::vector<float>(plane.begin(), plane.end())});
-      }
+      for (int c = 0; c < aov->floats; ++c)
+        planes.push_back({exrChannel(*aov, c), film.plane(aov->id, c).data(), 1});
     }
   }
   return planes;
@@ -52,17 +49,21 @@ void writeExrFile(const std::string& path, const Film& film, const std::vector<P
   header.compression() = Imf::ZIP_COMPRESSION;
   const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
   std::vector<std::vector<Imath::half>> halves;
+  halves.reserve(planes.size());
   Imf::FrameBuffer fb;
   for (const auto& p : planes) header.channels().insert(p.name, Imf::Channel(type));
+  const std::size_t n = film.beauty.size();
   for (const auto& p : planes) {
     if (half) {
-      halves.emplace_back(p.data.begin(), p.data.end());
-      fb.insert(p.name, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(halves.back().data()),
+      std::vector<Imath::half>& h = halves.emplace_back(n);
+      for (std::size_t i = 0; i < n; ++i) h[i] = Imath::half(p.data[i * p.stride]);
+      fb.insert(p.name, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(h.data()),
                                    sizeof(Imath::half), sizeof(Imath::half) * film.width));
     } else {
-      fb.insert(p.name, Imf::Slice(Imf::FLOAT,
-                                   const_cast<char*>(reinterpret_cast<const char*>(p.data.data())),
-                                   sizeof(float), sizeof(float) * film.width));
+      const std::size_t xStride = sizeof(float) * p.stride;
+      fb.insert(p.name,
+                Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(p.data)),
+                           xStride, xStride * film.width));
     }
   }
   Imf::OutputFile file(path.c_str(), header);

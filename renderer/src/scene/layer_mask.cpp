@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <array>
-#include <utility>
 
 #include "tessera/renderer/render/sampler.h"
 #include "tessera/renderer/render/surface_hit.h"
+#include "tessera/renderer/scene/kind_table.h"
 #include "tessera/renderer/scene/scene.h"
 
 namespace tessera {
@@ -97,34 +97,9 @@ float NormalDirectionMask::evaluate(const MaskHit& hit, MaskReadings&) const {
   return std::max(0.0f, glm::dot(hit.normal, direction));
 }
 
-namespace {
-
-// The sources' `type` names and parsers, in MaskSource order.
-using SourceParser = MaskSource (*)(JsonObject&, const MaskParseContext&);
-
-template <std::size_t... I>
-std::vector<std::string> sourceTypes(std::index_sequence<I...>) {
-  return {std::string(std::variant_alternative_t<I, MaskSource>::kType)...};
-}
-
-template <std::size_t... I>
-constexpr std::array<SourceParser, sizeof...(I)> sourceParsers(std::index_sequence<I...>) {
-  return {[](JsonObject& o, const MaskParseContext& ctx) -> MaskSource {
-    return std::variant_alternative_t<I, MaskSource>::parse(o, ctx);
-  }...};
-}
-
-constexpr auto kSourceIndices = std::make_index_sequence<std::variant_size_v<MaskSource>>();
-
-}  // namespace
-
 MaskInput parseMask(JsonObject o, const MaskParseContext& ctx) {
-  static const std::vector<std::string> types = sourceTypes(kSourceIndices);
-  static constexpr auto parsers = sourceParsers(kSourceIndices);
   MaskInput m;
-  const std::string type = o.getChoice("type", types.front(), types);
-  const auto index = std::find(types.begin(), types.end(), type) - types.begin();
-  m.source = parsers[static_cast<std::size_t>(index)](o, ctx);
+  m.source = KindTable<MaskSource>::parse(o, std::string(ConstantMask::kType), ctx);
   m.ops.invert = o.getBool("invert", false);
   m.ops.bias = static_cast<float>(o.getNumber("bias", 0.5));
   m.ops.contrast = static_cast<float>(o.getNumber("contrast", 1.0));

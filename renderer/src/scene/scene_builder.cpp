@@ -149,13 +149,10 @@ class Builder {
     desc.colorSpace = colorSpace;
     desc.wrapU = t.wrapU;
     desc.wrapV = t.wrapV;
-    std::string key = t.bytes ? "embedded:" + t.name : "file:" + t.path;
-    if (colorSpace != tex::ColorSpace::Srgb || t.wrapU != tex::WrapMode::Repeat ||
-        t.wrapV != tex::WrapMode::Repeat) {
-      key += colorSpace == tex::ColorSpace::Srgb ? "|srgb|" : "|linear|";
-      key += std::to_string(static_cast<int>(t.wrapU)) + "," +
-             std::to_string(static_cast<int>(t.wrapV));
-    }
+    const std::string key = (t.bytes ? "embedded:" + t.name : "file:" + t.path) +
+                            (colorSpace == tex::ColorSpace::Srgb ? "|srgb|" : "|linear|") +
+                            std::to_string(static_cast<int>(t.wrapU)) + "," +
+                            std::to_string(static_cast<int>(t.wrapV));
     if (const auto it = textureIndex_.find(key); it != textureIndex_.end())
       return TextureRef{it->first, it->second};
     if (!t.bytes) {

@@ -1,7 +1,7 @@
-// Parsing of a closed set of kinds (lights, shape sources, texture sources), each a
-// std::variant whose alternatives carry their JSON `type` name (`static constexpr kType`) and a
-// `static parse(JsonObject&, const ParseContext&)`. The table of valid names is built from the
-// alternatives, so a kind is named in exactly one place.
+// Parsing of a closed set of kinds (lights, shape sources, texture sources, layer-mask
+// sources), each a std::variant whose alternatives carry their JSON `type` name
+// (`static constexpr kType`) and a `static parse(JsonObject&, const Context&)`. The table of valid
+// names is built from the alternatives, so a kind is named in exactly one place.
 #pragma once
 
 #include <filesystem>
@@ -40,8 +40,10 @@ struct KindTable<std::variant<Kinds...>> {
   static std::vector<std::string> names() { return {std::string(Kinds::kType)...}; }
 
   // Reads "type" (`fallback` when absent; empty = required; unknown names are refused listing
-  // the valid ones) and parses the named alternative from the rest of `o`.
-  static Variant parse(JsonObject& o, const std::string& fallback, const ParseContext& context) {
+  // the valid ones) and parses the named alternative from the rest of `o`; `context` is what
+  // the alternatives' parse takes (a ParseContext, or a kind's own).
+  template <typename Context = ParseContext>
+  static Variant parse(JsonObject& o, const std::string& fallback, const Context& context) {
     const std::string type = o.getChoice("type", fallback, names());
     std::optional<Variant> result;
     ((type == Kinds::kType ? (void)result.emplace(Kinds::parse(o, context)) : void()), ...);

@@ -133,7 +133,7 @@ struct NormalDirectionMask {
   float evaluate(const MaskHit& hit, MaskReadings& readings) const;
 };
 
-// The first alternative is the default `type`.
+// A mask without "type" is a constant one.
 using MaskSource = std::variant<ConstantMask, TextureMask, VertexColorMask, AmbientOcclusionMask,
                                 CavityMask, CurvatureMask, NormalDirectionMask>;
 
