@@ -6,6 +6,7 @@ add_library(tessera_geometry STATIC
   src/displacement.cpp
   src/gltf_accessor.cpp
   src/gltf_loader.cpp
+  src/gltf_materials.cpp
   src/load_util.cpp
   src/mesh_curvature.cpp
   src/mesh_loader.cpp

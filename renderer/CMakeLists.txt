@@ -19,6 +19,7 @@ add_library(tessera_renderer STATIC
   src/scene/json_reader.cpp
   src/scene/layer_mask.cpp
   src/scene/light_types.cpp
+  src/scene/material_import.cpp
   src/scene/material_parser.cpp
   src/scene/scene_builder.cpp
   src/scene/scene_parser.cpp

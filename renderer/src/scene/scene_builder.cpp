@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "tessera/core/error.h"
 #include "tessera/geometry/control_mesh.h"
@@ -17,6 +18,8 @@
 #include "tessera/renderer/scene/json_reader.h"
 #include "tessera/renderer/scene/kind_table.h"
 #include "tessera/renderer/scene/scene.h"
+
+#include "material_import.h"
 
 namespace tessera {
 
@@ -111,113 +114,26 @@ class Builder {
     scene_.materials.push_back(std::move(m));
   }
 
-  static Material diffuseMaterial(const std::string& name, const glm::vec3& color) {
-    Material m;
-    m.name = name;
-    m.kind = MaterialKind::Diffuse;
-    m.layers.emplace_back();
-    m.layers[0].baseColor.value = color;
-    m.layers[0].specular.value = 0.0f;
-    return m;
+  // The importer of mesh files' materials, sharing this builder's texture table.
+  scene_detail::MaterialImporter& importer() {
+    if (!importer_) {
+      tex::FilterOptions filter = filterFor("");
+      tex::prepareFilter(filter);
+      importer_.emplace(
+          scene_detail::TextureRegistry{scene_, textureIndex_,
+                                        [this](const TextureDecl& t) { return addTexture(t); },
+                                        filter},
+          desc_.fileName);
+    }
+    return *importer_;
   }
 
   int defaultMaterial() {
     if (defaultMaterial_ < 0) {
       defaultMaterial_ = static_cast<int>(scene_.materials.size());
-      scene_.materials.push_back(diffuseMaterial("(default)", glm::vec3(0.8f)));
+      scene_.materials.push_back(scene_detail::diffuseMaterial("(default)", glm::vec3(0.8f)));
     }
     return defaultMaterial_;
-  }
-
-  // Registers an already loaded image as scene texture `name` with the default filter.
-  TextureRef addLoadedTexture(const std::string& name, std::shared_ptr<const tex::Texture> image) {
-    SceneTexture st;
-    st.name = name;
-    st.filter = filterFor("");
-    tex::prepareFilter(st.filter);
-    st.image = std::move(image);
-    textureIndex_[name] = static_cast<int>(scene_.textures.size());
-    scene_.textures.push_back(std::move(st));
-    return TextureRef{name, textureIndex_[name]};
-  }
-
-  // The scene texture of a mesh file's texture: each image is loaded once per colour space and
-  // wrap modes, however many materials (or shapes using the same file) refer to it.
-  TextureRef importTexture(const ImportedTexture& t, tex::ColorSpace colorSpace,
-                           const std::string& jsonPath) {
-    tex::TextureDesc desc;
-    desc.colorSpace = colorSpace;
-    desc.wrapU = t.wrapU;
-    desc.wrapV = t.wrapV;
-    const std::string key = (t.bytes ? "embedded:" + t.name : "file:" + t.path) +
-                            (colorSpace == tex::ColorSpace::Srgb ? "|srgb|" : "|linear|") +
-                            std::to_string(static_cast<int>(t.wrapU)) + "," +
-                            std::to_string(static_cast<int>(t.wrapV));
-    if (const auto it = textureIndex_.find(key); it != textureIndex_.end())
-      return TextureRef{it->first, it->second};
-    if (!t.bytes) {
-      TextureDecl decl;
-      decl.name = key;
-      decl.source = ImageTexture{t.path, colorSpace};
-      decl.desc = desc;
-      decl.jsonPath = jsonPath;
-      addTexture(decl);
-      return TextureRef{key, textureIndex_.at(key)};
-    }
-    try {
-      return addLoadedTexture(
-          key, tex::loadTextureFromMemory(t.bytes->data(), t.bytes->size(), t.name, desc));
-    } catch (const tex::TextureError& e) {
-      fail(jsonPath, e.what());
-    }
-  }
-
-  // A glTF metallic-roughness material: factors x textures (base colour sRGB; roughness from
-  // G, metallic from B of the linear metallic-roughness map), the normal map with its scale.
-  Material principledMaterial(const ImportedMaterial& im, const std::string& where) {
-    Material m;
-    m.name = im.name;
-    m.kind = MaterialKind::Principled;
-    SurfaceInputs& s = m.layers.emplace_back();
-    s.baseColor.value = glm::clamp(im.diffuse, glm::vec3(0.0f), glm::vec3(1.0f));
-    s.metallic.value = std::clamp(im.metallic, 0.0f, 1.0f);
-    s.roughness.value = std::clamp(im.roughness, 0.0f, 1.0f);
-    s.normalMap.strength = im.normalScale;
-    if (im.baseColorMap.present())
-      s.baseColor.texture = importTexture(im.baseColorMap, tex::ColorSpace::Srgb, where);
-    if (im.metallicRoughnessMap.present()) {
-      const TextureRef ref = importTexture(im.metallicRoughnessMap, tex::ColorSpace::Linear, where);
-      s.roughness.texture = ref;
-      s.roughness.channel = 1;
-      s.metallic.texture = ref;
-      s.metallic.channel = 2;
-    }
-    if (im.normalMap.present())
-      s.normalMap.texture = importTexture(im.normalMap, tex::ColorSpace::Linear, where);
-    forEachTexture(s, [&](const TextureRef& r) { m.usesTextures = m.usesTextures || r.present(); });
-    return m;
-  }
-
-  // Materials that came inside a mesh file become scene materials (each image once).
-  int importMaterial(const ImportedMaterial& im, const std::string& shapePath) {
-    const std::string where = shapePath + " (material '" + im.name + "' map)";
-    if (im.principled) {
-      Material m = principledMaterial(im, where);
-      m.emission = glm::max(im.emission, glm::vec3(0.0f));
-      scene_.materials.push_back(std::move(m));
-      return static_cast<int>(scene_.materials.size()) - 1;
-    }
-    Material m = diffuseMaterial(im.name, glm::clamp(im.diffuse, glm::vec3(0.0f), glm::vec3(1.0f)));
-    m.emission = glm::max(im.emission, glm::vec3(0.0f));
-    ImportedTexture map = im.baseColorMap;
-    if (!map.present() && !im.diffuseMap.empty()) map.path = im.diffuseMap;
-    if (map.present()) {
-      m.layers[0].baseColor.texture = importTexture(map, tex::ColorSpace::Srgb, where);
-      m.layers[0].baseColor.value = glm::vec3(1.0f);
-      m.usesTextures = true;
-    }
-    scene_.materials.push_back(m);
-    return static_cast<int>(scene_.materials.size()) - 1;
   }
 
   TriangleMesh loadMeshFile(const ShapeDecl& s, const std::string& file) const {
@@ -335,7 +251,7 @@ class Builder {
     }
     std::vector<int> imported;
     for (const auto& im : shape.mesh.importedMaterials)
-      imported.push_back(importMaterial(im, s.jsonPath));
+      imported.push_back(importer().importMaterial(im, s.jsonPath));
     shape.triangleMaterial.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const int local =
@@ -393,6 +309,7 @@ class Builder {
   std::map<std::string, int> textureIndex_;
   std::map<std::string, int> materialIndex_;
   int defaultMaterial_ = -1;
+  std::optional<scene_detail::MaterialImporter> importer_;
 };
 
 }  // namespace

@@ -1,0 +1,48 @@
+// Internal to the scene builder: materials that come inside mesh files (ImportedMaterial: OBJ
+// .mtl, glTF) become scene materials, their images scene textures (each loaded once).
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "tessera/geometry/mesh.h"
+#include "tessera/renderer/scene/scene.h"
+
+namespace tessera::scene_detail {
+
+// A diffuse material of the given base colour (no specular).
+Material diffuseMaterial(const std::string& name, const glm::vec3& color);
+
+// The scene textures being built: the Scene, its name -> index map, and how to load a declared
+// texture (the builder's own path, with its error messages).
+struct TextureRegistry {
+  Scene& scene;
+  std::map<std::string, int>& index;
+  std::function<int(const TextureDecl&)> addDeclared;  // loads, registers, returns the index
+  tex::FilterOptions defaultFilter;                    // prepared (weight maps built)
+};
+
+// Converts mesh-file materials, appending them to the scene's materials.
+class MaterialImporter {
+ public:
+  MaterialImporter(TextureRegistry textures, std::string sceneFile)
+      : textures_(std::move(textures)), sceneFile_(std::move(sceneFile)) {}
+
+  // Appends the scene material for `im` (used by the shape at JSON path `shapePath`); returns
+  // its index.
+  int importMaterial(const ImportedMaterial& im, const std::string& shapePath);
+
+ private:
+  [[noreturn]] void fail(const std::string& path, const std::string& message) const;
+  TextureRef addLoadedTexture(const std::string& name, std::shared_ptr<const tex::Texture> image);
+  TextureRef importTexture(const ImportedTexture& t, tex::ColorSpace colorSpace,
+                           const std::string& jsonPath);
+  Material principledMaterial(const ImportedMaterial& im, const std::string& where);
+
+  TextureRegistry textures_;
+  std::string sceneFile_;
+};
+
+}  // namespace tessera::scene_detail
