@@ -7,6 +7,7 @@ add_library(tessera_geometry STATIC
   src/gltf_accessor.cpp
   src/gltf_loader.cpp
   src/gltf_materials.cpp
+  src/gltf_scene.cpp
   src/load_util.cpp
   src/mesh_curvature.cpp
   src/mesh_loader.cpp

@@ -21,6 +21,7 @@ add_library(tessera_renderer STATIC
   src/scene/light_types.cpp
   src/scene/material_import.cpp
   src/scene/material_parser.cpp
+  src/scene/gltf_scene_import.cpp
   src/scene/scene_builder.cpp
   src/scene/scene_parser.cpp
   src/scene/shape_types.cpp

@@ -20,6 +20,7 @@
 #include "tessera/renderer/io/image_output.h"
 #include "tessera/renderer/render/image_metrics.h"
 #include "tessera/renderer/render/render_job.h"
+#include "tessera/renderer/scene/gltf_scene_import.h"
 #include "tessera/renderer/scene/scene.h"
 #include "tessera/renderer/scene/scene_parser.h"
 
@@ -186,7 +187,7 @@ Context makeContext(const Options& o) {
   Context ctx;
   ctx.options = o;
   ctx.sceneText = readFile(o.scenePath);
-  ctx.desc = parseSceneFile(o.scenePath);
+  ctx.desc = isGltfPath(o.scenePath) ? gltfViewerScene(o.scenePath) : parseSceneFile(o.scenePath);
   if (o.threads) ctx.desc.render.threads = *o.threads;
   if (o.maxDepth) ctx.desc.render.maxDepth = *o.maxDepth;
   if (o.width) {

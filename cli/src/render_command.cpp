@@ -16,6 +16,7 @@
 #include "tessera/renderer/io/atomic_output.h"
 #include "tessera/renderer/io/image_output.h"
 #include "tessera/renderer/render/render_job.h"
+#include "tessera/renderer/scene/gltf_scene_import.h"
 #include "tessera/renderer/scene/json_reader.h"
 #include "tessera/renderer/scene/scene.h"
 #include "tessera/renderer/scene/scene_parser.h"
@@ -32,6 +33,7 @@ struct RenderOptions {
   std::string statsJson;
   std::string filter;
   std::string lodPng;
+  std::string camera;  // --camera: a glTF camera's name or index; empty = the scene's camera
   bool preview = false;
   bool quiet = false;
   float exposure = 0.0f;
@@ -76,6 +78,9 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
           std::abs(o.exposure) > 30.0f) {
         throw InputError("--exposure: expected a number of stops in -30..30, got '" + v + "'");
       }
+    } else if (a == "--camera") {
+      o.camera = value();
+      if (o.camera.empty()) throw InputError("--camera: expected a camera name or index");
     } else if (a == "--lod-png") {
       o.lodPng = value();
     } else if (a == "--preview") {
@@ -98,6 +103,8 @@ SceneDesc loadDesc(const RenderOptions& o) {
     return parseScene(parseJsonText(kDefaultSceneJson, "(default scene)"), "(default scene)", "");
   if (!std::filesystem::exists(o.scenePath))
     throw InputError(o.scenePath + ": scene file not found");
+  // A glTF file on its own: its camera and lights, or a default view and lighting around it.
+  if (isGltfPath(o.scenePath)) return gltfViewerScene(o.scenePath, o.camera);
   return parseSceneFile(o.scenePath);
 }
 
@@ -110,6 +117,8 @@ void applyOverrides(const RenderOptions& o, SceneDesc& d) {
     d.camera.width = *o.width;
     d.camera.height = *o.height;
   }
+  // A glTF file rendered on its own took its --camera already (gltfViewerScene).
+  if (!o.camera.empty() && !isGltfPath(o.scenePath)) selectGltfCamera(d, o.camera);
 }
 
 std::string outputPath(const RenderOptions& o, const SceneDesc& d) {
@@ -149,14 +158,18 @@ std::string extensionOf(const std::string& path) {
 void printRenderUsage(std::FILE* out) {
   std::fprintf(
       out,
-      "usage: tessera render [SCENE.json] [options]\n"
-      "  Renders SCENE.json (or the embedded default scene) to a multi-layer EXR.\n"
+      "usage: tessera render [SCENE.json | MODEL.glb | MODEL.gltf] [options]\n"
+      "  Renders SCENE.json (or the embedded default scene) to a multi-layer EXR. A glTF\n"
+      "  file renders on its own: its camera (else a view framing it) and its lights (else\n"
+      "  a sky and a sun).\n"
       "  -o, --output FILE      output .exr (or .png); default: the scene's output.path,\n"
       "                         else SCENE.exr (tessera-default.exr for the default scene)\n"
       "  --spp N                samples per pixel\n"
       "  --threads N            worker threads (0 = all cores)\n"
       "  --seed S               random seed\n"
       "  --resolution WxH       image size\n"
+      "  --camera NAME|INDEX    a camera of the glTF file (the scene's camera \"gltf\", else\n"
+      "                         its first glTF mesh): by name, or by index into `cameras`\n"
       "  --max-depth N          maximum surface interactions per path\n"
       "  --filter MODE          texture filter for textures without their own \"filter\":\n"
       "%s"

@@ -159,6 +159,7 @@ std::vector<std::string> sceneInputFiles(const SceneDesc& desc) {
     if (const std::string f = fileOf(s.source); !f.empty()) addMeshFile(f, files);
   for (const LightDecl& l : desc.lights)
     if (const std::string f = fileOf(l.kind); !f.empty()) files.insert(f);
+  if (!desc.camera.gltfFile.empty()) files.insert(desc.camera.gltfFile);  // its camera
   return {files.begin(), files.end()};
 }
 

@@ -4,6 +4,7 @@
 
 #include "gltf_accessor.h"
 #include "gltf_materials.h"
+#include "gltf_model.h"
 #include "tessera/core/error.h"
 #include "tessera/geometry/load_util.h"
 #include "tessera/geometry/mesh_merge.h"
@@ -23,6 +24,7 @@ namespace tessera {
 namespace {
 
 using geometry_detail::AccessorData;
+using geometry_detail::localTransform;
 using geometry_detail::readAccessor;
 using geometry_detail::reportWarnings;
 
@@ -72,30 +74,6 @@ tinygltf::Model parseGltf(const std::string& path, std::vector<std::string>* war
     }
   }
   return model;
-}
-
-// Node's local transform: its matrix (column-major) or translation * rotation * scale.
-glm::dmat4 localTransform(const tinygltf::Node& node, const std::string& context) {
-  if (!node.matrix.empty()) {
-    if (node.matrix.size() != 16) throw InputError(context + ": matrix needs 16 numbers");
-    return glm::make_mat4(node.matrix.data());
-  }
-  glm::dmat4 m(1.0);
-  if (!node.translation.empty()) {
-    if (node.translation.size() != 3) throw InputError(context + ": translation needs 3 numbers");
-    m = glm::translate(m, glm::make_vec3(node.translation.data()));
-  }
-  if (!node.rotation.empty()) {
-    if (node.rotation.size() != 4) throw InputError(context + ": rotation needs 4 numbers");
-    // glTF stores (x, y, z, w); glm's constructor takes (w, x, y, z).
-    const auto& r = node.rotation;
-    m *= glm::mat4_cast(glm::normalize(glm::dquat(r[3], r[0], r[1], r[2])));
-  }
-  if (!node.scale.empty()) {
-    if (node.scale.size() != 3) throw InputError(context + ": scale needs 3 numbers");
-    m = glm::scale(m, glm::make_vec3(node.scale.data()));
-  }
-  return m;
 }
 
 // Reads an optional vertex attribute; checks its element width and count.
@@ -336,5 +314,17 @@ TriangleMesh loadGltf(const std::string& path, std::vector<std::string>* warning
   sanitizeMesh(mesh, path);
   return mesh;
 }
+
+namespace geometry_detail {
+
+tinygltf::Model parseGltfModel(const std::string& path, std::vector<std::string>* warnings) {
+  return parseGltf(path, warnings);
+}
+
+std::vector<int> gltfRootNodes(const tinygltf::Model& model, const std::string& path) {
+  return rootNodes(model, path);
+}
+
+}  // namespace geometry_detail
 
 }  // namespace tessera

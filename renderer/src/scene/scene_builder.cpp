@@ -15,6 +15,7 @@
 #include "tessera/geometry/shapes.h"
 #include "tessera/geometry/subdivision.h"
 #include "tessera/materials/bsdf.h"
+#include "tessera/renderer/scene/gltf_scene_import.h"
 #include "tessera/renderer/scene/json_reader.h"
 #include "tessera/renderer/scene/kind_table.h"
 #include "tessera/renderer/scene/scene.h"
@@ -66,6 +67,7 @@ class Builder {
     for (const auto& s : desc_.shapes) addShape(s);
     for (const auto& l : desc_.lights) addLight(l);
     computeBounds();
+    frameSceneCamera(scene_);
     assignEmitters(scene_);
     return std::move(scene_);
   }
@@ -249,9 +251,11 @@ class Builder {
       shape.triangleMaterial.assign(n, materialIndex_.at(s.material));
       return;
     }
-    std::vector<int> imported;
-    for (const auto& im : shape.mesh.importedMaterials)
-      imported.push_back(importer().importMaterial(im, s.jsonPath));
+    std::vector<int> imported = overriddenMaterials(s, shape.mesh);
+    for (std::size_t k = 0; k < imported.size(); ++k) {
+      if (imported[k] < 0)
+        imported[k] = importer().importMaterial(shape.mesh.importedMaterials[k], s.jsonPath);
+    }
     shape.triangleMaterial.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const int local =
@@ -260,6 +264,31 @@ class Builder {
                                       ? imported[local]
                                       : defaultMaterial();
     }
+  }
+
+  // Per mesh-file material: the scene material "materials" puts in its place, or -1. Every
+  // name it replaces must be one of the file's.
+  std::vector<int> overriddenMaterials(const ShapeDecl& s, const TriangleMesh& mesh) const {
+    std::vector<int> result(mesh.importedMaterials.size(), -1);
+    for (const auto& [fileName, sceneName] : s.materialOverrides) {
+      std::vector<std::string> names;
+      bool found = false;
+      for (std::size_t k = 0; k < result.size(); ++k) {
+        names.push_back(mesh.importedMaterials[k].name);
+        if (names.back() != fileName) continue;
+        result[k] = materialIndex_.at(sceneName);
+        found = true;
+      }
+      if (found) continue;
+      std::string message = "the mesh file has no material '" + fileName + "'";
+      const std::string sug = closestMatch(fileName, names);
+      if (!sug.empty()) message += " (did you mean '" + sug + "'?)";
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      message += names.empty() ? "; it has none" : "; its materials: " + list;
+      fail(s.jsonPath + ".materials." + fileName, message);
+    }
+    return result;
   }
 
   void addLight(const LightDecl& l) {
@@ -347,6 +376,11 @@ void assignEmitters(Scene& scene) {
 
 Scene buildScene(const SceneDesc& desc, const tex::FilterOptions& defaultFilter) {
   mat::prepareBsdfTables();  // energy-compensation tables, once per process, before rendering
+  if (hasGltfSceneParts(desc)) {
+    SceneDesc resolved = desc;
+    resolveGltfSceneParts(resolved);
+    return Builder(resolved, defaultFilter).build();
+  }
   return Builder(desc, defaultFilter).build();
 }
 

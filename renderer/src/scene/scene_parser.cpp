@@ -31,11 +31,19 @@ struct Parser {
   CameraDesc camera(JsonObject o) const {
     CameraDesc c;
     o.getChoice("type", "perspective", {"perspective"});
-    c.position = o.getVec3("position", c.position);
-    c.lookAt = o.getVec3("look_at", c.lookAt);
-    c.up = o.getVec3("up", c.up);
-    c.fovYDegrees = static_cast<float>(o.getNumber("fov_y", c.fovYDegrees));
-    if (c.fovYDegrees <= 0.0f || c.fovYDegrees >= 180.0f) o.fail("fov_y", "must be in (0, 180)");
+    if (o.has("gltf")) {
+      gltfCamera(o, c);
+    } else {
+      c.position = o.getVec3("position", c.position);
+      c.lookAt = o.getVec3("look_at", c.lookAt);
+      c.up = o.getVec3("up", c.up);
+      c.fovYDegrees = static_cast<float>(o.getNumber("fov_y", c.fovYDegrees));
+      if (c.fovYDegrees <= 0.0f || c.fovYDegrees >= 180.0f) o.fail("fov_y", "must be in (0, 180)");
+      if (glm::length(c.lookAt - c.position) < 1e-8f) o.fail("look_at", "equals 'position'");
+      if (glm::length(glm::cross(c.lookAt - c.position, c.up)) < 1e-8f) {
+        o.fail("up", "is parallel to the viewing direction");
+      }
+    }
     if (o.has("resolution")) {
       const auto r = o.getNumbers("resolution", 2);
       for (int i = 0; i < 2; ++i) {
@@ -51,12 +59,26 @@ struct Parser {
     c.focusDistance = static_cast<float>(o.getNumber("focus_distance", 0.0));
     if (c.aperture < 0.0f) o.fail("aperture", "must be >= 0");
     if (c.focusDistance < 0.0f) o.fail("focus_distance", "must be >= 0");
-    if (glm::length(c.lookAt - c.position) < 1e-8f) o.fail("look_at", "equals 'position'");
-    if (glm::length(glm::cross(c.lookAt - c.position, c.up)) < 1e-8f) {
-      o.fail("up", "is parallel to the viewing direction");
-    }
     o.finish();
     return c;
+  }
+
+  // "gltf" (+ "camera": a name or an index): the file's camera places the view; the keys that
+  // would place it too are refused rather than silently ignored.
+  void gltfCamera(JsonObject& o, CameraDesc& c) const {
+    for (const char* key : {"position", "look_at", "up", "fov_y"}) {
+      if (o.has(key)) o.fail(key, "not allowed with \"gltf\" (the file's camera places the view)");
+    }
+    c.gltfFile = resolve(o.requireString("gltf"));
+    if (!o.has("camera")) return;
+    const nlohmann::json& v = o.raw("camera");
+    if (v.is_string() && !v.get<std::string>().empty()) {
+      c.gltfCamera = v.get<std::string>();
+    } else if (v.is_number_integer() && v.get<long long>() >= 0 && v.get<long long>() < 1 << 30) {
+      c.gltfCameraIndex = static_cast<int>(v.get<long long>());
+    } else {
+      o.fail("camera", "expected a camera name or a non-negative camera index");
+    }
   }
 
   RenderSettings render(JsonObject o) const {
@@ -134,16 +156,10 @@ struct Parser {
     s.source = KindTable<ShapeSource>::parse(o, "", context());
     if (o.has("material")) {
       s.material = o.requireString("material");
-      std::vector<std::string> names;
-      for (const auto& m : materials) names.push_back(m.name);
-      if (std::find(names.begin(), names.end(), s.material) == names.end()) {
-        std::string message = "unknown material '" + s.material + "'";
-        const std::string sug = closestMatch(s.material, names);
-        if (!sug.empty()) message += " (did you mean '" + sug + "'?)";
-        o.fail("material", message);
-      }
+      requireMaterial(o, "material", s.material, materials);
     }
     s.flipNormals = o.getBool("flip_normals", false);
+    meshFileOptions(o, s, materials);
     subdivision(o, s);
     if (o.has("transform")) {
       JsonObject t = o.getObject("transform");
@@ -151,6 +167,41 @@ struct Parser {
     }
     o.finish();
     return s;
+  }
+
+  // A scene material name that must exist (else an error at `key` with a suggestion).
+  void requireMaterial(JsonObject& o, const std::string& key, const std::string& name,
+                       const std::vector<Material>& materials) const {
+    std::vector<std::string> names;
+    for (const auto& m : materials) names.push_back(m.name);
+    if (std::find(names.begin(), names.end(), name) != names.end()) return;
+    std::string message = "unknown material '" + name + "'";
+    const std::string sug = closestMatch(name, names);
+    if (!sug.empty()) message += " (did you mean '" + sug + "'?)";
+    o.fail(key, message);
+  }
+
+  // "materials" (file material name -> scene material) and "import_lights" of a mesh file.
+  void meshFileOptions(JsonObject& o, ShapeDecl& s, const std::vector<Material>& materials) const {
+    const auto* mesh = std::get_if<MeshFile>(&s.source);
+    if (o.has("materials")) {
+      if (!mesh) o.fail("materials", "only mesh shapes have file materials to replace");
+      if (!s.material.empty()) o.fail("materials", "not allowed with \"material\"");
+      JsonObject table = o.getObject("materials");
+      const auto& raw = o.raw("materials");
+      for (auto it = raw.begin(); it != raw.end(); ++it) {
+        if (!it.value().is_string()) table.fail(it.key(), "expected the name of a scene material");
+        const std::string target = it.value().get<std::string>();
+        requireMaterial(table, it.key(), target, materials);
+        s.materialOverrides.emplace_back(it.key(), target);
+      }
+    }
+    s.importLights = o.getBool("import_lights", false);
+    if (s.importLights) {
+      const std::string ext = mesh ? std::filesystem::path(mesh->file).extension().string() : "";
+      if (ext != ".gltf" && ext != ".glb" && ext != ".GLTF" && ext != ".GLB")
+        o.fail("import_lights", "only glTF (.gltf, .glb) mesh shapes have lights");
+    }
   }
 
   // "subdivision" and "displacement" (docs/scene-format.md, "Subdivision and displacement").

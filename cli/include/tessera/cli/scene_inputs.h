@@ -13,8 +13,8 @@ namespace tessera {
 
 // Every file the image of `desc` can depend on, as the loaders open them (same path
 // resolution), sorted and without duplicates:
-//  - image textures, mesh files (triangle meshes and subdivision control meshes) and the
-//    environment map named by the SceneDesc;
+//  - image textures, mesh files (triangle meshes and subdivision control meshes), the
+//    environment map and the glTF file of a glTF camera named by the SceneDesc;
 //  - for OBJ files: the `mtllib` libraries (beside the OBJ, as tinyobjloader looks them up) and
 //    every texture map those libraries name (resolved against the OBJ, as the OBJ loader does);
 //  - for glTF (.gltf and .glb): the external buffers and images (data URIs are inside the file).

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tessera/geometry/subdivision.h"
@@ -26,6 +27,16 @@ struct CameraDesc {
   int width = 640, height = 480;
   float aperture = 0.0f;       // lens radius in scene units; 0 = pinhole
   float focusDistance = 0.0f;  // 0 = distance to look_at
+  // A camera of a glTF file instead of position / look_at / up / fov_y ("gltf", "camera";
+  // docs/scene-format.md): resolveGltfSceneParts (gltf_scene_import.h) fills the fields above
+  // from it before the build. By name (the camera's or its node's) or by index into the file's
+  // `cameras`; neither = the file's first camera.
+  std::string gltfFile;      // resolved path; empty = the fields above place the camera
+  std::string gltfCamera;    // name; empty = by index
+  int gltfCameraIndex = -1;  // index into `cameras`; -1 = by name (or the first camera)
+  // The builder points the camera at the scene's bounds from a 3/4 view (a glTF file rendered
+  // directly, without a camera of its own); position, look_at and up are then ignored.
+  bool frameScene = false;
 };
 
 struct RenderSettings {
@@ -67,6 +78,12 @@ struct ShapeDecl {
   bool subdivided = false;   // tessellated with OpenSubdiv (geometry/subdivision.h)
   SubdivisionDesc subdivision;
   std::vector<DisplacementDecl> displacement;
+  // "materials": the mesh file's material name -> scene material name, replacing those of its
+  // materials (the others are imported as usual). Checked against the file when it is loaded.
+  std::vector<std::pair<std::string, std::string>> materialOverrides;
+  // "import_lights": the glTF file's KHR_lights_punctual lights join the scene's lights, placed
+  // by their nodes and this shape's transform (resolveGltfSceneParts).
+  bool importLights = false;
 };
 
 struct LightDecl {
