@@ -61,7 +61,8 @@ void printUsage(std::FILE* out) {
       out,
       "usage: tessera compare-filters SCENE.json [options]\n"
       "  Renders SCENE.json once per texture filter at low spp and compares every render with a\n"
-      "  point-sampled high-spp reference (cached in the output directory).\n"
+      "  point-sampled high-spp reference (cached in the output directory). A .gltf or .glb\n"
+      "  file is rendered in the scene `tessera render MODEL.glb` puts around it.\n"
       "  --spp N              samples per pixel of each filter's render (default 4)\n"
       "  --reference-spp M    samples per pixel of the reference (default 1024)\n"
       "  --out DIR            reference cache, results.json and contact-sheet.png\n"

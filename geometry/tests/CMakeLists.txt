@@ -11,10 +11,14 @@ tessera_add_test(geometry_test
 tessera_add_test(gltf_materials_test LABELS gltf unit
   SOURCES gltf_materials_test.cpp
   LIBS tessera::geometry)
+tessera_add_test(gltf_scene_parts_test LABELS gltf unit
+  SOURCES gltf_scene_test.cpp
+  LIBS tessera::geometry)
 tessera_add_test(subdivision_test LABELS unit
   SOURCES subdivision_test.cpp control_mesh_test.cpp
   LIBS tessera::geometry tessera::opensubdiv)
 target_include_directories(geometry_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src
   ${CMAKE_SOURCE_DIR}/tests/support)
 target_include_directories(gltf_materials_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
+target_include_directories(gltf_scene_parts_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/support)
 target_include_directories(subdivision_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)
