@@ -348,6 +348,23 @@ TEST(GltfSceneRender, CommandLineRendersGltfFilesDirectly) {
       test::runTessera({"render", gltf, "-o", dir.file("bad.exr"), "--camera", "Frnt", "--quiet"});
   EXPECT_EQ(bad.exitCode, 2) << bad.output;
   EXPECT_NE(bad.output.find("no camera named 'Frnt'"), std::string::npos) << bad.output;
+  // --camera with a scene file: its glTF mesh shape's cameras; none without a glTF file.
+  const std::string scene = dir.write("scene.json", R"({"shapes": [{"type": "mesh",
+      "file": "parts.gltf"}], "render": {"spp": 1}, "camera": {"resolution": [16, 12]}})");
+  const auto sceneCamera =
+      test::runTessera({"render", scene, "-o", dir.file("scene.exr"), "--camera", "1", "--quiet"});
+  EXPECT_EQ(sceneCamera.exitCode, 0) << sceneCamera.output;
+  const auto sceneBad = test::runTessera(
+      {"render", scene, "-o", dir.file("scene.exr"), "--camera", "Sid", "--quiet"});
+  EXPECT_EQ(sceneBad.exitCode, 2) << sceneBad.output;
+  EXPECT_NE(sceneBad.output.find("camera.gltf: no camera named 'Sid'"), std::string::npos)
+      << sceneBad.output;
+  EXPECT_NE(sceneBad.output.find("did you mean 'Side'?"), std::string::npos) << sceneBad.output;
+  const std::string boxes = dir.write("boxes.json", R"({"shapes": [{"type": "box"}]})");
+  const auto noGltf = test::runTessera(
+      {"render", boxes, "-o", dir.file("boxes.exr"), "--camera", "Side", "--quiet"});
+  EXPECT_EQ(noGltf.exitCode, 2) << noGltf.output;
+  EXPECT_NE(noGltf.output.find("--camera Side: "), std::string::npos) << noGltf.output;
   const auto noCamera =
       test::runTessera({"render", glb, "-o", dir.file("none.exr"), "--camera", "Side", "--quiet"});
   EXPECT_EQ(noCamera.exitCode, 2) << noCamera.output;

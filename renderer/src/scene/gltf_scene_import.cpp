@@ -33,12 +33,13 @@ class PartsCache {
     if (!std::filesystem::exists(file))
       throw InputError(sceneFile_ + ": " + key + ": file not found: " + file);
     try {
-      return parts_.emplace(file, loadGltfSceneParts(file)).first->second;
+      // The parser's warnings are about meshes and materials: the mesh loader reports them.
+      std::vector<std::string> ignored;
+      return parts_.emplace(file, loadGltfSceneParts(file, &ignored)).first->second;
     } catch (const InputError& e) {
       // The viewer scene is named after the file itself: no second prefix then.
-      const std::string what = e.what();
       if (sceneFile_ == file) throw;
-      throw InputError(sceneFile_ + ": " + key + ": " + what);
+      throw InputError(sceneFile_ + ": " + key + ": " + e.what());
     }
   }
 
