@@ -16,6 +16,7 @@ add_library(tessera_renderer STATIC
   src/render/path_integrator.cpp
   src/render/render_job.cpp
   src/render/shading.cpp
+  src/render/surface_hit.cpp
   src/scene/json_reader.cpp
   src/scene/layer_mask.cpp
   src/scene/light_types.cpp

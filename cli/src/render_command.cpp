@@ -130,7 +130,11 @@ void writeStats(const std::string& path, const RenderStats& s) {
                       {"rays_per_s", s.seconds > 0 ? s.rays / s.seconds : 0.0},
                       {"spp", s.spp},
                       {"threads", s.threads},
-                      {"invalid_samples", s.invalidSamples}};
+                      {"invalid_samples", s.invalidSamples},
+                      {"triangles", s.triangles},
+                      {"unique_triangles", s.uniqueTriangles},
+                      {"instances", s.instances},
+                      {"instanced_triangles", s.instancedTriangles}};
   writeAtomically(path, [&](const std::string& temp) {
     std::ofstream out(temp);
     out << j.dump(2) << "\n";
@@ -160,7 +164,7 @@ void printRenderUsage(std::FILE* out) {
       "  --max-depth N          maximum surface interactions per path\n"
       "  --filter MODE          texture filter for textures without their own \"filter\":\n"
       "%s"
-      "  --stats-json FILE      write timing and throughput as JSON\n"
+      "  --stats-json FILE      write timing, throughput and geometry counts as JSON\n"
       "  --preview              also write an sRGB PNG next to the EXR\n"
       "  --lod-png FILE         write a false-colour PNG of the texture MIP level (left) and\n"
       "                         footprint anisotropy (right) at each pixel's first hit\n"

@@ -1,5 +1,6 @@
-// glTF files to one world-space TriangleMesh: parsing (JSON or binary), the node hierarchy and
-// its transforms, primitives and their vertex attributes. Materials are in gltf_materials.cpp.
+// glTF files to one world-space TriangleMesh, or to prototypes and their instances: parsing
+// (JSON or binary), the node hierarchy and its transforms, primitives and their vertex
+// attributes. Materials are in gltf_materials.cpp.
 #include "tessera/geometry/gltf_loader.h"
 
 #include "gltf_accessor.h"
@@ -219,9 +220,17 @@ std::optional<TriangleMesh> convertPrimitive(const tinygltf::Model& model,
   return mesh;
 }
 
-// Walks the node hierarchy, collecting transformed primitives into one mesh.
+// Walks the node hierarchy, recording every placed mesh (its primitives converted once, cached
+// for instancing) with its scene-space transform; then flattens them into one mesh, or keeps
+// the meshes several nodes place as prototypes with their instances.
 class SceneCollector {
  public:
+  // A mesh placed by a node: glTF mesh index and its node's accumulated transform.
+  struct PlacedMesh {
+    size_t mesh = 0;
+    glm::mat4 toWorld{1.0f};
+  };
+
   SceneCollector(const tinygltf::Model& model, const std::string& path,
                  std::vector<std::string>* warnings)
       : model_(model),
@@ -250,10 +259,38 @@ class SceneCollector {
     onPath_[i] = 0;
   }
 
-  TriangleMesh& result() { return result_; }
+  // Every placement of the meshes `flatten` selects (all when empty), primitive by primitive,
+  // in node order, transformed to scene space and appended into one mesh.
+  TriangleMesh flatten(const std::vector<char>& flatten = {}) const {
+    TriangleMesh result;
+    for (const PlacedMesh& placed : placed_) {
+      if (!flatten.empty() && !flatten[placed.mesh]) continue;
+      for (TriangleMesh prim : *meshCache_[placed.mesh]) {
+        transformMesh(prim, placed.toWorld);
+        appendMesh(result, prim);
+      }
+    }
+    return result;
+  }
+
+  // How many nodes place each mesh (with a usable transform).
+  std::vector<size_t> placementCounts() const {
+    std::vector<size_t> counts(model_.meshes.size(), 0);
+    for (const PlacedMesh& placed : placed_) ++counts[placed.mesh];
+    return counts;
+  }
+
+  // Mesh `index`'s primitives merged in its own space (it must have been placed).
+  TriangleMesh objectSpaceMesh(size_t index) const {
+    TriangleMesh result;
+    for (const TriangleMesh& prim : *meshCache_[index]) appendMesh(result, prim);
+    return result;
+  }
+
+  const std::vector<PlacedMesh>& placements() const { return placed_; }
 
  private:
-  // Appends every usable primitive of mesh `index`, placed by `world`.
+  // Records mesh `index` placed by `world` (converting its primitives on first use).
   void addMeshInstance(int index, const glm::dmat4& world, const std::string& context) {
     if (static_cast<size_t>(index) >= model_.meshes.size()) {
       throw InputError(context + ": mesh " + std::to_string(index) + " does not exist");
@@ -263,10 +300,8 @@ class SceneCollector {
       reportWarnings(context, "transform is singular; its mesh is skipped", warnings_);
       return;
     }
-    for (TriangleMesh prim : primitivesOf(static_cast<size_t>(index))) {
-      transformMesh(prim, toWorld);
-      appendMesh(result_, prim);
-    }
+    primitivesOf(static_cast<size_t>(index));
+    placed_.push_back(PlacedMesh{static_cast<size_t>(index), toWorld});
   }
 
   // The converted primitives of a mesh, converted once and cached for instancing.
@@ -291,7 +326,7 @@ class SceneCollector {
   std::vector<std::string>* warnings_;
   std::vector<char> onPath_;  // nodes on the current root-to-node path (cycle detection)
   std::vector<std::optional<std::vector<TriangleMesh>>> meshCache_;
-  TriangleMesh result_;
+  std::vector<PlacedMesh> placed_;  // in node order
 };
 
 // Root nodes to render: the default scene's, else scene 0's, else every parentless node.
@@ -324,7 +359,7 @@ TriangleMesh loadGltf(const std::string& path, std::vector<std::string>* warning
   // Collect every reachable triangle primitive in scene space.
   SceneCollector collector(model, path, warnings);
   for (int root : rootNodes(model, path)) collector.visit(root, glm::dmat4(1.0));
-  TriangleMesh mesh = std::move(collector.result());
+  TriangleMesh mesh = collector.flatten();
   if (mesh.triangles.empty()) {
     throw InputError(path + ": the scene contains no triangle primitives");
   }
@@ -335,6 +370,75 @@ TriangleMesh loadGltf(const std::string& path, std::vector<std::string>* warning
   // Reject unusable data, drop degenerate triangles.
   sanitizeMesh(mesh, path);
   return mesh;
+}
+
+InstancedGltf loadGltfInstanced(const std::string& path, std::vector<std::string>* warnings) {
+  const tinygltf::Model model = parseGltf(path, warnings);
+  SceneCollector collector(model, path, warnings);
+  for (int root : rootNodes(model, path)) collector.visit(root, glm::dmat4(1.0));
+
+  // Meshes placed by two nodes or more become prototypes (glTF mesh order), the rest is flat.
+  const std::vector<size_t> counts = collector.placementCounts();
+  std::vector<char> flat(counts.size(), 1);
+  std::vector<int> prototypeOf(counts.size(), -1);
+  InstancedGltf out;
+  std::size_t triangles = 0;
+  for (size_t m = 0; m < counts.size(); ++m) {
+    if (counts[m] < 2) continue;
+    TriangleMesh prototype = collector.objectSpaceMesh(m);
+    if (prototype.triangles.empty()) continue;
+    triangles += prototype.triangles.size();
+    flat[m] = 0;
+    prototypeOf[m] = static_cast<int>(out.prototypes.size());
+    out.prototypes.push_back(std::move(prototype));
+  }
+  out.flat = collector.flatten(flat);
+  triangles += out.flat.triangles.size();
+  if (triangles == 0) throw InputError(path + ": the scene contains no triangle primitives");
+  for (const SceneCollector::PlacedMesh& placed : collector.placements()) {
+    const int p = prototypeOf[placed.mesh];
+    if (p >= 0) out.instances.push_back(GltfInstance{static_cast<size_t>(p), placed.toWorld});
+  }
+  out.materials = geometry_detail::convertMaterials(model, path, warnings);
+
+  // As loadGltf: unusable data is an error, degenerate triangles go; a part whose triangles
+  // all have zero area is dropped (an error only when nothing is left).
+  const auto hasArea = [](const TriangleMesh& m) {
+    for (size_t t = 0; t < m.triangles.size(); ++t) {
+      if (!isDegenerateTriangle(m, t)) return true;
+    }
+    return false;
+  };
+  bool any = false;
+  std::vector<int> kept(out.prototypes.size(), -1);
+  std::vector<TriangleMesh> prototypes;
+  for (size_t p = 0; p < out.prototypes.size(); ++p) {
+    TriangleMesh& m = out.prototypes[p];
+    m.importedMaterials = out.materials;  // for validation of the material indices
+    if (!hasArea(m)) continue;
+    sanitizeMesh(m, path);
+    m.importedMaterials.clear();
+    kept[p] = static_cast<int>(prototypes.size());
+    prototypes.push_back(std::move(m));
+    any = true;
+  }
+  out.prototypes = std::move(prototypes);
+  std::erase_if(out.instances, [&](GltfInstance& i) {
+    const int k = kept[i.prototype];
+    if (k >= 0) i.prototype = static_cast<size_t>(k);
+    return k < 0;
+  });
+  out.flat.importedMaterials = out.materials;
+  if (!out.flat.triangles.empty() && (hasArea(out.flat) || !any)) {
+    sanitizeMesh(out.flat, path);
+  } else {
+    out.flat = TriangleMesh{};
+  }
+  if (!any && out.flat.triangles.empty()) {
+    throw InputError(path + ": every triangle has zero area");
+  }
+  out.flat.importedMaterials.clear();
+  return out;
 }
 
 }  // namespace tessera

@@ -62,21 +62,27 @@ bool transferToSurface(const Ray& ray, const RayDifferential& rd, const glm::vec
 SurfaceDifferentials attributeDifferentials(const TriangleMesh& m, const glm::uvec3& tri,
                                             const glm::vec3& dpdx, const glm::vec3& dpdy,
                                             const glm::vec3& shadingN) {
+  return attributeDifferentials(HitTriangle(m, tri, nullptr), dpdx, dpdy, shadingN);
+}
+
+SurfaceDifferentials attributeDifferentials(const HitTriangle& tri, const glm::vec3& dpdx,
+                                            const glm::vec3& dpdy, const glm::vec3& shadingN) {
   SurfaceDifferentials sd;
   sd.dpdx = dpdx;
   sd.dpdy = dpdy;
-  const glm::vec3 e1 = m.positions[tri.y] - m.positions[tri.x];
-  const glm::vec3 e2 = m.positions[tri.z] - m.positions[tri.x];
+  const glm::vec3 p0 = tri.position(0);
+  const glm::vec3 e1 = tri.position(1) - p0;
+  const glm::vec3 e2 = tri.position(2) - p0;
   const glm::vec2 bx = barycentricDerivative(e1, e2, dpdx);
   const glm::vec2 by = barycentricDerivative(e1, e2, dpdy);
-  if (!m.uvs.empty()) {
-    const glm::vec2 t1 = m.uvs[tri.y] - m.uvs[tri.x], t2 = m.uvs[tri.z] - m.uvs[tri.x];
+  if (tri.hasUvs()) {
+    const glm::vec2 t1 = tri.uv(1) - tri.uv(0), t2 = tri.uv(2) - tri.uv(0);
     sd.duvdx = t1 * bx.x + t2 * bx.y;
     sd.duvdy = t1 * by.x + t2 * by.y;
   }
-  if (!m.normals.empty()) {
-    const glm::vec3 n1 = m.normals[tri.y] - m.normals[tri.x],
-                    n2 = m.normals[tri.z] - m.normals[tri.x];
+  if (tri.hasNormals()) {
+    const glm::vec3 n0 = tri.normal(0);
+    const glm::vec3 n1 = tri.normal(1) - n0, n2 = tri.normal(2) - n0;
     sd.dndx = normalisedDerivative(shadingN, n1 * bx.x + n2 * bx.y);
     sd.dndy = normalisedDerivative(shadingN, n1 * by.x + n2 * by.y);
   }

@@ -165,7 +165,12 @@ EmbreeScene::EmbreeScene(const Scene& scene, int threads, std::size_t minQuadSha
                    large ? RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT : RTC_SCENE_FLAG_ROBUST);
   // Geometries: quads where triangles pair up, with the map back to the original triangles.
   quadMaps_.reserve(scene.shapes.size());
+  firstInstanceID_ = static_cast<unsigned>(scene.shapes.size());
   for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+    if (!scene.shapes[i].instances.empty()) {
+      attachInstances(scene.shapes[i], static_cast<int>(i), minQuadShapeTriangles, large);
+      continue;
+    }
     quadMaps_.push_back(attachShape(device_, scene_, scene.shapes[i], static_cast<unsigned>(i),
                                     minQuadShapeTriangles));
   }
@@ -175,8 +180,35 @@ EmbreeScene::EmbreeScene(const Scene& scene, int threads, std::size_t minQuadSha
   }
 }
 
+// An instanced shape: its mesh as geometry 0 of a scene of its own (quads or triangles, as any
+// shape, the same BVH policy), then one instance geometry per placement in the top-level scene.
+// Embree commits the instanced scene before its instances (its documented order).
+void EmbreeScene::attachInstances(const Shape& shape, int index, std::size_t minQuadShapeTriangles,
+                                  bool large) {
+  RTCScene prototype = rtcNewScene(device_);
+  prototypes_.push_back(prototype);
+  rtcSetSceneBuildQuality(prototype, large ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_HIGH);
+  rtcSetSceneFlags(prototype,
+                   large ? RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT : RTC_SCENE_FLAG_ROBUST);
+  quadMaps_.push_back(attachShape(device_, prototype, shape, 0, minQuadShapeTriangles));
+  rtcCommitScene(prototype);
+  for (std::size_t i = 0; i < shape.instances.size(); ++i) {
+    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(geom, prototype);
+    // glm stores matrices column by column: Embree's 4x4 column-major layout.
+    rtcSetGeometryTransform(geom, 0, RTC_FORMAT_FLOAT4X4_COLUMN_MAJOR,
+                            &shape.instances[i].objectToWorld[0][0]);
+    rtcCommitGeometry(geom);
+    rtcAttachGeometryByID(scene_, geom,
+                          firstInstanceID_ + static_cast<unsigned>(instances_.size()));
+    rtcReleaseGeometry(geom);
+    instances_.push_back(InstanceOf{index, static_cast<int>(i)});
+  }
+}
+
 EmbreeScene::~EmbreeScene() {
   if (scene_) rtcReleaseScene(scene_);
+  for (RTCScene prototype : prototypes_) rtcReleaseScene(prototype);
   if (device_) rtcReleaseDevice(device_);
 }
 
@@ -236,7 +268,7 @@ bool EmbreeScene::intersect(const Ray& ray, RayHit& hit) const {
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(scene_, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
-  resolveHit(rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar, hit);
+  resolveHit(rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar, hit);
   return true;
 }
 
@@ -295,6 +327,7 @@ TESSERA_SAME_LANES(primID, hit.primID);
 TESSERA_SAME_LANES(geomID, hit.geomID);
 TESSERA_SAME_LANES(instID, hit.instID);
 #undef TESSERA_SAME_LANES
+static_assert(EmbreeScene::kNoInstanceID == RTC_INVALID_GEOMETRY_ID);
 static_assert(sizeof(RayHitLanes16) == sizeof(RTCRayHit16) &&
               alignof(RayHitLanes16) == alignof(RTCRayHit16));
 
@@ -341,8 +374,8 @@ void EmbreeScene::intersectPacket(RayPacket& packet, int count, bool coherent, R
   for (int i = 0; i < count; ++i) {
     found[i] = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
     if (found[i]) {
-      resolveHit(rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i], rh.ray.tfar[i],
-                 hits[i]);
+      resolveHit(rh.hit.instID[0][i], rh.hit.geomID[i], rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i],
+                 rh.ray.tfar[i], hits[i]);
     }
   }
 }

@@ -84,12 +84,10 @@ bool PathIntegrator::surfaceDifferentials(const Ray& ray, const RayDifferential&
                       : camera_.approximateDpDxy(hit.position, hit.geometricNormal,
                                                  settings_.differentialScale, dpdx, dpdy);
   if (!ok) return false;
-  const Shape& shape = scene_.shapes[hit.shape];
-  const glm::uvec3 tri = shape.mesh.triangles[hit.triangle];
-  const glm::vec3 n = shape.mesh.normals.empty()
-                          ? hit.shadingNormal
-                          : interpolateAt(shape.mesh.normals, tri, hit.barycentrics);
-  sd = attributeDifferentials(shape.mesh, tri, dpdx, dpdy, n);
+  const HitTriangle tri = hitTriangle(scene_, hit);
+  const glm::vec3 n =
+      tri.hasNormals() ? tri.interpolatedNormal(hit.barycentrics) : hit.shadingNormal;
+  sd = attributeDifferentials(tri, dpdx, dpdy, n);
   return true;
 }
 

@@ -197,6 +197,11 @@ Film renderScene(const Scene& scene, RenderStats& stats, const ProgressCallback&
   stats.invalidSamples = invalid.load();
   stats.spp = scene.render.spp;
   stats.threads = threads;
+  const SceneTriangleCounts counts = countTriangles(scene);
+  stats.uniqueTriangles = counts.unique;
+  stats.instances = counts.instances;
+  stats.instancedTriangles = counts.instanced;
+  stats.triangles = counts.rendered;
   return film;
 }
 

@@ -33,10 +33,8 @@ mat::Bsdf inputValues(const SurfaceInputs& s) {
 
 class SurfaceShader {
  public:
-  explicit SurfaceShader(const ShadingContext& ctx) : ctx_(ctx) {
-    const Shape& shape = ctx.scene.shapes[ctx.hit.shape];
-    mesh_ = &shape.mesh;
-    tri_ = shape.mesh.triangles[ctx.hit.triangle];
+  explicit SurfaceShader(const ShadingContext& ctx)
+      : ctx_(ctx), tri_(hitTriangle(ctx.scene, ctx.hit)) {
     footprint_ = ctx.differentials ? footprintAt(ctx.hit.uv, *ctx.differentials) : tex::Footprint{};
     footprint_.u = ctx.hit.uv.x;
     footprint_.v = ctx.hit.uv.y;
@@ -108,11 +106,11 @@ class SurfaceShader {
   // dp/du and dp/dv of the hit triangle (zero for degenerate UVs).
   void surfaceTangents(glm::vec3& dpdu, glm::vec3& dpdv) const {
     dpdu = dpdv = glm::vec3(0.0f);
-    if (mesh_->uvs.empty()) return;
-    const glm::vec3 e1 = mesh_->positions[tri_.y] - mesh_->positions[tri_.x];
-    const glm::vec3 e2 = mesh_->positions[tri_.z] - mesh_->positions[tri_.x];
-    const glm::vec2 t1 = mesh_->uvs[tri_.y] - mesh_->uvs[tri_.x],
-                    t2 = mesh_->uvs[tri_.z] - mesh_->uvs[tri_.x];
+    if (!tri_.hasUvs()) return;
+    const glm::vec3 p0 = tri_.position(0);
+    const glm::vec3 e1 = tri_.position(1) - p0;
+    const glm::vec3 e2 = tri_.position(2) - p0;
+    const glm::vec2 t1 = tri_.uv(1) - tri_.uv(0), t2 = tri_.uv(2) - tri_.uv(0);
     const float det = t1.x * t2.y - t1.y * t2.x;
     if (!(std::abs(det) > 1e-20f)) return;
     dpdu = (t2.y * e1 - t1.y * e2) / det;
@@ -125,17 +123,15 @@ class SurfaceShader {
   // w cross(N, T) with N the vertex normal, whichever way n faces; otherwise the frame from the
   // triangle's UVs.
   mat::TangentFrame tangentFrame(const glm::vec3& n) const {
-    if (!mesh_->tangents.empty()) {
-      const glm::vec4 &t0 = mesh_->tangents[tri_.x], &t1 = mesh_->tangents[tri_.y],
-                      &t2 = mesh_->tangents[tri_.z];
+    if (tri_.hasTangents()) {
+      const glm::vec4 t0 = tri_.tangent(0), t1 = tri_.tangent(1), t2 = tri_.tangent(2);
       const glm::vec2 b = ctx_.hit.barycentrics;
-      const glm::vec3 t(interpolateAt(mesh_->tangents, tri_, b));
+      const glm::vec3 t(tri_.interpolatedTangent(b));
       const glm::vec3 tangent = t - glm::dot(t, n) * n;
       const float len2 = glm::dot(tangent, tangent);
       if (t0.w != 0.0f && t1.w != 0.0f && t2.w != 0.0f && len2 > 1e-12f) {
-        const glm::vec3 vertexNormal = mesh_->normals.empty()
-                                           ? ctx_.hit.geometricNormal
-                                           : interpolateAt(mesh_->normals, tri_, b);
+        const glm::vec3 vertexNormal =
+            tri_.hasNormals() ? tri_.interpolatedNormal(b) : ctx_.hit.geometricNormal;
         mat::TangentFrame frame;
         frame.tangent = tangent / std::sqrt(len2);
         const glm::vec3 bitangent = t0.w * glm::cross(vertexNormal, frame.tangent);
@@ -144,15 +140,14 @@ class SurfaceShader {
         return frame;
       }
     }
-    return mat::tangentFromTriangle(mesh_->positions[tri_.x], mesh_->positions[tri_.y],
-                                    mesh_->positions[tri_.z], mesh_->uvs[tri_.x],
-                                    mesh_->uvs[tri_.y], mesh_->uvs[tri_.z], n);
+    return mat::tangentFromTriangle(tri_.position(0), tri_.position(1), tri_.position(2),
+                                    tri_.uv(0), tri_.uv(1), tri_.uv(2), n);
   }
 
   glm::vec3 shadingNormal(const SurfaceInputs& s) const {
     if (s.normalMap.texture.index < 0 && s.bump.texture.index < 0) return ctx_.normal;
     glm::vec3 n = ctx_.normal;
-    if (s.normalMap.texture.index >= 0 && !mesh_->uvs.empty()) {
+    if (s.normalMap.texture.index >= 0 && tri_.hasUvs()) {
       const glm::vec3 rgb(lookup(ctx_.scene, s.normalMap.texture.index, footprint_));
       const auto convention = s.normalMap.directX ? mat::NormalMapConvention::DirectX
                                                   : mat::NormalMapConvention::OpenGL;
@@ -161,7 +156,7 @@ class SurfaceShader {
       const mat::TangentFrame frame = tangentFrame(n);
       n = mat::perturbNormal(n, frame.tangent, frame.bitangentSign, nt);
     }
-    if (s.bump.texture.index >= 0 && !mesh_->uvs.empty()) n = bumped(s.bump, n);
+    if (s.bump.texture.index >= 0 && tri_.hasUvs()) n = bumped(s.bump, n);
     const bool finite = std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z);
     return finite && glm::dot(n, n) > 0.0f ? glm::normalize(n) : ctx_.normal;
   }
@@ -194,7 +189,7 @@ class SurfaceShader {
             ctx_.geometricNormal,
             ctx_.normal,
             &ctx_.scene.shapes[ctx_.hit.shape].curvature,
-            tri_,
+            tri_.corners,
             ctx_.hit.barycentrics,
             ctx_.query,
             ctx_.sampler};
@@ -210,8 +205,7 @@ class SurfaceShader {
   }
 
   const ShadingContext& ctx_;
-  const TriangleMesh* mesh_;
-  glm::uvec3 tri_;
+  HitTriangle tri_;  // the hit triangle's corners in world space
   tex::Footprint footprint_;
 };
 

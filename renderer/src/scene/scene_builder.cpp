@@ -9,6 +9,7 @@
 #include "tessera/geometry/control_mesh.h"
 #include "tessera/geometry/gltf_loader.h"
 #include "tessera/geometry/mesh_curvature.h"
+#include "tessera/geometry/mesh_merge.h"
 #include "tessera/geometry/mesh_transform.h"
 #include "tessera/geometry/mesh_validate.h"
 #include "tessera/geometry/obj_loader.h"
@@ -222,9 +223,39 @@ class Builder {
   }
 
   void addShape(const ShapeDecl& s) {
+    const auto* file = std::get_if<MeshFile>(&s.source);
+    if (!s.subdivided && file && isGltfFile(file->file)) {
+      InstancedGltf gltf = loadGltfFile(s, file->file);
+      if (!gltf.prototypes.empty()) return addInstancedGltf(s, std::move(gltf));
+      // No mesh is shared: exactly what loadGltf gives, placed like any mesh file.
+      TriangleMesh mesh = std::move(gltf.flat);
+      mesh.importedMaterials = std::move(gltf.materials);
+      return addMeshShape(s, std::move(mesh));
+    }
+    addMeshShape(s, s.subdivided ? tessellateShape(s) : meshOf(s));
+  }
+
+  static bool isGltfFile(const std::string& file) {
+    const std::string ext = std::filesystem::path(file).extension().string();
+    return ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB";
+  }
+
+  InstancedGltf loadGltfFile(const ShapeDecl& s, const std::string& file) const {
+    if (!std::filesystem::exists(file)) fail(s.jsonPath + ".file", "file not found: " + file);
+    try {
+      return loadGltfInstanced(file);
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      if (what.rfind(desc_.fileName + ": ", 0) == 0) throw;
+      fail(s.jsonPath + ".file", what);
+    }
+  }
+
+  // A shape from a world-space mesh (or one in the shape's object space when not subdivided).
+  void addMeshShape(const ShapeDecl& s, TriangleMesh mesh) {
     Shape shape;
     shape.jsonPath = s.jsonPath;
-    shape.mesh = s.subdivided ? tessellateShape(s) : meshOf(s);
+    shape.mesh = std::move(mesh);
     try {
       if (!s.subdivided) transformMesh(shape.mesh, s.transform);
       validateMesh(shape.mesh, meshLabel(s));
@@ -235,7 +266,7 @@ class Builder {
     if (s.flipNormals) flipOrientation(shape.mesh);
     // Embree's padding (shared buffer).
     shape.mesh.positions.reserve(shape.mesh.positions.size() + 1);
-    resolveMaterials(s, shape);
+    resolveMaterials(s, shape, importMaterials(s, shape.mesh.importedMaterials));
     bool needsCurvature = false;
     for (int m : shape.triangleMaterial)
       needsCurvature = needsCurvature || scene_.materials[m].usesCurvature;
@@ -243,15 +274,89 @@ class Builder {
     scene_.shapes.push_back(std::move(shape));
   }
 
-  void resolveMaterials(const ShapeDecl& s, Shape& shape) {
+  // A glTF file whose shared meshes stay single: its flat part as one shape, then one instanced
+  // shape per prototype, placed by the shape's transform after the node's. A prototype with an
+  // emissive material (area lights are world-space triangles) or one needing curvature (it is
+  // not invariant under scaling) gets world-space copies instead, one shape of them.
+  void addInstancedGltf(const ShapeDecl& s, InstancedGltf gltf) {
+    const std::vector<int> imported = importMaterials(s, gltf.materials);
+    // Every part refers to the file's materials (validateMesh checks the indices).
+    gltf.flat.importedMaterials = gltf.materials;
+    for (TriangleMesh& prototype : gltf.prototypes) prototype.importedMaterials = gltf.materials;
+    if (!gltf.flat.triangles.empty()) {
+      Shape flat = placedShape(s, std::move(gltf.flat), &s.transform);
+      resolveMaterials(s, flat, imported);
+      scene_.shapes.push_back(std::move(flat));
+    }
+    for (std::size_t p = 0; p < gltf.prototypes.size(); ++p) {
+      Shape shape = placedShape(s, std::move(gltf.prototypes[p]), nullptr);
+      resolveMaterials(s, shape, imported);
+      bool copies = false;
+      for (int m : shape.triangleMaterial) {
+        copies = copies || scene_.materials[m].isEmissive() || scene_.materials[m].usesCurvature;
+      }
+      std::vector<glm::mat4> placements;
+      for (const GltfInstance& i : gltf.instances) {
+        if (i.prototype != p) continue;
+        placements.push_back(s.transform * i.objectToWorld);
+        if (!isUsableTransform(placements.back()))
+          fail(s.jsonPath, "transform times a node's transform is singular or not finite");
+      }
+      if (!copies) {
+        for (const glm::mat4& m : placements) shape.instances.emplace_back(m);
+        scene_.shapes.push_back(std::move(shape));
+        continue;
+      }
+      Shape world;
+      world.jsonPath = s.jsonPath;
+      for (const glm::mat4& m : placements) {
+        TriangleMesh copy = shape.mesh;
+        transformMesh(copy, m);
+        appendMesh(world.mesh, copy);
+        world.triangleMaterial.insert(world.triangleMaterial.end(), shape.triangleMaterial.begin(),
+                                      shape.triangleMaterial.end());
+      }
+      world.mesh.positions.reserve(world.mesh.positions.size() + 1);
+      bool needsCurvature = false;
+      for (int m : world.triangleMaterial)
+        needsCurvature = needsCurvature || scene_.materials[m].usesCurvature;
+      if (needsCurvature) world.curvature = meanCurvature(world.mesh);
+      scene_.shapes.push_back(std::move(world));
+    }
+  }
+
+  // One part of a glTF file as a shape, transformed by `toWorld` (null: left in object space),
+  // validated and oriented.
+  Shape placedShape(const ShapeDecl& s, TriangleMesh mesh, const glm::mat4* toWorld) const {
+    Shape shape;
+    shape.jsonPath = s.jsonPath;
+    shape.mesh = std::move(mesh);
+    try {
+      if (toWorld) transformMesh(shape.mesh, *toWorld);
+      validateMesh(shape.mesh, meshLabel(s));
+    } catch (const InputError& e) {
+      fail(s.jsonPath, e.what());
+    }
+    removeDegenerateTriangles(shape.mesh);
+    if (s.flipNormals) flipOrientation(shape.mesh);
+    shape.mesh.positions.reserve(shape.mesh.positions.size() + 1);  // Embree's padding
+    return shape;
+  }
+
+  // Scene material indices of a mesh file's materials (none when the shape names its own).
+  std::vector<int> importMaterials(const ShapeDecl& s, const std::vector<ImportedMaterial>& in) {
+    std::vector<int> imported;
+    if (!s.material.empty()) return imported;
+    for (const auto& im : in) imported.push_back(importer().importMaterial(im, s.jsonPath));
+    return imported;
+  }
+
+  void resolveMaterials(const ShapeDecl& s, Shape& shape, const std::vector<int>& imported) {
     const std::size_t n = shape.mesh.triangles.size();
     if (!s.material.empty()) {
       shape.triangleMaterial.assign(n, materialIndex_.at(s.material));
       return;
     }
-    std::vector<int> imported;
-    for (const auto& im : shape.mesh.importedMaterials)
-      imported.push_back(importer().importMaterial(im, s.jsonPath));
     shape.triangleMaterial.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const int local =
@@ -281,9 +386,19 @@ class Builder {
   void computeBounds() {
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (const auto& s : scene_.shapes) {
-      for (const auto& p : s.mesh.positions) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
+      if (s.instances.empty()) {
+        for (const auto& p : s.mesh.positions) {
+          lo = glm::min(lo, p);
+          hi = glm::max(hi, p);
+        }
+      }
+      // Every instance's vertices, placed as a world-space copy would hold them.
+      for (const MeshPlacement& place : s.instances) {
+        for (const auto& p : s.mesh.positions) {
+          const glm::vec3 w = place.point(p);
+          lo = glm::min(lo, w);
+          hi = glm::max(hi, w);
+        }
       }
     }
     // Lights with a position widen the bounds (the scene radius scales distant lights' power).
@@ -323,6 +438,9 @@ void assignEmitters(Scene& scene) {
     for (std::size_t t = 0; t < shape.mesh.triangles.size(); ++t) {
       const Material& m = scene.materials[shape.triangleMaterial[t]];
       if (!m.isEmissive()) continue;
+      if (!shape.instances.empty()) {
+        throw std::logic_error(shape.jsonPath + ": an instanced shape cannot be emissive");
+      }
       const glm::uvec3 tri = shape.mesh.triangles[t];
       AreaEmitter e;
       e.shape = static_cast<int>(s);
@@ -343,6 +461,18 @@ void assignEmitters(Scene& scene) {
       scene.emitters.push_back(e);
     }
   }
+}
+
+SceneTriangleCounts countTriangles(const Scene& scene) {
+  SceneTriangleCounts c;
+  for (const Shape& shape : scene.shapes) {
+    const std::size_t n = shape.mesh.triangles.size();
+    c.unique += n;
+    c.instances += shape.instances.size();
+    c.instanced += n * shape.instances.size();
+    c.rendered += shape.instances.empty() ? n : n * shape.instances.size();
+  }
+  return c;
 }
 
 Scene buildScene(const SceneDesc& desc, const tex::FilterOptions& defaultFilter) {

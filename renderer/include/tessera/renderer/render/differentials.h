@@ -22,6 +22,7 @@
 #include <glm/glm.hpp>
 
 #include "tessera/geometry/mesh.h"
+#include "tessera/renderer/render/hit_triangle.h"
 #include "tessera/renderer/render/ray.h"
 #include "tessera/texturing/texture.h"
 
@@ -50,6 +51,10 @@ bool transferToSurface(const Ray& ray, const RayDifferential& rd, const glm::vec
 // is the interpolated unit normal (for the derivative of the normalisation).
 SurfaceDifferentials attributeDifferentials(const TriangleMesh& mesh, const glm::uvec3& tri,
                                             const glm::vec3& dpdx, const glm::vec3& dpdy,
+                                            const glm::vec3& unnormalisedShadingNormal);
+// The same on a hit triangle read in world space (a world-space mesh's or an instance's).
+SurfaceDifferentials attributeDifferentials(const HitTriangle& tri, const glm::vec3& dpdx,
+                                            const glm::vec3& dpdy,
                                             const glm::vec3& unnormalisedShadingNormal);
 
 // Step 3: differentials of a mirror reflection about unit normal n (facing the incoming ray),

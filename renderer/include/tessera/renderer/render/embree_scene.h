@@ -1,4 +1,6 @@
-// The Embree 3 device and scene: one geometry per shape (geometry ID = shape index). Shapes whose
+// The Embree 3 device and scene: one geometry per shape (geometry ID = shape index); an
+// instanced shape is one Embree scene of its mesh and one instance geometry per placement (IDs
+// after the shapes'). Shapes whose
 // triangles come mostly in consecutive quad halves are given to Embree as quads (a smaller BVH,
 // built faster); hits are still reported per original triangle. Embree and the quad maps read
 // the Scene's arrays in place: the Scene must outlive this object, unchanged.
@@ -115,19 +117,41 @@ class EmbreeScene {
   // Number of Embree quads of a shape (paired triangles + lone ones), 0 if it is a triangle
   // geometry. For tests and statistics.
   std::size_t quadCount(std::size_t shape) const { return quadMaps_[shape].quads; }
+  // Number of Embree instance geometries (placements of instanced shapes).
+  std::size_t instanceCount() const { return instances_.size(); }
+  // Embree's instance ID of a hit outside any instance (RTC_INVALID_GEOMETRY_ID).
+  static constexpr unsigned kNoInstanceID = ~0u;
 
  private:
   RTCDeviceTy* device_ = nullptr;
   RTCSceneTy* scene_ = nullptr;
   // Per shape: Embree quad -> original triangles (no triangles: given to Embree as triangles).
   std::vector<embree_detail::QuadMap> quadMaps_;
+  // Instanced shapes: one Embree scene per shape's mesh, and per instance geometry (ID
+  // firstInstanceID_ + i) its shape and placement.
+  struct InstanceOf {
+    int shape = -1, instance = -1;
+  };
+  std::vector<RTCSceneTy*> prototypes_;
+  std::vector<InstanceOf> instances_;
+  unsigned firstInstanceID_ = 0;
 
-  // Embree's (geometry, primitive, u, v) -> our shape, triangle and barycentrics. Inline for
-  // triangle geometries (every hit goes through it).
-  void resolveHit(unsigned geomID, unsigned primID, float u, float v, float t, RayHit& hit) const {
+  void attachInstances(const Shape& shape, int index, std::size_t minQuadShapeTriangles,
+                       bool large);
+
+  // Embree's (instance, geometry, primitive, u, v) -> our shape, instance, triangle and
+  // barycentrics. Inline for triangle geometries (every hit goes through it).
+  void resolveHit(unsigned instID, unsigned geomID, unsigned primID, float u, float v, float t,
+                  RayHit& hit) const {
     hit.t = t;
     hit.shape = static_cast<int>(geomID);
-    const embree_detail::QuadMap& quads = quadMaps_[geomID];
+    hit.instance = -1;
+    if (instID != kNoInstanceID) [[unlikely]] {
+      const InstanceOf& of = instances_[instID - firstInstanceID_];
+      hit.shape = of.shape;
+      hit.instance = of.instance;
+    }
+    const embree_detail::QuadMap& quads = quadMaps_[hit.shape];
     if (!quads.triangles) {
       hit.triangle = static_cast<int>(primID);
       hit.b1 = u;

@@ -13,12 +13,14 @@ struct Ray {
   float tMax = std::numeric_limits<float>::infinity();
 };
 
-// A ray's closest intersection: the scene's shape and triangle, and where on the triangle.
+// A ray's closest intersection: the scene's shape (and which of its instances, for an
+// instanced shape), the triangle, and where on the triangle.
 struct RayHit {
   float t = 0.0f;
   int shape = -1;
   int triangle = -1;           // index into scene.shapes[shape].mesh.triangles
-  float b1 = 0.0f, b2 = 0.0f;  // barycentrics of vertices 1 and 2
+  float b1 = 0.0f, b2 = 0.0f;  // barycentrics of vertices 1 and 2 (of the mesh's own order)
+  int instance = -1;           // index into scene.shapes[shape].instances, or -1
 };
 
 }  // namespace tessera

@@ -19,6 +19,12 @@ struct RenderStats {
   uint64_t invalidSamples = 0;  // NaN/Inf path results, dropped
   int spp = 0;
   int threads = 0;
+  // Geometry (countTriangles): triangles stored, placements of instanced meshes, triangles in
+  // those instances, and triangles as rendered (world-space shapes' plus instanced).
+  uint64_t uniqueTriangles = 0;
+  uint64_t instances = 0;
+  uint64_t instancedTriangles = 0;
+  uint64_t triangles = 0;
 };
 
 // Called from worker threads, serialised, with the fraction of work done (0..1].

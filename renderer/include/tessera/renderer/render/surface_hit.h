@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tessera/core/math.h"
+#include "tessera/renderer/render/hit_triangle.h"
 #include "tessera/renderer/render/ray.h"
 #include "tessera/renderer/scene/scene.h"
 
@@ -20,8 +21,9 @@ struct SurfaceHit {
   glm::vec3 shadingNormal{0.0f, 0.0f, 1.0f};    // unit, on the same side as geometricNormal
   glm::vec2 uv{0.0f};
   glm::vec3 vertexColor{1.0f};
-  glm::vec2 barycentrics{0.0f};  // of vertices 1 and 2
+  glm::vec2 barycentrics{0.0f};  // of corners 1 and 2 of hitTriangle()
   int shape = -1, triangle = -1;
+  int instance = -1;  // of an instanced shape, else -1
   int material = 0;
   int emitter = -1;
 };
@@ -33,9 +35,13 @@ T interpolateAt(const std::vector<T>& attribute, const glm::uvec3& tri, const gl
   return b0 * attribute[tri.x] + b.x * attribute[tri.y] + b.y * attribute[tri.z];
 }
 
+// A hit on an instance (surface_hit.cpp): the same attributes from the placed triangle.
+SurfaceHit makeInstanceSurfaceHit(const Scene& scene, const RayHit& hit);
+
 // The hit's attributes from Embree's (shape, triangle, barycentrics). Inline: it runs at every
 // path vertex.
 inline SurfaceHit makeSurfaceHit(const Scene& scene, const RayHit& hit) {
+  if (hit.instance >= 0) return makeInstanceSurfaceHit(scene, hit);
   const Shape& shape = scene.shapes[hit.shape];
   const TriangleMesh& m = shape.mesh;
   const glm::uvec3 tri = m.triangles[hit.triangle];
@@ -68,6 +74,13 @@ inline SurfaceHit makeSurfaceHit(const Scene& scene, const RayHit& hit) {
   s.material = shape.triangleMaterial[hit.triangle];
   if (!shape.triangleEmitter.empty()) s.emitter = shape.triangleEmitter[hit.triangle];
   return s;
+}
+
+// The hit triangle's corners in world space (barycentrics() weights corners 1 and 2).
+inline HitTriangle hitTriangle(const Scene& scene, const SurfaceHit& hit) {
+  const Shape& shape = scene.shapes[hit.shape];
+  return HitTriangle(shape.mesh, shape.mesh.triangles[hit.triangle],
+                     hit.instance >= 0 ? &shape.instances[hit.instance] : nullptr);
 }
 
 // Origin for a ray leaving `p` towards `direction`, offset off the surface along the geometric

@@ -1,4 +1,5 @@
-// The renderable scene: world-space meshes, resolved materials, loaded textures and lights.
+// The renderable scene: world-space meshes (or instanced ones), resolved materials, loaded
+// textures and lights.
 // Built from a SceneDesc by buildScene(); immutable while rendering.
 #pragma once
 
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "tessera/geometry/mesh.h"
+#include "tessera/geometry/mesh_transform.h"
 #include "tessera/renderer/scene/material.h"
 #include "tessera/renderer/scene/scene_desc.h"
 #include "tessera/texturing/texture.h"
@@ -21,7 +23,11 @@ struct SceneTexture {
   tex::FilterOptions filter;
 };
 
-// One shape in world space. triangleMaterial holds a scene material index per triangle.
+// One shape in world space, or one prototype mesh placed several times (instances: stored
+// once, one Embree instance each). triangleMaterial holds a scene material index per triangle.
+//   instances  empty: `mesh` is in world space. Otherwise `mesh` is in object space and each
+//              placement puts one copy of it in the world; such a shape is never emissive and
+//              has no curvature (the builder gives those meshes world-space copies instead).
 struct Shape {
   std::string jsonPath;
   TriangleMesh mesh;
@@ -29,6 +35,7 @@ struct Shape {
   int emitterOffset = -1;            // first Scene::emitters index of this shape, or -1
   std::vector<int> triangleEmitter;  // per triangle: Scene::emitters index or -1; empty = none
   std::vector<float> curvature;      // per vertex mean curvature (when a material needs it)
+  std::vector<MeshPlacement> instances;
 };
 
 // One emissive triangle of positive area: an area light, in world space.
@@ -53,6 +60,13 @@ struct Scene {
   std::shared_ptr<const tex::Texture> environmentMap;  // for the environment light, if any
   glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
 };
+
+// Triangle counts of a scene: stored (each mesh once), in instances (prototype triangles times
+// their placements), and as rendered (world-space shapes' plus instanced).
+struct SceneTriangleCounts {
+  std::size_t unique = 0, instanced = 0, rendered = 0, instances = 0;
+};
+SceneTriangleCounts countTriangles(const Scene& scene);
 
 // Loads meshes and textures, resolves names and assigns the emitters. Throws InputError naming
 // the key at fault. `defaultFilter` applies to textures without their own "filter".
