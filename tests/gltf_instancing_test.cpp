@@ -104,15 +104,17 @@ std::string flattenedFile(const TempDir& dir, const char* material = kPlastic) {
 
 // The spheres in front of the camera over a floor (a world-space quad: plain and instanced
 // hits share ray packets), lit by a point light that casts shadows.
-std::string sceneJson(const std::string& gltf, int spp = 8) {
+std::string sceneJson(const std::string& gltf, int spp = 8, const std::string& material = "") {
   return R"({
     "camera": {"type": "perspective", "position": [0, 1.2, 4.5], "look_at": [0, 0, 0],
                "up": [0, 1, 0], "fov_y": 40, "resolution": [48, 32]},
     "render": {"spp": )" +
          std::to_string(spp) + R"(, "max_depth": 4, "seed": 7},
-    "materials": {"floor": {"base_color": 0.5}},
+    "materials": {"floor": {"base_color": 0.5},
+      "worn": {"type": "layered", "layers": [{"base_color": 0.5},
+               {"base_color": [0.6, 0.1, 0.1], "mask": {"type": "curvature", "scale": 0.4}}]}},
     "shapes": [{"type": "mesh", "file": ")" +
-         gltf + R"("},
+         gltf + (material.empty() ? "" : R"(", "material": ")" + material) + R"("},
                {"type": "quad", "material": "floor",
                 "transform": {"position": [0, -0.9, 0], "scale": [8, 1, 8]}}],
     "lights": [{"type": "point", "position": [1.5, 3, 2.5], "intensity": [25, 25, 25]}]
@@ -235,6 +237,15 @@ TEST(GltfInstancing, EmissiveSharedMeshBecomesWorldSpaceCopies) {
   EXPECT_EQ(instanced.emitters.size(), 3 * kSphereTriangles);
   RenderStats stats;
   EXPECT_LT(relativeDifference(renderScene(instanced, stats), renderScene(copies, stats)), 1e-5);
+}
+
+TEST(GltfInstancing, CurvatureMaskedSharedMeshBecomesWorldSpaceCopies) {
+  TempDir dir;
+  const Scene scene = build(sceneJson(instancedFile(dir), 8, "worn"));
+  ASSERT_EQ(scene.shapes.size(), 2u);
+  EXPECT_TRUE(scene.shapes[0].instances.empty());
+  EXPECT_EQ(scene.shapes[0].mesh.triangles.size(), 3 * kSphereTriangles);
+  EXPECT_EQ(scene.shapes[0].curvature.size(), scene.shapes[0].mesh.positions.size());
 }
 
 TEST(GltfInstancing, StatsJsonReportsInstancesAndTriangles) {

@@ -58,6 +58,30 @@ TEST(TransformMesh, MirroringFlipsWinding) {
             glm::uvec3(original.triangles[0].x, original.triangles[0].z, original.triangles[0].y));
 }
 
+// An instance reads its mesh through a MeshPlacement: the same numbers as a transformed copy,
+// bit for bit, including the tangents' sign under a mirroring, sheared matrix.
+TEST(MeshPlacement, PlacesVerticesExactlyAsTransformMesh) {
+  TriangleMesh box = makeBox();
+  for (std::size_t i = 0; i < box.positions.size(); ++i) {
+    box.tangents.emplace_back(glm::normalize(glm::vec3(1.0f, 0.3f * float(i), 0.1f)),
+                              i % 2 ? 1.0f : -1.0f);
+  }
+  glm::mat4 m = glm::rotate(glm::mat4(1.0f), 0.7f, glm::normalize(glm::vec3(1, 2, 3)));
+  m = glm::scale(m, glm::vec3(-0.5f, 1.7f, 0.9f));
+  m[1][0] += 0.4f;
+  m[3] = glm::vec4(0.3f, -2.0f, 5.0f, 1.0f);
+  TriangleMesh copy = box;
+  transformMesh(copy, m);
+  const MeshPlacement place(m);
+  EXPECT_TRUE(place.mirrored);
+  for (std::size_t i = 0; i < box.positions.size(); ++i) {
+    EXPECT_EQ(place.point(box.positions[i]), copy.positions[i]) << "vertex " << i;
+    EXPECT_EQ(place.normal(box.normals[i]), copy.normals[i]) << "vertex " << i;
+    EXPECT_EQ(place.tangent(box.tangents[i]), copy.tangents[i]) << "vertex " << i;
+  }
+  EXPECT_FALSE(MeshPlacement(glm::mat4(1.0f)).mirrored);
+}
+
 TEST(TransformMesh, RejectsSingularMatrices) {
   TriangleMesh quad = makeQuad();
   expectInputError(

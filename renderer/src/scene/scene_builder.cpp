@@ -251,27 +251,20 @@ class Builder {
     }
   }
 
-  // A shape from a world-space mesh (or one in the shape's object space when not subdivided).
+  // A shape from a mesh in the shape's object space (world space when subdivided).
   void addMeshShape(const ShapeDecl& s, TriangleMesh mesh) {
-    Shape shape;
-    shape.jsonPath = s.jsonPath;
-    shape.mesh = std::move(mesh);
-    try {
-      if (!s.subdivided) transformMesh(shape.mesh, s.transform);
-      validateMesh(shape.mesh, meshLabel(s));
-    } catch (const InputError& e) {
-      fail(s.jsonPath, e.what());
-    }
-    removeDegenerateTriangles(shape.mesh);
-    if (s.flipNormals) flipOrientation(shape.mesh);
-    // Embree's padding (shared buffer).
-    shape.mesh.positions.reserve(shape.mesh.positions.size() + 1);
+    Shape shape = placedShape(s, std::move(mesh), s.subdivided ? nullptr : &s.transform);
     resolveMaterials(s, shape, importMaterials(s, shape.mesh.importedMaterials));
+    addCurvatureIfNeeded(shape);
+    scene_.shapes.push_back(std::move(shape));
+  }
+
+  // Per-vertex curvature, for shapes with a material that reads it.
+  void addCurvatureIfNeeded(Shape& shape) const {
     bool needsCurvature = false;
     for (int m : shape.triangleMaterial)
       needsCurvature = needsCurvature || scene_.materials[m].usesCurvature;
     if (needsCurvature) shape.curvature = meanCurvature(shape.mesh);
-    scene_.shapes.push_back(std::move(shape));
   }
 
   // A glTF file whose shared meshes stay single: its flat part as one shape, then one instanced
@@ -286,6 +279,7 @@ class Builder {
     if (!gltf.flat.triangles.empty()) {
       Shape flat = placedShape(s, std::move(gltf.flat), &s.transform);
       resolveMaterials(s, flat, imported);
+      addCurvatureIfNeeded(flat);
       scene_.shapes.push_back(std::move(flat));
     }
     for (std::size_t p = 0; p < gltf.prototypes.size(); ++p) {
@@ -316,17 +310,13 @@ class Builder {
         world.triangleMaterial.insert(world.triangleMaterial.end(), shape.triangleMaterial.begin(),
                                       shape.triangleMaterial.end());
       }
-      world.mesh.positions.reserve(world.mesh.positions.size() + 1);
-      bool needsCurvature = false;
-      for (int m : world.triangleMaterial)
-        needsCurvature = needsCurvature || scene_.materials[m].usesCurvature;
-      if (needsCurvature) world.curvature = meanCurvature(world.mesh);
+      world.mesh.positions.reserve(world.mesh.positions.size() + 1);  // Embree's padding
+      addCurvatureIfNeeded(world);
       scene_.shapes.push_back(std::move(world));
     }
   }
 
-  // One part of a glTF file as a shape, transformed by `toWorld` (null: left in object space),
-  // validated and oriented.
+  // A shape of `mesh` transformed by `toWorld` (null: left as it is), validated and oriented.
   Shape placedShape(const ShapeDecl& s, TriangleMesh mesh, const glm::mat4* toWorld) const {
     Shape shape;
     shape.jsonPath = s.jsonPath;
