@@ -104,7 +104,8 @@ std::string flattenedFile(const TempDir& dir, const char* material = kPlastic) {
 
 // The spheres in front of the camera over a floor (a world-space quad: plain and instanced
 // hits share ray packets), lit by a point light that casts shadows.
-std::string sceneJson(const std::string& gltf, int spp = 8, const std::string& material = "") {
+std::string sceneJson(const std::string& gltf, int spp = 8, const std::string& material = "",
+                      const std::string& transform = "") {
   return R"({
     "camera": {"type": "perspective", "position": [0, 1.2, 4.5], "look_at": [0, 0, 0],
                "up": [0, 1, 0], "fov_y": 40, "resolution": [48, 32]},
@@ -114,7 +115,8 @@ std::string sceneJson(const std::string& gltf, int spp = 8, const std::string& m
       "worn": {"type": "layered", "layers": [{"base_color": 0.5},
                {"base_color": [0.6, 0.1, 0.1], "mask": {"type": "curvature", "scale": 0.4}}]}},
     "shapes": [{"type": "mesh", "file": ")" +
-         gltf + (material.empty() ? "" : R"(", "material": ")" + material) + R"("},
+         gltf + (material.empty() ? "" : R"(", "material": ")" + material) + "\"" +
+         (transform.empty() ? "" : R"(, "transform": )" + transform) + R"(},
                {"type": "quad", "material": "floor",
                 "transform": {"position": [0, -0.9, 0], "scale": [8, 1, 8]}}],
     "lights": [{"type": "point", "position": [1.5, 3, 2.5], "intensity": [25, 25, 25]}]
@@ -224,6 +226,23 @@ TEST(GltfInstancing, SceneStoresTheMeshOnceAndRendersLikeCopies) {
     EXPECT_GT(glm::dot(na, nb), 0.99999f) << "pixel " << i;
   }
   EXPECT_GT(hits, static_cast<int>(a.beauty.size()) / 2);
+}
+
+// The shape's own transform goes after the nodes': one combined matrix per instance, two
+// successive transforms for the copies (rounded in between), so agreement is to float rounding.
+TEST(GltfInstancing, ShapeTransformPlacesInstancesLikeCopies) {
+  TempDir dir;
+  const std::string transform =
+      R"({"position": [0.2, -0.1, 0.3], "rotation_deg": [0, 25, 10], "scale": [1.1, 0.8, 1]})";
+  const Scene instanced = build(sceneJson(instancedFile(dir), 8, "", transform));
+  const Scene copies = build(sceneJson(flattenedFile(dir), 8, "", transform));
+  ASSERT_EQ(instanced.shapes[0].instances.size(), 3u);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(instanced.boundsMin[c], copies.boundsMin[c], 1e-5f);
+    EXPECT_NEAR(instanced.boundsMax[c], copies.boundsMax[c], 1e-5f);
+  }
+  RenderStats stats;
+  EXPECT_LT(relativeDifference(renderScene(instanced, stats), renderScene(copies, stats)), 1e-4);
 }
 
 TEST(GltfInstancing, EmissiveSharedMeshBecomesWorldSpaceCopies) {
