@@ -13,6 +13,8 @@ tessera_add_test(gltf_materials_render_test LABELS gltf SOURCES gltf_materials_r
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
 tessera_add_test(gltf_scene_render_test LABELS gltf SOURCES gltf_scene_render_test.cpp
   LIBS tessera_test_support tessera::cli)
+tessera_add_test(gltf_instancing_test LABELS gltf SOURCES gltf_instancing_test.cpp
+  LIBS tessera_test_support)
 tessera_add_test(watertight_test LABELS watertight SOURCES watertight_test.cpp
   LIBS tessera::renderer tessera::geometry)
 # `tessera compare-filters` on the scenes in scenes/filtering/ (docs/filtering.md).
