@@ -100,6 +100,24 @@ std::optional<double> extensionNumber(const tinygltf::Material& mat, const char*
   return v.GetNumberAsDouble();
 }
 
+// alphaMode and alphaCutoff (defaults OPAQUE and 0.5); an unknown mode warns and is opaque.
+void convertAlpha(const tinygltf::Material& mat, const std::string& context, ImportedMaterial& m,
+                  std::vector<std::string>* warnings) {
+  if (mat.alphaMode == "MASK") {
+    m.alphaMode = ImportedAlphaMode::Mask;
+  } else if (mat.alphaMode == "BLEND") {
+    m.alphaMode = ImportedAlphaMode::Blend;
+  } else if (!mat.alphaMode.empty() && mat.alphaMode != "OPAQUE") {
+    reportWarnings(context, "unknown alphaMode '" + mat.alphaMode + "'; the surface is opaque",
+                   warnings);
+  }
+  m.alphaCutoff = static_cast<float>(mat.alphaCutoff);
+  if (!(m.alphaCutoff >= 0.0f)) {
+    throw InputError(context + ": alphaCutoff must be >= 0, got " +
+                     std::to_string(mat.alphaCutoff));
+  }
+}
+
 // Converts one material's metallic-roughness model, normal map and emission.
 ImportedMaterial convertMaterial(const tinygltf::Material& mat, const std::string& name,
                                  const std::string& context, TextureConverter& textures,
@@ -110,6 +128,9 @@ ImportedMaterial convertMaterial(const tinygltf::Material& mat, const std::strin
   if (pbr.baseColorFactor.size() >= 3) {
     m.diffuse = glm::vec3(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]);
   }
+  if (pbr.baseColorFactor.size() >= 4) m.alpha = static_cast<float>(pbr.baseColorFactor[3]);
+  convertAlpha(mat, context, m, warnings);
+  m.doubleSided = mat.doubleSided;
   m.metallic = static_cast<float>(pbr.metallicFactor);
   m.roughness = static_cast<float>(pbr.roughnessFactor);
   m.normalScale = static_cast<float>(mat.normalTexture.scale);

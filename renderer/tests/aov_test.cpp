@@ -105,7 +105,7 @@ TEST(TextureSlots, OrderIsBaseRoughnessMetallicSpecularMapsThenTheMaskChain) {
   const Material& m = d.materials.at(0);
   std::string order;
   forEachTexture(m, [&](const TextureRef& r) { order += r.present() ? r.name : "-"; });
-  EXPECT_EQ(order, "------abcdefgh");
+  EXPECT_EQ(order, "------abcdefgh-");  // the last: the (absent) alpha texture
   EXPECT_TRUE(m.usesTextures);
   EXPECT_TRUE(m.usesCurvature);  // the cavity mask, second in the chain
 }

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "tessera/core/error.h"
+#include "tessera/renderer/render/alpha.h"
 
 namespace tessera {
 
@@ -98,17 +99,39 @@ void setVertices(RTCGeometry geom, const TriangleMesh& mesh) {
   }
 }
 
+// The intersection and occlusion filter of shapes with masked or blended materials: rejects
+// (valid = 0) the hits that do not exist (render/alpha.h). Such shapes are triangle geometries,
+// so Embree's (primID, u, v) are the triangle and its barycentrics; the user data is the Scene.
+void alphaFilter(const RTCFilterFunctionNArguments* args) {
+  const Scene& scene = *static_cast<const Scene*>(args->geometryUserPtr);
+  const unsigned n = args->N;
+  for (unsigned i = 0; i < n; ++i) {
+    if (args->valid[i] != -1) continue;
+    RTCRayN* r = args->ray;
+    RTCHitN* h = args->hit;
+    const glm::vec3 origin(RTCRayN_org_x(r, n, i), RTCRayN_org_y(r, n, i), RTCRayN_org_z(r, n, i));
+    const glm::vec3 dir(RTCRayN_dir_x(r, n, i), RTCRayN_dir_y(r, n, i), RTCRayN_dir_z(r, n, i));
+    const glm::vec2 b(RTCHitN_u(h, n, i), RTCHitN_v(h, n, i));
+    if (!hitExists(scene, int(RTCHitN_geomID(h, n, i)), int(RTCHitN_primID(h, n, i)), b, origin,
+                   dir)) {
+      args->valid[i] = 0;
+    }
+  }
+}
+
 // Attaches one shape as geometry `id` and returns its quad map (no triangles: a triangle
 // geometry). Quads when the shape has at least minQuadShapeTriangles triangles and at least
 // half of them pair up: each lone triangle costs a degenerate quad (a second, wasted triangle
 // test), so mostly unpaired shapes stay triangles (shared index buffer). Small shapes stay
 // triangles too: there the BVH is a few nodes either way and mapping each hit back to its
 // triangle costs more than the smaller BVH saves (docs/BENCHMARKS.md has both sides' figures).
+// `alphaScene`: non-null for a shape with masked or blended materials, which stays a triangle
+// geometry and gets the alpha filters.
 QuadMap attachShape(RTCDevice device, RTCScene scene, const Shape& shape, unsigned id,
-                    std::size_t minQuadShapeTriangles) {
+                    std::size_t minQuadShapeTriangles, const Scene* alphaScene) {
   const std::vector<glm::uvec3>& tris = shape.mesh.triangles;
   std::size_t quads = 0;
-  if (tris.size() >= minQuadShapeTriangles) {
+  if (tris.size() >= minQuadShapeTriangles && !alphaScene) {
     forEachQuad(shape, [&](std::size_t, uint32_t) { ++quads; });
   }
   const std::size_t paired = quads > 0 ? 2 * (tris.size() - quads) : 0;
@@ -136,6 +159,11 @@ QuadMap attachShape(RTCDevice device, RTCScene scene, const Shape& shape, unsign
   } else {
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, tris.data(), 0,
                                sizeof(glm::uvec3), tris.size());
+  }
+  if (alphaScene) {
+    rtcSetGeometryUserData(geom, const_cast<Scene*>(alphaScene));
+    rtcSetGeometryIntersectFilterFunction(geom, alphaFilter);
+    rtcSetGeometryOccludedFilterFunction(geom, alphaFilter);
   }
   rtcCommitGeometry(geom);
   rtcAttachGeometryByID(scene, geom, id);
@@ -166,8 +194,9 @@ EmbreeScene::EmbreeScene(const Scene& scene, int threads, std::size_t minQuadSha
   // Geometries: quads where triangles pair up, with the map back to the original triangles.
   quadMaps_.reserve(scene.shapes.size());
   for (std::size_t i = 0; i < scene.shapes.size(); ++i) {
+    const Scene* alpha = shapeHasAlpha(scene, scene.shapes[i]) ? &scene : nullptr;
     quadMaps_.push_back(attachShape(device_, scene_, scene.shapes[i], static_cast<unsigned>(i),
-                                    minQuadShapeTriangles));
+                                    minQuadShapeTriangles, alpha));
   }
   rtcCommitScene(scene_);
   if (rtcGetDeviceError(device_) != RTC_ERROR_NONE) {

@@ -65,6 +65,25 @@ TextureRef MaterialImporter::importTexture(const ImportedTexture& t, tex::ColorS
   }
 }
 
+namespace {
+
+// glTF alpha: alphaMode and alphaCutoff; alpha = baseColorFactor[3] x the base colour
+// texture's alpha channel (its 4th channel: RGBA images keep their alpha, linear).
+void importAlpha(const ImportedMaterial& im, Material& m) {
+  m.doubleSided = im.doubleSided;
+  if (im.alphaMode == ImportedAlphaMode::Opaque) return;  // alpha ignored
+  m.alpha.mode = im.alphaMode == ImportedAlphaMode::Mask ? AlphaMode::Mask : AlphaMode::Blend;
+  m.alpha.cutoff = im.alphaCutoff;
+  m.alpha.alpha.value = std::clamp(im.alpha, 0.0f, 1.0f);
+  const TextureRef& base = m.layers.front().baseColor.texture;
+  if (base.present()) {
+    m.alpha.alpha.texture = base;
+    m.alpha.alpha.channel = 3;
+  }
+}
+
+}  // namespace
+
 // A glTF metallic-roughness material: factors x textures (base colour sRGB; roughness from
 // G, metallic from B of the linear metallic-roughness map), the normal map with its scale.
 Material MaterialImporter::principledMaterial(const ImportedMaterial& im,
@@ -89,6 +108,7 @@ Material MaterialImporter::principledMaterial(const ImportedMaterial& im,
   if (im.normalMap.present())
     s.normalMap.texture = importTexture(im.normalMap, tex::ColorSpace::Linear, where);
   forEachTexture(s, [&](const TextureRef& r) { m.usesTextures = m.usesTextures || r.present(); });
+  importAlpha(im, m);
   return m;
 }
 

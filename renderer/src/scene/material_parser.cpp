@@ -36,6 +36,7 @@ class MaterialParser : public MaskParseContext {
       m.kind = type == "diffuse" ? MaterialKind::Diffuse : MaterialKind::Principled;
       m.layers.push_back(surface(o, type, false));
     }
+    m.alpha = alpha(o, m);
     o.finish();
     for (const auto& l : m.layers) noteUses(l, m);
     return m;
@@ -166,6 +167,25 @@ class MaterialParser : public MaskParseContext {
     maps(o, s);
     if (layer) s.mask = o.has("mask") ? parseMask(o.getObject("mask"), *this) : MaskInput{};
     return s;
+  }
+
+  // alpha_mode, alpha_cutoff and alpha; without `alpha`, a masked or blended material's alpha is
+  // its (bottom layer's) base colour texture's alpha channel, as in glTF.
+  AlphaInput alpha(JsonObject& o, const Material& m) const {
+    AlphaInput a;
+    const std::string mode = o.getChoice("alpha_mode", "opaque", {"opaque", "mask", "blend"});
+    a.mode = mode == "mask"    ? AlphaMode::Mask
+             : mode == "blend" ? AlphaMode::Blend
+                               : AlphaMode::Opaque;
+    a.cutoff = static_cast<float>(o.getNumber("alpha_cutoff", 0.5));
+    if (!(a.cutoff >= 0.0f && a.cutoff <= 1.0f)) o.fail("alpha_cutoff", "must be in [0, 1]");
+    a.alpha = scalar(o, "alpha", 1.0f, 0.0f, 1.0f);
+    const TextureRef& base = m.layers.front().baseColor.texture;
+    if (!o.has("alpha") && a.mode != AlphaMode::Opaque && base.present()) {
+      a.alpha.texture = base;
+      a.alpha.channel = 3;
+    }
+    return a;
   }
 
   void parseLayers(JsonObject& o, Material& m) const {

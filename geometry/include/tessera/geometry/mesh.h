@@ -24,6 +24,10 @@ struct ImportedTexture {
   bool present() const { return !path.empty() || bytes != nullptr; }
 };
 
+// glTF alphaMode: how the base colour's alpha covers the surface (opaque: ignored; mask: cut
+// out where alpha < alphaCutoff; blend: seen with probability alpha).
+enum class ImportedAlphaMode { Opaque, Mask, Blend };
+
 // A material found inside a mesh file (OBJ .mtl or glTF), used when the scene names none.
 // `principled` materials (every glTF material: metallic-roughness) use every field; the others
 // (OBJ) are diffuse: diffuse x diffuseMap, plus emission.
@@ -39,6 +43,10 @@ struct ImportedMaterial {
   ImportedTexture metallicRoughnessMap;  // linear: G x roughness, B x metallic
   ImportedTexture normalMap;             // linear, tangent space, +Y up (OpenGL)
   float normalScale = 1.0f;              // normal map strength
+  ImportedAlphaMode alphaMode = ImportedAlphaMode::Opaque;
+  float alphaCutoff = 0.5f;  // mask only
+  float alpha = 1.0f;        // baseColorFactor[3]; x the base colour texture's alpha channel
+  bool doubleSided = false;  // glTF doubleSided (both sides are rendered either way)
 };
 
 // Indexed triangles. Optional attributes are either empty or have one entry per position.

@@ -57,6 +57,23 @@ struct SurfaceInputs {
 
 enum class MaterialKind { Diffuse, Principled, Emissive, Layered };
 
+// How a surface's coverage (alpha) decides whether a ray hits it (glTF alphaMode):
+//   Opaque  alpha is ignored: every hit exists;
+//   Mask    a cut-out: hits where alpha < cutoff do not exist, for every ray (camera, indirect,
+//           shadow and ambient-occlusion rays alike);
+//   Blend   stochastic transparency: a hit is ignored with probability 1 - alpha, decided
+//           by a hash of the ray and the primitive (render/alpha.h), so the image converges to
+//           the alpha mix of the surface and what lies behind it.
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// A material's coverage. `alpha` is value x one texture channel, like any scalar input (glTF:
+// baseColorFactor[3] x the base colour texture's alpha channel).
+struct AlphaInput {
+  AlphaMode mode = AlphaMode::Opaque;
+  float cutoff = 0.5f;  // Mask only
+  ScalarInput alpha{1.0f};
+};
+
 struct Material {
   std::string name;
   std::string jsonPath;
@@ -64,6 +81,10 @@ struct Material {
   std::vector<SurfaceInputs> layers;  // bottom to top; one entry unless Layered
   glm::vec3 emission{0.0f};
   bool energyCompensation = true;
+  AlphaInput alpha;  // coverage; applied by the ray tracer's hit filter (render/alpha.h)
+  // glTF doubleSided, carried for information: both sides of every surface are rendered and
+  // shaded alike, as in Blender Cycles (docs/gltf.md).
+  bool doubleSided = true;
   bool usesTextures = false;   // any texture input (needs footprints)
   bool usesCurvature = false;  // needs per-vertex curvature on its meshes
   bool transmissive = false;   // some layer transmits (its shading frame is not flipped)
@@ -88,11 +109,12 @@ void forEachTexture(Surface& s, Fn&& fn) {
   forEachTexture(s.mask, fn);
 }
 
-// Every texture slot of every layer, bottom layer first.
+// Every texture slot of every layer, bottom layer first, then the alpha texture.
 template <class M, class Fn>
 requires std::same_as<std::remove_const_t<M>, Material>
 void forEachTexture(M& material, Fn&& fn) {
   for (auto& layer : material.layers) forEachTexture(layer, fn);
+  fn(material.alpha.alpha.texture);
 }
 
 }  // namespace tessera
