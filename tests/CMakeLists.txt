@@ -23,3 +23,5 @@ tessera_add_test(filtering_compare_test LABELS filtering SOURCES compare_filters
 add_test(NAME golden_images
   COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/image-hashes.sh check $<TARGET_FILE:tessera>)
 set_tests_properties(golden_images PROPERTIES LABELS golden SKIP_RETURN_CODE 77 TIMEOUT 300)
+tessera_add_test(gltf_alpha_render_test LABELS gltf SOURCES gltf_alpha_render_test.cpp
+  LIBS tessera_test_support OpenImageIO::OpenImageIO)
