@@ -13,6 +13,7 @@ add_library(tessera_geometry STATIC
   src/mesh_measure.cpp
   src/mesh_merge.cpp
   src/mesh_normals.cpp
+  src/mesh_tangents.cpp
   src/mesh_transform.cpp
   src/mesh_validate.cpp
   src/obj_loader.cpp

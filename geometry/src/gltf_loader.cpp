@@ -7,6 +7,7 @@
 #include "tessera/core/error.h"
 #include "tessera/geometry/load_util.h"
 #include "tessera/geometry/mesh_merge.h"
+#include "tessera/geometry/mesh_tangents.h"
 #include "tessera/geometry/mesh_transform.h"
 #include "tessera/geometry/mesh_validate.h"
 
@@ -216,6 +217,12 @@ std::optional<TriangleMesh> convertPrimitive(const tinygltf::Model& model,
   mesh.triangles =
       assembleTriangles(readIndices(model, prim, mesh.positions.size(), context), mode);
   mesh.triangleMaterial.assign(mesh.triangles.size(), prim.material);
+  // A normal-mapped primitive without TANGENT: per-vertex tangents, as the specification asks
+  // (MikkTSpace-style, from the normals and TEXCOORD_0).
+  if (mesh.tangents.empty() && prim.material >= 0 &&
+      model.materials[static_cast<size_t>(prim.material)].normalTexture.index >= 0) {
+    generateTangents(mesh);
+  }
   return mesh;
 }
 

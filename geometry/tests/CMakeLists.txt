@@ -4,6 +4,7 @@ tessera_add_test(geometry_test
   SOURCES
     gltf_loader_test.cpp
     mesh_ops_test.cpp
+    mesh_tangents_test.cpp
     obj_loader_test.cpp
     shapes_test.cpp
     validate_test.cpp
