@@ -25,3 +25,5 @@ add_test(NAME golden_images
 set_tests_properties(golden_images PROPERTIES LABELS golden SKIP_RETURN_CODE 77 TIMEOUT 300)
 tessera_add_test(gltf_alpha_render_test LABELS gltf SOURCES gltf_alpha_render_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
+tessera_add_test(gltf_normal_map_render_test LABELS gltf SOURCES gltf_normal_map_render_test.cpp
+  LIBS tessera_test_support OpenImageIO::OpenImageIO)
