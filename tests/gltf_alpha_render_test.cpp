@@ -10,6 +10,7 @@
 #include <iterator>
 
 #include "gltf_files.h"
+#include "tessera/core/error.h"
 #include "tessera/renderer/render/render_job.h"
 #include "tessera/renderer/scene/json_reader.h"
 #include "tessera/renderer/scene/scene.h"
@@ -225,6 +226,21 @@ TEST(GltfAlpha, SceneMaterialAlphaKeys) {
     EXPECT_NEAR(c.r, left ? 1.0f : 0.0f, 1e-5f) << x << "," << y;
     EXPECT_NEAR(c.g, left ? 0.0f : 1.0f, 1e-5f) << x << "," << y;
   });
+}
+
+TEST(GltfAlpha, BadAlphaKeysNameTheirJsonPath) {
+  for (const char* material :
+       {R"({"alpha_mode": "cutout"})", R"({"alpha_cutoff": 1.5})", R"({"alpha": 2})"}) {
+    const std::string json = R"({"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0]},
+                                 "materials": {"m": )" +
+                             std::string(material) + "}}";
+    try {
+      parseScene(parseJsonText(json, "test.json"), "test.json", "");
+      ADD_FAILURE() << "expected an InputError for " << material;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("materials.m.alpha"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace
