@@ -11,7 +11,9 @@ namespace tessera {
 bool shapeHasAlpha(const Scene& scene, const Shape& shape) {
   std::vector<char> seen(scene.materials.size(), 0);
   for (const int m : shape.triangleMaterial) {
-    if (m < 0 || seen[static_cast<std::size_t>(m)]) continue;
+    // (Index checks: test scenes may leave materials out.)
+    if (m < 0 || static_cast<std::size_t>(m) >= seen.size() || seen[static_cast<std::size_t>(m)])
+      continue;
     seen[static_cast<std::size_t>(m)] = 1;
     if (hasAlpha(scene.materials[static_cast<std::size_t>(m)])) return true;
   }
