@@ -14,3 +14,5 @@ tessera_add_test(embree_packets_test LABELS unit SOURCES embree_packets_test.cpp
   LIBS tessera::renderer tessera::geometry tessera::embree)
 tessera_add_test(embree_quads_test LABELS unit SOURCES embree_quads_test.cpp
   LIBS tessera::renderer tessera::geometry tessera::embree)
+tessera_add_test(embree_alpha_test LABELS unit gltf SOURCES embree_alpha_test.cpp
+  LIBS tessera::renderer tessera::geometry)
