@@ -4,12 +4,13 @@ tessera_add_test(geometry_test
   SOURCES
     gltf_loader_test.cpp
     mesh_ops_test.cpp
+    mesh_tangents_test.cpp
     obj_loader_test.cpp
     shapes_test.cpp
     validate_test.cpp
   LIBS tessera::geometry TinyGLTF::TinyGLTF)
 tessera_add_test(gltf_materials_test LABELS gltf unit
-  SOURCES gltf_materials_test.cpp
+  SOURCES gltf_materials_test.cpp gltf_alpha_materials_test.cpp
   LIBS tessera::geometry)
 tessera_add_test(gltf_scene_parts_test LABELS gltf unit
   SOURCES gltf_scene_test.cpp

@@ -271,8 +271,9 @@ class Builder {
 
   // A glTF file whose shared meshes stay single: its flat part as one shape, then one instanced
   // shape per prototype, placed by the shape's transform after the node's. A prototype with an
-  // emissive material (area lights are world-space triangles) or one needing curvature (it is
-  // not invariant under scaling) gets world-space copies instead, one shape of them.
+  // emissive material (area lights are world-space triangles), one needing curvature (it is
+  // not invariant under scaling) or a masked / blended one (the alpha hit filter works on
+  // top-level geometries) gets world-space copies instead, one shape of them.
   void addInstancedGltf(const ShapeDecl& s, InstancedGltf gltf) {
     const std::vector<int> imported = importMaterials(s, gltf.materials);
     // Every part refers to the file's materials (validateMesh checks the indices).
@@ -289,7 +290,9 @@ class Builder {
       resolveMaterials(s, shape, imported);
       bool copies = false;
       for (int m : shape.triangleMaterial) {
-        copies = copies || scene_.materials[m].isEmissive() || scene_.materials[m].usesCurvature;
+        const Material& material = scene_.materials[m];
+        copies = copies || material.isEmissive() || material.usesCurvature ||
+                 material.alpha.mode != AlphaMode::Opaque;
       }
       std::vector<glm::mat4> placements;
       for (const GltfInstance& i : gltf.instances) {
