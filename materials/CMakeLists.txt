@@ -5,6 +5,8 @@ add_library(tessera_materials
   src/lambert_lobe.cpp
   src/ggx_reflection.cpp
   src/dielectric.cpp
+  src/thin_dielectric.cpp
+  src/clearcoat_lobe.cpp
   src/energy_compensation.cpp
   src/normal_mapping.cpp
   src/layering.cpp

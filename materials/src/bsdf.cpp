@@ -23,9 +23,18 @@ LobeSetup makeSetup(const Bsdf& b) {
   s.wMetal = metallic;
   s.wGlass = (1.0f - metallic) * transmission;
   s.wBase = (1.0f - metallic) * (1.0f - transmission);
-  s.coatF0 = std::clamp(b.specular, 0.0f, 1.0f);
-  s.coat = s.coatF0 > 0.0f && s.wBase > 0.0f;
+  s.coatF0 = std::clamp(b.specular, 0.0f, 1.0f) *
+             glm::clamp(b.specularTint, glm::vec3(0.0f), glm::vec3(1.0f));
+  s.coat = std::max({s.coatF0.x, s.coatF0.y, s.coatF0.z}) > 0.0f && s.wBase > 0.0f;
   s.ior = std::clamp(b.ior, 1.001f, 4.0f);
+  s.glassTint = s.baseColor * glm::clamp(b.transmissionTint, glm::vec3(0.0f), glm::vec3(1.0f));
+  s.thinWalled = b.thinWalled;
+  s.clearcoat = std::clamp(b.clearcoat, 0.0f, 1.0f);
+  if (s.clearcoat > 0.0f) {
+    s.clearcoatRoughness = std::clamp(b.clearcoatRoughness, 0.0f, 1.0f);
+    s.clearcoatAlpha = alphaFromRoughness(s.clearcoatRoughness);
+    s.clearcoatDelta = s.clearcoatAlpha < kDeltaAlpha;
+  }
   // Only touch the tables when a GGX reflection lobe exists (pure Lambert never builds them).
   s.compensate = b.energyCompensation && !s.delta && (s.wMetal > 0.0f || s.coat) &&
                  averageE1(s.roughness) < 1.0f - 1e-6f;
@@ -40,9 +49,10 @@ using detail::LobeSetup;
 
 // Lobe-selection probabilities (sum 1, or all 0 when nothing scatters). Each is proportional to
 // the lobe's (approximate) directional albedo at wo, which depends on wo only, so pdfBsdf can
-// reproduce it exactly. A lobe with zero weight has f = 0 at this wo.
+// reproduce it exactly. A lobe with zero weight has f = 0 at this wo. Under a clear coat the
+// other lobes' albedos are scaled by what the coat lets through, a(wo).
 struct LobeProbabilities {
-  float specular = 0.0f, cosine = 0.0f, glass = 0.0f;
+  float specular = 0.0f, cosine = 0.0f, glass = 0.0f, clearcoat = 0.0f;
 };
 
 LobeProbabilities lobeProbabilities(const LobeSetup& s, const glm::vec3& wo) {
@@ -53,11 +63,19 @@ LobeProbabilities lobeProbabilities(const LobeSetup& s, const glm::vec3& wo) {
         luminance(detail::diffuseAlbedo(s, wo.z) + detail::multipleScatteringAlbedo(s, wo.z));
   }
   if (s.wGlass > 0.0f) p.glass = s.wGlass * detail::glassSelectionWeight(s, wo.z);
-  const float total = p.specular + p.cosine + p.glass;
+  if (s.clearcoat > 0.0f && wo.z > 0.0f) {
+    p.clearcoat = detail::clearcoatAlbedo(s, wo.z);
+    const float through = 1.0f - p.clearcoat;
+    p.specular *= through;
+    p.cosine *= through;
+    p.glass *= through;
+  }
+  const float total = p.specular + p.cosine + p.glass + p.clearcoat;
   if (!(total > 0.0f)) return {};
   p.specular /= total;
   p.cosine /= total;
   p.glass /= total;
+  p.clearcoat /= total;
   return p;
 }
 
@@ -67,6 +85,10 @@ glm::vec3 evalSetup(const LobeSetup& s, const glm::vec3& wo, const glm::vec3& wi
     f += detail::evalSpecular(s, wo, wi) + detail::evalMultipleScattering(s, wo, wi);
   }
   if (s.wGlass > 0.0f) f += detail::evalGlass(s, wo, wi);
+  if (s.clearcoat > 0.0f) {
+    f *= detail::clearcoatTransmittance(s, wo.z) * detail::clearcoatTransmittance(s, wi.z);
+    f += detail::evalClearcoat(s, wo, wi);
+  }
   return f;
 }
 
@@ -76,7 +98,17 @@ float pdfSetup(const LobeSetup& s, const LobeProbabilities& p, const glm::vec3& 
   if (p.cosine > 0.0f && wo.z > 0.0f && wi.z > 0.0f) pdf += p.cosine * (wi.z * kInvPi);
   if (p.specular > 0.0f) pdf += p.specular * detail::pdfSpecular(s, wo, wi);
   if (p.glass > 0.0f) pdf += p.glass * detail::pdfGlass(s, wo, wi);
+  if (p.clearcoat > 0.0f) pdf += p.clearcoat * detail::pdfClearcoat(s, wo, wi);
   return pdf;
+}
+
+// A thin-walled sheet looks the same from both sides: a wo below it is mirrored to the side the
+// lobes are written for (and the directions with it).
+bool seenFromBelow(const Bsdf& b, const glm::vec3& wo) {
+  return b.thinWalled && wo.z < 0.0f;
+}
+glm::vec3 mirrored(const glm::vec3& w) {
+  return {w.x, w.y, -w.z};
 }
 
 }  // namespace
@@ -90,6 +122,8 @@ glm::vec3 evalBsdf(const Bsdf& bsdf, const glm::vec3& wo, const glm::vec3& wi) {
     if (wo.z <= 0.0f || wi.z <= 0.0f) return glm::vec3(0.0f);
     return glm::clamp(bsdf.baseColor, glm::vec3(0.0f), glm::vec3(1.0f)) * kInvPi;
   }
+  if (seenFromBelow(bsdf, wo))
+    return evalSetup(detail::makeSetup(bsdf), mirrored(wo), mirrored(wi));
   return evalSetup(detail::makeSetup(bsdf), wo, wi);
 }
 
@@ -100,27 +134,44 @@ float pdfBsdf(const Bsdf& bsdf, const glm::vec3& wo, const glm::vec3& wi) {
     return scatters && wo.z > 0.0f && wi.z > 0.0f ? wi.z * kInvPi : 0.0f;
   }
   const LobeSetup s = detail::makeSetup(bsdf);
+  if (seenFromBelow(bsdf, wo)) {
+    return pdfSetup(s, lobeProbabilities(s, mirrored(wo)), mirrored(wo), mirrored(wi));
+  }
   return pdfSetup(s, lobeProbabilities(s, wo), wo, wi);
 }
 
 namespace {
+
+// A delta sample of a lobe under the clear coat passes through it towards wo and wi.
+void attenuateByClearcoat(const LobeSetup& s, const glm::vec3& wo, BsdfSample& out) {
+  if (s.clearcoat <= 0.0f) return;
+  out.f *= detail::clearcoatTransmittance(s, wo.z) * detail::clearcoatTransmittance(s, out.wi.z);
+}
 
 // sampleBsdf for the general lobe mixture (everything but the weight).
 bool sampleMixture(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm::vec2& u,
                    BsdfSample& out) {
   const LobeSetup s = detail::makeSetup(bsdf);
   const LobeProbabilities p = lobeProbabilities(s, wo);
-  if (p.specular + p.cosine + p.glass <= 0.0f) return false;
+  if (p.specular + p.cosine + p.glass + p.clearcoat <= 0.0f) return false;
   out.delta = false;
   glm::vec3 wi;
-  // Step 1: choose a lobe with uLobe; the remainder of uLobe is rescaled for the glass lobe's
-  // reflect/refract choice.
-  if (uLobe < p.specular) {
+  // Step 1: choose a lobe with uLobe (the clear coat takes the top p.clearcoat of [0, 1)); the
+  // remainder of uLobe is rescaled for the glass lobe's reflect/refract choice.
+  if (p.clearcoat > 0.0f && uLobe >= 1.0f - p.clearcoat) {
+    if (!detail::sampleClearcoat(s, wo, u, out)) return false;
+    if (out.delta) {
+      out.pdf *= p.clearcoat;
+      return true;
+    }
+    wi = out.wi;
+  } else if (uLobe < p.specular) {
     if (s.delta) {  // perfect mirror: f includes 1 / mu_i so that f mu_i / pdf is the weight
       out.wi = glm::vec3(-wo.x, -wo.y, wo.z);
       out.f = detail::specularFresnel(s, wo.z) / wo.z;
       out.pdf = p.specular;
       out.delta = true;
+      attenuateByClearcoat(s, wo, out);
       return true;
     }
     if (!detail::sampleSpecular(s, wo, u, wi)) return false;
@@ -131,6 +182,7 @@ bool sampleMixture(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm
     if (!detail::sampleGlass(s, wo, uChoice, u, out)) return false;
     if (out.delta) {
       out.pdf *= p.glass;
+      attenuateByClearcoat(s, wo, out);
       return out.pdf > 0.0f;
     }
     wi = out.wi;
@@ -157,7 +209,12 @@ bool sampleBsdf(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm::v
     out.delta = false;
     return out.pdf > 0.0f;
   }
-  if (!sampleMixture(bsdf, wo, uLobe, u, out)) return false;
+  if (seenFromBelow(bsdf, wo)) {
+    if (!sampleMixture(bsdf, mirrored(wo), uLobe, u, out)) return false;
+    out.wi = mirrored(out.wi);
+  } else if (!sampleMixture(bsdf, wo, uLobe, u, out)) {
+    return false;
+  }
   out.weight = out.f * (std::abs(out.wi.z) / out.pdf);
   return true;
 }
@@ -165,8 +222,9 @@ bool sampleBsdf(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm::v
 bool isPurelySpecular(const Bsdf& bsdf) {
   if (isLambertOnly(bsdf)) return false;
   const LobeSetup s = detail::makeSetup(bsdf);
-  // Without a diffuse base every remaining lobe (mirror, glass) is delta when alpha is tiny.
-  return s.wBase <= 0.0f && s.delta;
+  // Without a diffuse base every remaining lobe (mirror, glass) is delta when alpha is tiny;
+  // a clear coat must be a mirror too.
+  return s.wBase <= 0.0f && s.delta && (s.clearcoat <= 0.0f || s.clearcoatDelta);
 }
 
 glm::vec3 albedoOf(const Bsdf& bsdf) {

@@ -3,7 +3,8 @@
 // normals (Heitz 2018). Exact dielectric Fresnel, relative index ior (inside = -z side).
 // Radiance transport: transmitted radiance is scaled by (eta_o / eta_i)^2 (eta of wo's side over
 // wi's side; Veach 1997 sec. 5.2), so f is not symmetric across the interface.
-// Transmission is tinted by baseColor; reflection is not.
+// Transmission is tinted by baseColor x transmissionTint (glassTint); reflection is not.
+// A thin-walled sheet has its own lobe (thin_dielectric.cpp); these functions hand over to it.
 #include "lobes.h"
 
 #include "tessera/materials/microfacet.h"
@@ -42,10 +43,11 @@ bool halfVector(const LobeSetup& s, const glm::vec3& wo, const glm::vec3& wi, Ha
 
 float glassSelectionWeight(const LobeSetup& s, float cosO) {
   const float f = fresnelDielectric(cosO, s.ior);
-  return f + (1.0f - f) * luminance(s.baseColor);
+  return f + (1.0f - f) * luminance(s.glassTint);
 }
 
 glm::vec3 evalGlass(const LobeSetup& s, const glm::vec3& wo, const glm::vec3& wi) {
+  if (s.thinWalled) return evalThinGlass(s, wo, wi);
   HalfVector hv;
   if (s.delta || s.wGlass <= 0.0f || !halfVector(s, wo, wi, hv)) return glm::vec3(0.0f);
   const float doh = glm::dot(wo, hv.h), dih = glm::dot(wi, hv.h);
@@ -59,10 +61,11 @@ glm::vec3 evalGlass(const LobeSetup& s, const glm::vec3& wo, const glm::vec3& wi
   const float denom = hv.etaO * doh + hv.etaI * dih;
   const float t =
       std::abs(doh * dih) * hv.etaO * hv.etaO * (1.0f - f) * dg / (cosProduct * denom * denom);
-  return s.baseColor * (s.wGlass * t);
+  return s.glassTint * (s.wGlass * t);
 }
 
 float pdfGlass(const LobeSetup& s, const glm::vec3& wo, const glm::vec3& wi) {
+  if (s.thinWalled) return pdfThinGlass(s, wo, wi);
   HalfVector hv;
   if (s.delta || s.wGlass <= 0.0f || !halfVector(s, wo, wi, hv)) return 0.0f;
   const glm::vec3 woUp = wo.z > 0.0f ? wo : -wo;  // sample from wo's side
@@ -93,7 +96,7 @@ bool sampleSmoothGlass(const LobeSetup& s, const glm::vec3& wo, float uChoice, B
   const float eta = outside ? s.ior : 1.0f / s.ior;  // eta_i / eta_o
   if (!ggx::refract(wo, glm::vec3(0.0f, 0.0f, outside ? 1.0f : -1.0f), eta, out.wi)) return false;
   const float radianceScale = 1.0f / (eta * eta);  // (eta_o / eta_i)^2
-  out.f = s.baseColor * (s.wGlass * (1.0f - f) * radianceScale / std::abs(out.wi.z));
+  out.f = s.glassTint * (s.wGlass * (1.0f - f) * radianceScale / std::abs(out.wi.z));
   out.pdf = 1.0f - f;
   return out.wi.z * wo.z < 0.0f;
 }
@@ -103,6 +106,7 @@ bool sampleSmoothGlass(const LobeSetup& s, const glm::vec3& wo, float uChoice, B
 bool sampleGlass(const LobeSetup& s, const glm::vec3& wo, float uChoice, const glm::vec2& u,
                  BsdfSample& out) {
   if (wo.z == 0.0f) return false;
+  if (s.thinWalled) return sampleThinGlass(s, wo, uChoice, u, out);
   if (s.delta) return sampleSmoothGlass(s, wo, uChoice, out);
   // Rough: visible normal from wo's side (Heitz 2018), then reflect with probability F(wo.m)
   // or refract (Walter 2007 sec. 5.3).

@@ -1,6 +1,7 @@
 // GGX microfacet reflection shared by the conductor (F0 = baseColor) and the dielectric coat
-// (F0 = specular), and the Kulla-Conty multiple-scattering lobe that restores the energy single
-// scattering loses. Both use the same D and G, so one visible-normal sampler serves both.
+// (F0 = specular, tinted per channel), and the Kulla-Conty multiple-scattering lobe that restores
+// the energy single scattering loses. Both use the same D and G, so one visible-normal sampler
+// serves both.
 #include "lobes.h"
 
 #include "tessera/materials/energy_compensation.h"
@@ -59,7 +60,7 @@ glm::vec3 multipleScatteringScale(const LobeSetup& s) {
   const float e1Avg = averageE1(s.roughness);
   glm::vec3 fms =
       s.wMetal > 0.0f ? s.wMetal * multipleScatterFresnel(s.baseColor, e1Avg) : glm::vec3(0.0f);
-  if (s.coat) fms += s.wBase * multipleScatterFresnel(glm::vec3(s.coatF0), e1Avg);
+  if (s.coat) fms += s.wBase * multipleScatterFresnel(s.coatF0, e1Avg);
   return fms / (kPi * (1.0f - e1Avg));
 }
 }  // namespace

@@ -59,7 +59,10 @@ BlendedSurface blendLayers(std::span<const MaterialLayer> layers,
   Bsdf& b = out.bsdf;
   b.baseColor = glm::vec3(0.0f);
   b.roughness = b.metallic = b.specular = b.transmission = b.ior = 0.0f;
+  b.clearcoat = b.clearcoatRoughness = 0.0f;
   b.energyCompensation = false;
+  // The tints are blended as offsets from white, so untinted layers give exactly white.
+  glm::vec3 specularTintOffset(0.0f), transmissionTintOffset(0.0f);
   // Weighted sums; terms with w = 0 add exactly 0, so a weight of 1 reproduces a layer exactly.
   for (std::size_t k = 0; k < layers.size(); ++k) {
     const Bsdf& l = layers[k].bsdf;
@@ -69,8 +72,15 @@ BlendedSurface blendLayers(std::span<const MaterialLayer> layers,
     b.specular += w[k] * l.specular;
     b.transmission += w[k] * l.transmission;
     b.ior += w[k] * l.ior;
+    b.clearcoat += w[k] * l.clearcoat;
+    b.clearcoatRoughness += w[k] * l.clearcoatRoughness;
+    specularTintOffset += w[k] * (l.specularTint - 1.0f);
+    transmissionTintOffset += w[k] * (l.transmissionTint - 1.0f);
     if (w[k] > 0.0f && l.energyCompensation) b.energyCompensation = true;
+    if (w[k] > 0.0f && l.thinWalled) b.thinWalled = true;
   }
+  b.specularTint = 1.0f + specularTintOffset;
+  b.transmissionTint = 1.0f + transmissionTintOffset;
   out.normal = blendNormals(layers, w, referenceNormal);
   return out;
 }

@@ -4,6 +4,8 @@
 // adaptive cubature; cells expecting < 5 samples are pooled; one extra cell holds the samples
 // that are delta or were absorbed (sampleBsdf returned false), expecting N (1 - int pdf).
 // Significance 0.01 for the whole battery with the Sidak correction 1 - (1 - 0.01)^(1/m).
+// Cases cover Lambert, plastic (also with a tinted F0), conductors, solid and thin-walled glass
+// and the clear coat (rough and mirror, over plastic and over every lobe at once).
 // Each case also checks that sample's f and pdf equal evalBsdf / pdfBsdf at the sampled wi,
 // and that int pdf <= 1 (= 1 for lobes that never absorb) within the cubature's error bound.
 #include "sphere_quadrature.h"
@@ -76,6 +78,31 @@ Bsdf mixed(float roughness) {
   return b;
 }
 
+// A rough red plastic under a clear coat of the given roughness (0 = a mirror coat, whose
+// samples are delta).
+Bsdf clearcoated(float coatRoughness) {
+  Bsdf b = plastic(0.7f);
+  b.clearcoat = 1.0f;
+  b.clearcoatRoughness = coatRoughness;
+  return b;
+}
+
+// Every lobe at once (metal, tinted coat over Lambert, glass) under a partial clear coat.
+Bsdf clearcoatedMixed(float roughness) {
+  Bsdf b = mixed(roughness);
+  b.specularTint = glm::vec3(1.0f, 0.5f, 0.2f);
+  b.clearcoat = 0.6f;
+  b.clearcoatRoughness = 0.25f;
+  return b;
+}
+
+Bsdf thinGlass(float roughness) {
+  Bsdf b = glass(roughness);
+  b.thinWalled = true;
+  b.baseColor = glm::vec3(0.9f, 0.8f, 0.5f);
+  return b;
+}
+
 // The whole battery (its size enters the Sidak correction).
 const std::vector<Chi2Case>& battery() {
   static const std::vector<Chi2Case> cases = [] {
@@ -90,7 +117,14 @@ const std::vector<Chi2Case>& battery() {
     };
     for (double t : outside) add("lambert", makeDiffuse(glm::vec3(0.7f)), t, true);
     for (double t : outside) add("smooth_plastic", plastic(0.0f), t, false);
+    for (double t : outside) add("clearcoat", clearcoated(0.0f), t, false);
     for (float r : roughnesses) {
+      for (double t : outside) {
+        add("clearcoat", clearcoated(r), t, false);
+        add("clearcoat_mixed", clearcoatedMixed(r), t, false);
+        add("thin_glass", thinGlass(r), t, false);
+      }
+      for (double t : inside) add("thin_glass", thinGlass(r), t, false);
       for (double t : outside) {
         add("conductor", conductor(r, false), t, false);
         add("conductor_ms", conductor(r, true), t, false);
@@ -291,6 +325,45 @@ TEST(MaterialsChi2, RoughGlassInside) {
 }
 TEST(MaterialsChi2, Mixed) {
   runGroup("mixed");
+}
+TEST(MaterialsChi2, Clearcoat) {
+  runGroup("clearcoat");
+}
+TEST(MaterialsChi2, ClearcoatOverEveryLobe) {
+  runGroup("clearcoat_mixed");
+}
+TEST(MaterialsChi2, ThinWalledGlass) {
+  runGroup("thin_glass");
+}
+
+// Smooth thin-walled glass: reflection with the Fresnel probability, transmission straight
+// through (wi = -wo) with weight = the tint, no (eta_o / eta_i)^2, alike from both sides.
+TEST(MaterialsChi2, SmoothThinGlassPassesStraightThrough) {
+  const Bsdf b = thinGlass(0.0f);
+  ASSERT_TRUE(isPurelySpecular(b));
+  for (double theta : {10.0, 60.0, 170.0, 120.0}) {
+    SCOPED_TRACE(theta);
+    const glm::vec3 wo = test::directionFromTheta(theta);
+    const float fr = fresnelDielectric(std::abs(wo.z), 1.5f);
+    test::Rng rng(static_cast<uint64_t>(theta * 1000) + 5);
+    int reflected = 0;
+    const int n = 20000;
+    for (int k = 0; k < n; ++k) {
+      BsdfSample s;
+      ASSERT_TRUE(sampleBsdf(b, wo, rng.uniform(), rng.uniform2(), s));
+      ASSERT_TRUE(s.delta);
+      if (s.wi.z * wo.z > 0.0f) {
+        ++reflected;
+        EXPECT_NEAR(s.weight.x, 1.0f, 1e-5f);
+      } else {
+        EXPECT_NEAR(glm::length(s.wi + wo), 0.0f, 1e-6f);  // wi = -wo
+        EXPECT_NEAR(s.weight.x, 0.9f, 1e-5f);
+        EXPECT_NEAR(s.weight.z, 0.5f, 1e-5f);
+      }
+    }
+    const double sigma = std::sqrt(fr * (1.0 - fr) / n);
+    EXPECT_NEAR(static_cast<double>(reflected) / n, fr, 5.0 * sigma + 1e-9);
+  }
 }
 
 // Smooth glass is purely delta: the reflect/refract choice must follow the Fresnel

@@ -147,5 +147,67 @@ TEST(MaterialsFurnace, WhitePlasticKeepsAllEnergy) {
   }
 }
 
+// A white base under a white clear coat must not gain energy: the coat reflects c Ec(mu_o) and
+// what it lets through is at most (1 - c Ec(mu_o)) times the base's albedo (bsdf.h). The
+// estimate includes the coat's delta samples (mirror coat); the bound allows 4 standard errors
+// plus the energy tables' interpolation error (< 1e-3, unit_test). A rough coat (no multiple
+// scattering) loses a little energy, never more than the coat's own loss of a few percent.
+TEST(MaterialsFurnace, WhiteClearcoatDoesNotGainEnergy) {
+  uint64_t seed = 300;
+  for (double mu : {0.15, 0.5, 1.0}) {
+    for (float coatRoughness : {0.0f, 0.3f, 0.8f}) {
+      for (float baseRoughness : {0.2f, 0.8f}) {
+        SCOPED_TRACE(testing::Message()
+                     << "mu=" << mu << " coat r=" << coatRoughness << " base r=" << baseRoughness);
+        Bsdf b;
+        b.baseColor = glm::vec3(1.0f);
+        b.specular = 0.04f;
+        b.roughness = baseRoughness;
+        b.clearcoat = 1.0f;
+        b.clearcoatRoughness = coatRoughness;
+        const Estimate mc = albedoByMonteCarlo(b, directionFromMu(mu), kMcSamples, seed++);
+        std::printf("[furnace] clearcoat mu=%.2f coat r=%.1f base r=%.1f albedo=%.5f (se %.1e)\n",
+                    mu, coatRoughness, baseRoughness, mc.mean, mc.standardError);
+        EXPECT_LE(mc.mean, 1.0 + 4.0 * mc.standardError + 1e-3);
+        EXPECT_GT(mc.mean, 0.85);
+      }
+    }
+  }
+}
+
+// The same white clear-coated plastic two independent ways: cubature of evalBsdf and Monte
+// Carlo with sampleBsdf agree (rough coat: no delta part for the cubature to miss).
+TEST(MaterialsFurnace, ClearcoatSamplingMatchesEvaluation) {
+  uint64_t seed = 400;
+  for (double mu : {0.3, 0.9}) {
+    SCOPED_TRACE(mu);
+    Bsdf b;
+    b.baseColor = glm::vec3(0.9f, 0.2f, 0.1f);
+    b.specular = 0.04f;
+    b.roughness = 0.7f;
+    b.clearcoat = 0.8f;
+    b.clearcoatRoughness = 0.3f;
+    const glm::vec3 wo = directionFromMu(mu);
+    double err = 0.0;
+    const double quad = albedoByCubature(b, wo, err);
+    const Estimate mc = albedoByMonteCarlo(b, wo, kMcSamples, seed++);
+    EXPECT_NEAR(mc.mean, quad, 4.0 * mc.standardError + err);
+  }
+}
+
+// Smooth thin-walled white glass only reflects or transmits: every sample carries weight 1.
+TEST(MaterialsFurnace, WhiteThinWalledGlassKeepsAllEnergy) {
+  uint64_t seed = 500;
+  for (double mu : {0.2, 0.7, -0.5}) {
+    Bsdf b;
+    b.baseColor = glm::vec3(1.0f);
+    b.transmission = 1.0f;
+    b.roughness = 0.0f;
+    b.thinWalled = true;
+    const Estimate mc = albedoByMonteCarlo(b, directionFromMu(mu), 10000, seed++);
+    EXPECT_NEAR(mc.mean, 1.0, 1e-5);
+  }
+}
+
 }  // namespace
 }  // namespace tessera::mat

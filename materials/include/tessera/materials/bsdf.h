@@ -12,10 +12,22 @@
 // optional Kulla-Conty 2017 multiple-scattering compensation of the GGX reflection lobes.
 // alpha = roughness^2; roughness < ~0.032 (alpha < kDeltaAlpha) makes mirror and glass delta.
 // specular == 0 means "no coat": the dielectric base is then exactly Lambert (baseColor / pi).
+// The coat's F0 is specular * min(specularTint, 1) per channel (KHR_materials_specular's
+// F0 = min(F0(ior) specularColor, 1) specularFactor, with specular = the factor and
+// specularTint = F0(ior) specularColor; a white tint makes it specular exactly).
+// thinWalled: the glass lobe is an infinitely thin dielectric sheet (KHR_materials_transmission
+// without a volume): transmission leaves along the GGX reflection mirrored through the surface
+// plane (smooth: straight through, wi = -wo), no bending, no (eta_o/eta_i)^2, the same from
+// both sides. transmissionTint multiplies the glass lobe's transmission (besides baseColor).
+// Clearcoat (KHR_materials_clearcoat): a clear GGX coat with Schlick F0 = 0.04 (ior 1.5) and its
+// own roughness, over everything above:
+//   f = c f_clearcoat(wo, wi) + a(wo) a(wi) f_base(wo, wi),  a(w) = 1 - c Ec(w.z) (w.z > 0; 1
+// below), Ec the coat's directional albedo, c = clearcoat. Reciprocal, and energy-conserving
+// since c Ec(mu_o) + a(wo) int a(wi) f_base cos <= c Ec + (1 - c Ec) E_base <= 1.
 // Glass is radiance-transport: refraction scales f by (eta_wo / eta_wi)^2; wo/wi with z < 0
 // are inside the object (ior side). Opaque lobes are zero unless wo.z > 0 and wi.z > 0.
-// baseColor is clamped to [0,1], roughness/metallic/specular/transmission to [0,1],
-// ior to [1.001, 4].
+// baseColor is clamped to [0,1], roughness/metallic/specular/transmission/clearcoat/
+// clearcoatRoughness to [0,1], the tints to [0, 1], ior to [1.001, 4].
 #pragma once
 
 #include <glm/glm.hpp>
@@ -32,7 +44,12 @@ struct Bsdf {
   float specular = 0.0f;      // dielectric F0 (0 = no specular lobe, pure Lambert)
   float transmission = 0.0f;  // 1 = glass (dielectric interface)
   float ior = 1.5f;
-  bool energyCompensation = true;  // Kulla-Conty multiple-scattering compensation
+  bool energyCompensation = true;    // Kulla-Conty multiple-scattering compensation
+  glm::vec3 specularTint{1.0f};      // per-channel factor of the coat F0 (clamped to 1)
+  glm::vec3 transmissionTint{1.0f};  // extra tint of the glass lobe's transmission
+  bool thinWalled = false;           // glass is a thin sheet, not the boundary of a solid
+  float clearcoat = 0.0f;            // clear coat weight in [0, 1] (0 = none)
+  float clearcoatRoughness = 0.0f;   // perceptual roughness of the clear coat
 };
 
 // A pure Lambertian reflector of the given albedo.
@@ -47,7 +64,7 @@ inline Bsdf makeDiffuse(const glm::vec3& albedo) {
 // True when the mixture is exactly one Lambert lobe (no metal, glass or specular coat): then
 // f = clamp(baseColor) / pi, pdf = cos / pi, and a BSDF sample is a cosine-lobe direction.
 inline bool isLambertOnly(const Bsdf& b) {
-  return b.metallic <= 0.0f && b.transmission <= 0.0f && b.specular <= 0.0f;
+  return b.metallic <= 0.0f && b.transmission <= 0.0f && b.specular <= 0.0f && b.clearcoat <= 0.0f;
 }
 
 // Non-delta samples carry f = evalBsdf(wo, wi) and pdf = pdfBsdf(wo, wi) (all non-delta lobes

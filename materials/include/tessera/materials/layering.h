@@ -5,8 +5,9 @@
 // Coverage is distributed top-down with the "over" operator: the top layer takes its mask m0,
 // the next takes m1 of what is left, and so on, so the weights are
 //   w_0 = m_0,  w_k = m_k prod_{j<k} (1 - m_j),  w_base = prod_{j<base} (1 - m_j),  sum w = 1.
-// Every Bsdf parameter (baseColor, roughness, metallic, specular, transmission, ior) is the
-// w-weighted sum; energyCompensation is on when any layer with w > 0 asks for it. A weight of
+// Every Bsdf parameter (baseColor, roughness, metallic, specular, transmission, ior, clearcoat,
+// clearcoatRoughness, the tints) is the w-weighted sum; energyCompensation and thinWalled are on
+// when any layer with w > 0 asks for them. A weight of
 // exactly 1 reproduces that layer exactly (mask 0 -> the layer below, mask 1 -> this layer).
 // Limits: parameters are blended, not BSDFs - a 50 % mix of a rough and a smooth layer is one
 // medium-rough lobe, not the sum of two lobes (the usual layered-texture model; it is exact only
