@@ -52,6 +52,43 @@ std::string trimmed(std::string s) {
   return s;
 }
 
+// The glTF extensions Tessera honours: the one list, consulted for `extensionsUsed` (others
+// are warned about, once per file each) and `extensionsRequired` (others refuse the file).
+// Whoever implements an extension adds its name here.
+constexpr const char* kSupportedExtensions[] = {
+    "KHR_materials_emissive_strength",
+    "KHR_materials_transmission",
+    "KHR_materials_ior",
+    "KHR_materials_volume",
+    "KHR_materials_specular",
+    "KHR_materials_clearcoat",
+};
+
+bool isSupportedExtension(const std::string& name) {
+  return std::any_of(std::begin(kSupportedExtensions), std::end(kSupportedExtensions),
+                     [&](const char* supported) { return name == supported; });
+}
+
+// Refuses a file that requires an extension Tessera cannot honour; warns once per file for each
+// extension it uses but Tessera ignores.
+void checkExtensions(const tinygltf::Model& model, const std::string& path,
+                     std::vector<std::string>* warnings) {
+  for (const std::string& ext : model.extensionsRequired) {
+    if (!isSupportedExtension(ext)) {
+      throw InputError(path + ": extensionsRequired: requires extension " + ext +
+                       ", which is not supported");
+    }
+  }
+  std::vector<std::string> warned;
+  for (const std::string& ext : model.extensionsUsed) {
+    if (isSupportedExtension(ext) || std::find(warned.begin(), warned.end(), ext) != warned.end())
+      continue;
+    warned.push_back(ext);
+    reportWarnings(path, "extension " + ext + " is not supported; the file is rendered without it",
+                   warnings);
+  }
+}
+
 // Parses the file with tinygltf (buffers loaded, images left undecoded).
 tinygltf::Model parseGltf(const std::string& path, std::vector<std::string>* warnings) {
   geometry_detail::requireReadableFile(path, "glTF");
@@ -64,13 +101,9 @@ tinygltf::Model parseGltf(const std::string& path, std::vector<std::string>* war
   reportWarnings(path, warn, warnings);
   if (!ok) throw InputError(path + ": cannot parse glTF: " + trimmed(err));
   reportWarnings(path, err, warnings);
-  // Compressed geometry would decode to garbage without its (absent) decoder.
-  for (const std::string& ext : model.extensionsRequired) {
-    if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression" ||
-        ext == "KHR_meshopt_compression") {
-      throw InputError(path + ": requires extension " + ext + ", which is not supported");
-    }
-  }
+  // A required extension Tessera does not support (compressed geometry, which would decode to
+  // garbage without its decoder, among them) refuses the file; used ones are warned about.
+  checkExtensions(model, path, warnings);
   return model;
 }
 

@@ -5,6 +5,8 @@
 #include "tessera/core/error.h"
 #include "tessera/geometry/load_util.h"
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 
@@ -100,6 +102,134 @@ std::optional<double> extensionNumber(const tinygltf::Material& mat, const char*
   return v.GetNumberAsDouble();
 }
 
+// Reads one material extension's properties (KHR_materials_*): numbers, colours and texture
+// infos, each checked. A value of the wrong type is an InputError naming the property's JSON
+// path; a number outside its range is clamped with a warning.
+class ExtensionReader {
+ public:
+  ExtensionReader(const tinygltf::Value& ext, std::string where, std::vector<std::string>* warnings)
+      : ext_(ext), where_(std::move(where)), warnings_(warnings) {}
+
+  float number(const char* key, float fallback, float lo, float hi) const {
+    if (!ext_.Has(key)) return fallback;
+    const tinygltf::Value& v = ext_.Get(key);
+    if (!v.IsNumber()) throw InputError(where_ + "." + key + ": expected a number");
+    const double x = v.GetNumberAsDouble();
+    if (!(x >= lo && x <= hi)) {
+      reportWarnings(where_ + "." + key,
+                     std::to_string(x) + " is outside [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "]; clamped",
+                     warnings_);
+      return std::isnan(x) ? fallback : static_cast<float>(std::clamp<double>(x, lo, hi));
+    }
+    return static_cast<float>(x);
+  }
+
+  glm::vec3 color(const char* key, const glm::vec3& fallback) const {
+    if (!ext_.Has(key)) return fallback;
+    const tinygltf::Value& v = ext_.Get(key);
+    glm::vec3 c(0.0f);
+    if (!v.IsArray() || v.ArrayLen() != 3)
+      throw InputError(where_ + "." + key + ": expected 3 numbers");
+    for (int i = 0; i < 3; ++i) {
+      if (!v.Get(i).IsNumber()) throw InputError(where_ + "." + key + ": expected 3 numbers");
+      c[i] = static_cast<float>(std::max(0.0, v.Get(i).GetNumberAsDouble()));
+    }
+    return c;
+  }
+
+  // The texture info under `key` ({"index", "texCoord"}), converted; absent when not given.
+  ImportedTexture texture(const char* key, const char* slot, TextureConverter& textures) const {
+    if (!ext_.Has(key)) return {};
+    const tinygltf::Value& info = ext_.Get(key);
+    const std::string path = where_ + "." + key;
+    if (!info.IsObject() || !info.Has("index") || !info.Get("index").IsInt())
+      throw InputError(path + ": expected a texture info with an integer \"index\"");
+    int texCoord = 0;
+    if (info.Has("texCoord")) {
+      if (!info.Get("texCoord").IsInt()) throw InputError(path + ".texCoord: expected an integer");
+      texCoord = info.Get("texCoord").GetNumberAsInt();
+    }
+    return textures.convert(info.Get("index").GetNumberAsInt(), texCoord, slot, path);
+  }
+
+ private:
+  const tinygltf::Value& ext_;
+  std::string where_;
+  std::vector<std::string>* warnings_;
+};
+
+// Material extension `name` of `mat`, or null when the material does not use it.
+const tinygltf::Value* materialExtension(const tinygltf::Material& mat, const char* name) {
+  const auto it = mat.extensions.find(name);
+  if (it == mat.extensions.end()) return nullptr;
+  return &it->second;
+}
+
+// KHR_materials_transmission, KHR_materials_ior, KHR_materials_volume and
+// KHR_materials_specular: the dielectric's transmission, ior, thin or solid volume and F0.
+void convertDielectric(const tinygltf::Material& mat, const std::string& context,
+                       TextureConverter& textures, std::vector<std::string>* warnings,
+                       ImportedDielectric& d) {
+  const std::string where = context + ": extensions.";
+  if (const tinygltf::Value* ext = materialExtension(mat, "KHR_materials_transmission")) {
+    const ExtensionReader r(*ext, where + "KHR_materials_transmission", warnings);
+    d.transmission = r.number("transmissionFactor", 0.0f, 0.0f, 1.0f);
+    d.transmissionMap = r.texture("transmissionTexture", "transmission", textures);
+  }
+  if (const tinygltf::Value* ext = materialExtension(mat, "KHR_materials_ior")) {
+    d.ior = ExtensionReader(*ext, where + "KHR_materials_ior", warnings)
+                .number("ior", 1.5f, 1.0f, 4.0f);
+    d.specifiesF0 = true;
+  }
+  if (const tinygltf::Value* ext = materialExtension(mat, "KHR_materials_specular")) {
+    const ExtensionReader r(*ext, where + "KHR_materials_specular", warnings);
+    d.specularFactor = r.number("specularFactor", 1.0f, 0.0f, 1.0f);
+    d.specularMap = r.texture("specularTexture", "specular", textures);
+    d.specularColor = r.color("specularColorFactor", glm::vec3(1.0f));
+    d.specularColorMap = r.texture("specularColorTexture", "specular colour", textures);
+    d.specifiesF0 = true;
+  }
+  if (const tinygltf::Value* ext = materialExtension(mat, "KHR_materials_volume")) {
+    const ExtensionReader r(*ext, where + "KHR_materials_volume", warnings);
+    const float thickness = r.number("thicknessFactor", 0.0f, 0.0f, 1e30f);
+    const float distance = r.number("attenuationDistance", INFINITY, 0.0f, INFINITY);
+    const glm::vec3 color = r.color("attenuationColor", glm::vec3(1.0f));
+    d.thinWalled = thickness <= 0.0f;  // the specification's thin-walled case
+    // Beer-Lambert over the thickness, c^(thickness / distance), split between the two surface
+    // crossings of a path through the object (an approximation: the real path length varies).
+    if (!d.thinWalled && distance > 0.0f && std::isfinite(distance)) {
+      d.transmissionTint = glm::pow(glm::clamp(color, glm::vec3(0.0f), glm::vec3(1.0f)),
+                                    glm::vec3(0.5f * thickness / distance));
+    }
+    if (ext->Has("thicknessTexture")) {
+      reportWarnings(context,
+                     "KHR_materials_volume thicknessTexture is ignored; thicknessFactor is used",
+                     warnings);
+    }
+  }
+}
+
+// KHR_materials_clearcoat: the clear coat's weight and roughness (factors x textures).
+void convertClearcoat(const tinygltf::Material& mat, const std::string& context,
+                      TextureConverter& textures, std::vector<std::string>* warnings,
+                      ImportedDielectric& d) {
+  const tinygltf::Value* ext = materialExtension(mat, "KHR_materials_clearcoat");
+  if (!ext) return;
+  const ExtensionReader r(*ext, context + ": extensions.KHR_materials_clearcoat", warnings);
+  d.clearcoat = r.number("clearcoatFactor", 0.0f, 0.0f, 1.0f);
+  d.clearcoatMap = r.texture("clearcoatTexture", "clear coat", textures);
+  d.clearcoatRoughness = r.number("clearcoatRoughnessFactor", 0.0f, 0.0f, 1.0f);
+  d.clearcoatRoughnessMap =
+      r.texture("clearcoatRoughnessTexture", "clear coat roughness", textures);
+  if (ext->Has("clearcoatNormalTexture")) {
+    reportWarnings(context,
+                   "KHR_materials_clearcoat clearcoatNormalTexture is ignored; the coat follows "
+                   "the base's shading normal",
+                   warnings);
+  }
+}
+
 // Converts one material's metallic-roughness model, normal map and emission.
 ImportedMaterial convertMaterial(const tinygltf::Material& mat, const std::string& name,
                                  const std::string& context, TextureConverter& textures,
@@ -131,6 +261,8 @@ ImportedMaterial convertMaterial(const tinygltf::Material& mat, const std::strin
           extensionNumber(mat, "KHR_materials_emissive_strength", "emissiveStrength")) {
     m.emission *= static_cast<float>(*strength);
   }
+  convertDielectric(mat, context, textures, warnings, m.dielectric);
+  convertClearcoat(mat, context, textures, warnings, m.dielectric);
   if (mat.emissiveTexture.index >= 0) {
     reportWarnings(context, "emissive texture is not supported; the emissive factor is used alone",
                    warnings);

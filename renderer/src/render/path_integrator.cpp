@@ -277,7 +277,10 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
     if (bs.wi.z * woLocal.z > 0.0f) {
       path.rd = reflectDifferential(ray.direction, facing, sd, path.rd);
     } else {
-      const float eta = front ? 1.0f / shaded.bsdf.ior : shaded.bsdf.ior;
+      // A thin-walled sheet does not bend the ray (the same medium on both sides).
+      const float eta = shaded.bsdf.thinWalled ? 1.0f
+                        : front                ? 1.0f / shaded.bsdf.ior
+                                               : shaded.bsdf.ior;
       path.rd = refractDifferential(ray.direction, facing, eta, wi, sd, path.rd);
     }
   } else {

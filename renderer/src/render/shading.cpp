@@ -28,6 +28,11 @@ mat::Bsdf inputValues(const SurfaceInputs& s) {
   b.specular = s.specular.value;
   b.transmission = s.transmission;
   b.ior = s.ior;
+  b.specularTint = s.specularTint.value;
+  b.transmissionTint = s.transmissionTint;
+  b.thinWalled = s.thinWalled;
+  b.clearcoat = s.clearcoat.value;
+  b.clearcoatRoughness = s.clearcoatRoughness.value;
   return b;
 }
 
@@ -102,7 +107,23 @@ class SurfaceShader {
     b.roughness = scalar(s.roughness);
     b.metallic = scalar(s.metallic);
     b.specular = scalar(s.specular);
+    if (s.specularTint.texture.index >= 0 || s.transmissionTexture.index >= 0 ||
+        s.clearcoat.texture.index >= 0 || s.clearcoatRoughness.texture.index >= 0) {
+      dielectricExtras(s, b);
+    }
     return b;
+  }
+
+  // The textured inputs of the specular tint, transmission and clear coat.
+  void dielectricExtras(const SurfaceInputs& s, mat::Bsdf& b) const {
+    if (s.specularTint.texture.index >= 0)
+      b.specularTint *= glm::vec3(lookup(ctx_.scene, s.specularTint.texture.index, footprint_));
+    if (s.transmissionTexture.index >= 0) {
+      const float t = lookup(ctx_.scene, s.transmissionTexture.index, footprint_).r;
+      b.transmission = std::clamp(b.transmission * t, 0.0f, 1.0f);
+    }
+    b.clearcoat = scalar(s.clearcoat);
+    b.clearcoatRoughness = scalar(s.clearcoatRoughness);
   }
 
   // dp/du and dp/dv of the hit triangle (zero for degenerate UVs).

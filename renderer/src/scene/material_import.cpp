@@ -88,8 +88,45 @@ Material MaterialImporter::principledMaterial(const ImportedMaterial& im,
   }
   if (im.normalMap.present())
     s.normalMap.texture = importTexture(im.normalMap, tex::ColorSpace::Linear, where);
+  importDielectric(im.dielectric, s, where);
+  m.transmissive = s.transmission > 0.0f;
   forEachTexture(s, [&](const TextureRef& r) { m.usesTextures = m.usesTextures || r.present(); });
   return m;
+}
+
+// glTF's material extensions on the dielectric: transmission (x texture R) with its ior, thin
+// or solid; the F0 of KHR_materials_ior / KHR_materials_specular as specular = specularFactor
+// (x texture A) and specular tint = F0(ior) specularColor (x texture RGB), so the Bsdf's
+// specular x min(tint, 1) is the specification's min(F0(ior) specularColor, 1) specularFactor;
+// the clear coat's weight (x texture R) and roughness (x texture G).
+void MaterialImporter::importDielectric(const ImportedDielectric& d, SurfaceInputs& s,
+                                        const std::string& where) {
+  s.transmission = std::clamp(d.transmission, 0.0f, 1.0f);
+  if (d.transmissionMap.present())
+    s.transmissionTexture = importTexture(d.transmissionMap, tex::ColorSpace::Linear, where);
+  s.ior = std::clamp(d.ior, 1.0f, 4.0f);
+  s.thinWalled = d.thinWalled;
+  s.transmissionTint = d.transmissionTint;
+  if (d.specifiesF0) {
+    const float r = (s.ior - 1.0f) / (s.ior + 1.0f);
+    s.specular.value = d.specularFactor;
+    s.specularTint.value = r * r * d.specularColor;
+    if (d.specularMap.present()) {
+      s.specular.texture = importTexture(d.specularMap, tex::ColorSpace::Linear, where);
+      s.specular.channel = 3;
+    }
+    if (d.specularColorMap.present())
+      s.specularTint.texture = importTexture(d.specularColorMap, tex::ColorSpace::Srgb, where);
+  }
+  s.clearcoat.value = std::clamp(d.clearcoat, 0.0f, 1.0f);
+  s.clearcoatRoughness.value = std::clamp(d.clearcoatRoughness, 0.0f, 1.0f);
+  if (d.clearcoatMap.present())
+    s.clearcoat.texture = importTexture(d.clearcoatMap, tex::ColorSpace::Linear, where);
+  if (d.clearcoatRoughnessMap.present()) {
+    s.clearcoatRoughness.texture =
+        importTexture(d.clearcoatRoughnessMap, tex::ColorSpace::Linear, where);
+    s.clearcoatRoughness.channel = 1;
+  }
 }
 
 // Materials that came inside a mesh file become scene materials (each image once).

@@ -40,6 +40,7 @@ class MaterialImporter {
   TextureRef importTexture(const ImportedTexture& t, tex::ColorSpace colorSpace,
                            const std::string& jsonPath);
   Material principledMaterial(const ImportedMaterial& im, const std::string& where);
+  void importDielectric(const ImportedDielectric& d, SurfaceInputs& s, const std::string& where);
 
   TextureRegistry textures_;
   std::string sceneFile_;

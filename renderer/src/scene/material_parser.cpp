@@ -144,6 +144,14 @@ class MaterialParser : public MaskParseContext {
     }
   }
 
+  // The tinted F0, thin-walled glass and the clear coat (docs/scene-format.md).
+  void dielectricExtras(JsonObject& o, SurfaceInputs& s) const {
+    s.specularTint = color(o, "specular_tint", glm::vec3(1.0f));
+    s.thinWalled = o.getBool("thin_walled", false);
+    s.clearcoat = scalar(o, "clearcoat", 0.0f, 0.0f, 1.0f);
+    s.clearcoatRoughness = scalar(o, "clearcoat_roughness", 0.0f, 0.0f, 1.0f);
+  }
+
   SurfaceInputs surface(JsonObject& o, const std::string& type, bool layer) const {
     SurfaceInputs s;
     // Defaults: conductors a bright metal, glass untinted (base_color is its transmission tint).
@@ -163,6 +171,7 @@ class MaterialParser : public MaskParseContext {
     s.ior = static_cast<float>(o.getNumber("ior", 1.5));
     if (s.transmission < 0.0f || s.transmission > 1.0f) o.fail("transmission", "must be in [0, 1]");
     if (s.ior < 1.0f || s.ior > 4.0f) o.fail("ior", "must be in [1, 4]");
+    dielectricExtras(o, s);
     maps(o, s);
     if (layer) s.mask = o.has("mask") ? parseMask(o.getObject("mask"), *this) : MaskInput{};
     return s;

@@ -24,6 +24,28 @@ struct ImportedTexture {
   bool present() const { return !path.empty() || bytes != nullptr; }
 };
 
+// The glTF material extensions that map onto Tessera's dielectric and clear coat
+// (docs/gltf.md): KHR_materials_transmission, _ior, _volume, _specular and _clearcoat. The
+// defaults are a material without them (then the dielectric F0 stays the scene default).
+struct ImportedDielectric {
+  float transmission = 0.0f;
+  ImportedTexture transmissionMap;  // linear: R x transmission
+  float ior = 1.5f;
+  // KHR_materials_ior or KHR_materials_specular present: the dielectric F0 is
+  // min(F0(ior) specularColor, 1) specularFactor, F0(ior) = ((ior - 1) / (ior + 1))^2.
+  bool specifiesF0 = false;
+  float specularFactor = 1.0f;
+  ImportedTexture specularMap;  // linear: A x specularFactor
+  glm::vec3 specularColor{1.0f};
+  ImportedTexture specularColorMap;  // sRGB: RGB x specularColor
+  bool thinWalled = true;            // no KHR_materials_volume, or thicknessFactor 0
+  glm::vec3 transmissionTint{1.0f};  // volume attenuation, applied per surface crossing
+  float clearcoat = 0.0f;
+  ImportedTexture clearcoatMap;  // linear: R x clearcoat
+  float clearcoatRoughness = 0.0f;
+  ImportedTexture clearcoatRoughnessMap;  // linear: G x clearcoatRoughness
+};
+
 // A material found inside a mesh file (OBJ .mtl or glTF), used when the scene names none.
 // `principled` materials (every glTF material: metallic-roughness) use every field; the others
 // (OBJ) are diffuse: diffuse x diffuseMap, plus emission.
@@ -39,6 +61,7 @@ struct ImportedMaterial {
   ImportedTexture metallicRoughnessMap;  // linear: G x roughness, B x metallic
   ImportedTexture normalMap;             // linear, tangent space, +Y up (OpenGL)
   float normalScale = 1.0f;              // normal map strength
+  ImportedDielectric dielectric;         // glTF material extensions (transmission, clear coat...)
 };
 
 // Indexed triangles. Optional attributes are either empty or have one entry per position.

@@ -52,6 +52,13 @@ struct SurfaceInputs {
   float ior = 1.5f;
   NormalMapInput normalMap;
   BumpInput bump;
+  // Dielectric and clear-coat extras (mat::Bsdf documents their meaning).
+  ColorInput specularTint{glm::vec3(1.0f), {}};  // per-channel factor of the F0 (x texture RGB)
+  TextureRef transmissionTexture;                // its R channel multiplies transmission
+  glm::vec3 transmissionTint{1.0f};              // extra tint of the transmitted light
+  bool thinWalled = false;                       // glass is a thin sheet, not a solid
+  ScalarInput clearcoat{0.0f};                   // clear coat weight (0 = none)
+  ScalarInput clearcoatRoughness{0.0f};
   MaskInput mask;  // layers only
 };
 
@@ -71,7 +78,8 @@ struct Material {
 };
 
 // The texture slots of a surface, in this order: base colour, roughness, metallic, specular,
-// normal map, bump map, then the layer mask's texture and those down its `multiply` chain
+// normal map, bump map, specular tint, transmission, clear coat, clear-coat roughness, then
+// the layer mask's texture and those down its `multiply` chain
 // (scene/layer_mask.h). fn(TextureRef&) — const for a const surface — is called for every
 // slot, texture present or not. The one list of them: the scene builder resolves them, the
 // parser notes textured materials, constantBsdf refuses any, and the level-of-detail AOVs
@@ -85,6 +93,10 @@ void forEachTexture(Surface& s, Fn&& fn) {
   fn(s.specular.texture);
   fn(s.normalMap.texture);
   fn(s.bump.texture);
+  fn(s.specularTint.texture);
+  fn(s.transmissionTexture);
+  fn(s.clearcoat.texture);
+  fn(s.clearcoatRoughness.texture);
   forEachTexture(s.mask, fn);
 }
 
