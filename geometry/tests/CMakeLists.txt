@@ -9,7 +9,7 @@ tessera_add_test(geometry_test
     validate_test.cpp
   LIBS tessera::geometry TinyGLTF::TinyGLTF)
 tessera_add_test(gltf_materials_test LABELS gltf unit
-  SOURCES gltf_materials_test.cpp
+  SOURCES gltf_materials_test.cpp gltf_extensions_test.cpp
   LIBS tessera::geometry)
 tessera_add_test(subdivision_test LABELS unit
   SOURCES subdivision_test.cpp control_mesh_test.cpp

@@ -87,6 +87,7 @@ struct TexturedQuad {
   std::vector<std::string> materials{R"({"name": "m0"})"};
   std::vector<std::string> textures;
   std::vector<std::string> samplers;
+  std::string topLevel;  // extra top-level members, e.g. R"("extensionsUsed": ["KHR_..."])"
 
   // Writes the quad as `stem`.gltf (external files, data URIs) or `stem`.glb (buffer views)
   // into `dir`; returns the file's path.
@@ -138,6 +139,7 @@ struct TexturedQuad {
     if (!textures.empty()) json += ", \"textures\": [" + join(textures) + "]";
     if (!samplers.empty()) json += ", \"samplers\": [" + join(samplers) + "]";
     if (!images.empty()) json += ", \"images\": [" + images + "]";
+    if (!topLevel.empty()) json += ", " + topLevel;
     json += R"(, "buffers": [)" + buffer + "], \"bufferViews\": [" + views + R"(],
       "accessors": [
         {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
