@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gltf_files.h"
 #include "test_support.h"
 
 namespace tessera::test {
@@ -216,6 +217,22 @@ TEST(SceneErrorsCli, OutputIntoMissingDirectoryIsAnInputError) {
       runTessera({"render", scene, "-o", dir.file("no/such/dir/out.exr"), "--quiet"});
   EXPECT_EQ(r.exitCode, 2) << r.output;
   EXPECT_NE(r.output.find("output directory"), std::string::npos) << r.output;
+}
+
+// A glTF requiring an extension Tessera cannot honour: exit 2, naming the extension and file.
+TEST(SceneErrorsCli, GltfRequiringAnUnsupportedExtension) {
+  TempDir dir;
+  TexturedQuad q;
+  q.topLevel = R"("extensionsUsed": ["KHR_materials_sheen"],
+                  "extensionsRequired": ["KHR_materials_sheen"])";
+  const std::string model = q.write(dir.path(), "sheen", ImageSource::DataUri);
+  const std::string scene = dir.write(
+      "scene.json", withCamera(R"("shapes": [{"type": "mesh", "file": ")" + model + R"("}])"));
+  const CommandResult r = runTessera({"render", scene, "-o", dir.file("out.exr"), "--quiet"});
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  EXPECT_NE(r.output.find("KHR_materials_sheen"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(model), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("internal error"), std::string::npos) << r.output;
 }
 
 }  // namespace
