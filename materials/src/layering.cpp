@@ -61,8 +61,10 @@ BlendedSurface blendLayers(std::span<const MaterialLayer> layers,
   b.roughness = b.metallic = b.specular = b.transmission = b.ior = 0.0f;
   b.clearcoat = b.clearcoatRoughness = 0.0f;
   b.energyCompensation = false;
-  // The tints are blended as offsets from white, so untinted layers give exactly white.
-  glm::vec3 specularTintOffset(0.0f), transmissionTintOffset(0.0f);
+  // The tints: weighted sums like the rest, but exactly white when every layer is untinted (the
+  // weights need not sum to exactly 1 in float).
+  b.specularTint = b.transmissionTint = glm::vec3(0.0f);
+  bool specularTinted = false, transmissionTinted = false;
   // Weighted sums; terms with w = 0 add exactly 0, so a weight of 1 reproduces a layer exactly.
   for (std::size_t k = 0; k < layers.size(); ++k) {
     const Bsdf& l = layers[k].bsdf;
@@ -74,13 +76,15 @@ BlendedSurface blendLayers(std::span<const MaterialLayer> layers,
     b.ior += w[k] * l.ior;
     b.clearcoat += w[k] * l.clearcoat;
     b.clearcoatRoughness += w[k] * l.clearcoatRoughness;
-    specularTintOffset += w[k] * (l.specularTint - 1.0f);
-    transmissionTintOffset += w[k] * (l.transmissionTint - 1.0f);
+    b.specularTint += w[k] * l.specularTint;
+    b.transmissionTint += w[k] * l.transmissionTint;
+    specularTinted = specularTinted || l.specularTint != glm::vec3(1.0f);
+    transmissionTinted = transmissionTinted || l.transmissionTint != glm::vec3(1.0f);
     if (w[k] > 0.0f && l.energyCompensation) b.energyCompensation = true;
     if (w[k] > 0.0f && l.thinWalled) b.thinWalled = true;
   }
-  b.specularTint = 1.0f + specularTintOffset;
-  b.transmissionTint = 1.0f + transmissionTintOffset;
+  if (!specularTinted) b.specularTint = glm::vec3(1.0f);
+  if (!transmissionTinted) b.transmissionTint = glm::vec3(1.0f);
   out.normal = blendNormals(layers, w, referenceNormal);
   return out;
 }

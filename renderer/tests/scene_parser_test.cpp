@@ -3,6 +3,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <stdexcept>
+
 #include "tessera/core/error.h"
 #include "tessera/renderer/scene/json_reader.h"
 #include "tessera/renderer/scene/scene_parser.h"
@@ -78,6 +80,35 @@ TEST(SceneParser, ErrorsNameTheJsonPath) {
     EXPECT_NE(std::string(e.what()).find("s.json: lights[0].intensity: expected 3 numbers"),
               std::string::npos)
         << e.what();
+  }
+}
+
+TEST(SceneParser, ClearcoatSpecularTintAndThinWalledKeys) {
+  const SceneDesc d = parse(R"({"materials": {
+      "car paint": {"type": "principled", "base_color": [0.6, 0, 0], "clearcoat": 0.8,
+                    "clearcoat_roughness": 0.1, "specular_tint": [1, 0.5, 0.25]},
+      "pane": {"type": "dielectric", "thin_walled": true},
+      "plain": {"type": "principled"}}})");
+  ASSERT_EQ(d.materials.size(), 3u);
+  const auto find = [&](const std::string& name) -> const SurfaceInputs& {
+    for (const Material& m : d.materials)
+      if (m.name == name) return m.layers.at(0);
+    throw std::runtime_error("no material " + name);
+  };
+  const SurfaceInputs& paint = find("car paint");
+  EXPECT_FLOAT_EQ(paint.clearcoat.value, 0.8f);
+  EXPECT_FLOAT_EQ(paint.clearcoatRoughness.value, 0.1f);
+  EXPECT_EQ(paint.specularTint.value, glm::vec3(1.0f, 0.5f, 0.25f));
+  EXPECT_FALSE(paint.thinWalled);
+  EXPECT_TRUE(find("pane").thinWalled);
+  const SurfaceInputs& plain = find("plain");
+  EXPECT_EQ(plain.clearcoat.value, 0.0f);
+  EXPECT_EQ(plain.specularTint.value, glm::vec3(1.0f));
+  try {
+    parse(R"({"materials": {"m": {"type": "principled", "clearcoat": 2}}})");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("materials.m.clearcoat"), std::string::npos) << e.what();
   }
 }
 
