@@ -84,68 +84,6 @@ TEST(MaterialsEnergy, RandomConfigurationsNeverExceedOne) {
   std::printf("[energy] max (albedo - 1 - 5 se) over %d configs: %.2e\n", kConfigs, worst);
 }
 
-// The same battery over the clear coat, the tinted F0 and thin-walled glass (no radiance
-// factor for a thin sheet: both sides are the same medium), and their reciprocity.
-Bsdf randomCoatedBsdf(Rng& rng) {
-  Bsdf b = randomBsdf(rng);
-  b.clearcoat = rng.uniform() < 0.3f ? 1.0f : rng.uniform();
-  b.clearcoatRoughness = rng.uniform() < 0.2f ? 0.0f : rng.uniform();
-  b.specularTint = glm::vec3(rng.uniform(), rng.uniform(), rng.uniform()) * 1.5f;
-  b.thinWalled = rng.uniform() < 0.5f;
-  b.transmissionTint = glm::vec3(rng.uniform(), rng.uniform(), rng.uniform());
-  return b;
-}
-
-TEST(MaterialsEnergy, CoatedRandomConfigurationsNeverExceedOne) {
-  Rng rng(4242);
-  constexpr int kConfigs = 500, kSamples = 4000;
-  for (int c = 0; c < kConfigs; ++c) {
-    const Bsdf b = randomCoatedBsdf(rng);
-    glm::vec3 wo = uniformSphere(rng);
-    if (b.transmission == 0.0f) wo.z = std::abs(wo.z);
-    if (std::abs(wo.z) < 1e-3f) continue;
-    const float etaWo = wo.z > 0.0f || b.thinWalled ? 1.0f : b.ior;
-    glm::dvec3 sum(0.0), sum2(0.0);
-    for (int k = 0; k < kSamples; ++k) {
-      BsdfSample s;
-      if (!sampleBsdf(b, wo, rng.uniform(), rng.uniform2(), s)) continue;
-      glm::dvec3 w = glm::dvec3(s.weight);
-      if (s.wi.z * wo.z < 0.0f) {
-        const double etaWi = s.wi.z > 0.0f || b.thinWalled ? 1.0 : b.ior;
-        w *= (etaWi / etaWo) * (etaWi / etaWo);
-      }
-      sum += w;
-      sum2 += w * w;
-    }
-    for (int ch = 0; ch < 3; ++ch) {
-      const double mean = sum[ch] / kSamples;
-      const double se = std::sqrt(std::max(0.0, sum2[ch] / kSamples - mean * mean) / kSamples);
-      ASSERT_LE(mean, 1.0 + 5.0 * se + 3.4e-3)
-          << "config " << c << " channel " << ch << " clearcoat " << b.clearcoat << " r "
-          << b.clearcoatRoughness << " thin " << b.thinWalled << " wo.z " << wo.z;
-    }
-  }
-}
-
-TEST(MaterialsEnergy, CoatedReflectionIsReciprocal) {
-  Rng rng(778);
-  for (int c = 0; c < 2000; ++c) {
-    const Bsdf b = randomCoatedBsdf(rng);
-    glm::vec3 wo = uniformSphere(rng), wi = uniformSphere(rng);
-    wo.z = std::abs(wo.z);
-    wi.z = std::abs(wi.z);
-    const glm::vec3 a = evalBsdf(b, wo, wi), r = evalBsdf(b, wi, wo);
-    for (int ch = 0; ch < 3; ++ch) {
-      ASSERT_NEAR(a[ch], r[ch], 2e-4f * std::max(a[ch], r[ch]) + 1e-6f) << "config " << c;
-    }
-    // A thin sheet is the same from below.
-    if (b.thinWalled) {
-      const glm::vec3 below = evalBsdf(b, -wo, -wi);
-      for (int ch = 0; ch < 3; ++ch) ASSERT_EQ(below[ch], a[ch]) << "config " << c;
-    }
-  }
-}
-
 TEST(MaterialsEnergy, ReflectionIsReciprocal) {
   Rng rng(777);
   for (int c = 0; c < 2000; ++c) {

@@ -94,18 +94,22 @@ TEST(TextureSlots, OrderIsBaseRoughnessMetallicSpecularMapsThenTheMaskChain) {
     "camera": {"position": [0, 1, 4], "look_at": [0, 0, 0]},
     "textures": {"a": {"type": "checker"}, "b": {"type": "checker"}, "c": {"type": "checker"},
                  "d": {"type": "checker"}, "e": {"type": "checker"}, "f": {"type": "checker"},
-                 "g": {"type": "checker"}, "h": {"type": "checker"}},
+                 "g": {"type": "checker"}, "h": {"type": "checker"}, "i": {"type": "checker"},
+                 "j": {"type": "checker"}, "k": {"type": "checker"}},
     "materials": {"m": {"type": "layered", "layers": [
       {"type": "diffuse"},
       {"base_color": "a", "roughness": "b", "metallic": "c", "specular": "d", "normal_map": "e",
-       "bump_map": {"texture": "f"},
+       "bump_map": {"texture": "f"}, "specular_tint": "i", "clearcoat": "j",
+       "clearcoat_roughness": "k",
        "mask": {"type": "texture", "texture": "g", "multiply": {"type": "cavity",
                 "multiply": {"type": "texture", "texture": "h"}}}}]}}
   })");
   const Material& m = d.materials.at(0);
   std::string order;
   forEachTexture(m, [&](const TextureRef& r) { order += r.present() ? r.name : "-"; });
-  EXPECT_EQ(order, "------abcdefgh");
+  // Per layer: base, roughness, metallic, specular, normal, bump, specular tint, transmission
+  // (glTF only), clear coat, clear-coat roughness, then the mask chain.
+  EXPECT_EQ(order, "----------abcdefi-jkgh");
   EXPECT_TRUE(m.usesTextures);
   EXPECT_TRUE(m.usesCurvature);  // the cavity mask, second in the chain
 }
