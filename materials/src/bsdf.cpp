@@ -113,7 +113,7 @@ glm::vec3 mirrored(const glm::vec3& w) {
 
 }  // namespace
 
-// Fast paths (isLambertOnly): without metal, glass or a specular coat the mixture is exactly one
+// Fast paths (isLambertOnly): without metal, glass, a specular or a clear coat the mixture is one
 // Lambert lobe (makeSetup gives wBase = 1, no coat, lobe probability 1 for the cosine lobe), so
 // the lobe set-up is skipped; results are identical to the general path.
 
