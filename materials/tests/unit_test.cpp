@@ -235,6 +235,11 @@ Bsdf layerBsdf(float v) {
   b.transmission = 0.0f;
   b.ior = 1.3f + v;
   b.energyCompensation = v > 0.5f;
+  b.clearcoat = 0.7f * v;
+  b.clearcoatRoughness = 0.9f * v;
+  b.specularTint = glm::vec3(0.3f * v, 1.0f, 0.7f);
+  b.transmissionTint = glm::vec3(0.1f, 0.9f * v, 1.0f);
+  b.thinWalled = v > 0.5f;
   return b;
 }
 
@@ -246,6 +251,11 @@ void expectSameBsdf(const Bsdf& a, const Bsdf& b) {
   EXPECT_EQ(a.transmission, b.transmission);
   EXPECT_EQ(a.ior, b.ior);
   EXPECT_EQ(a.energyCompensation, b.energyCompensation);
+  EXPECT_EQ(a.clearcoat, b.clearcoat);
+  EXPECT_EQ(a.clearcoatRoughness, b.clearcoatRoughness);
+  EXPECT_EQ(a.specularTint, b.specularTint);
+  EXPECT_EQ(a.transmissionTint, b.transmissionTint);
+  EXPECT_EQ(a.thinWalled, b.thinWalled);
 }
 
 TEST(MaterialsLayers, MaskZeroAndOneAreExact) {
@@ -265,6 +275,29 @@ TEST(MaterialsLayers, MaskZeroAndOneAreExact) {
   s = blendLayers(layers, ref);
   expectSameBsdf(s.bsdf, layers[0].bsdf);
   EXPECT_EQ(s.normal, layers[0].normal);
+}
+
+// The dielectric extras blend like every parameter; untinted layers stay exactly white.
+TEST(MaterialsLayers, ClearcoatAndTintsBlend) {
+  const glm::vec3 ref(0.0f, 0.0f, 1.0f);
+  std::vector<MaterialLayer> layers(2);
+  layers[0].bsdf.clearcoat = 1.0f;
+  layers[0].bsdf.clearcoatRoughness = 0.4f;
+  layers[0].mask = 0.3f;
+  BlendedSurface s = blendLayers(layers, ref);
+  EXPECT_FLOAT_EQ(s.bsdf.clearcoat, 0.3f);
+  EXPECT_FLOAT_EQ(s.bsdf.clearcoatRoughness, 0.12f);
+  EXPECT_EQ(s.bsdf.specularTint, glm::vec3(1.0f));
+  EXPECT_EQ(s.bsdf.transmissionTint, glm::vec3(1.0f));
+  EXPECT_FALSE(s.bsdf.thinWalled);
+  layers[0].bsdf.specularTint = glm::vec3(0.0f, 1.0f, 1.0f);
+  layers[0].bsdf.thinWalled = true;
+  s = blendLayers(layers, ref);
+  EXPECT_FLOAT_EQ(s.bsdf.specularTint.x, 0.7f);
+  EXPECT_FLOAT_EQ(s.bsdf.specularTint.y, 1.0f);
+  EXPECT_TRUE(s.bsdf.thinWalled);
+  layers[0].mask = 0.0f;  // invisible: its flag does not count
+  EXPECT_FALSE(blendLayers(layers, ref).bsdf.thinWalled);
 }
 
 TEST(MaterialsLayers, WeightsAndNormals) {
