@@ -117,14 +117,15 @@ std::optional<AccessorData> readAttribute(const tinygltf::Model& model,
   return data;
 }
 
-// Copies POSITION, NORMAL, TEXCOORD_0, COLOR_0 and TANGENT into `mesh` (TANGENT only with
-// NORMAL: its w is relative to the vertex normal).
+// Copies POSITION, NORMAL, TEXCOORD_0, TEXCOORD_1, COLOR_0 and TANGENT into `mesh` (TANGENT
+// only with NORMAL: its w is relative to the vertex normal).
 void readVertices(const tinygltf::Model& model, const tinygltf::Primitive& prim,
                   const std::string& context, TriangleMesh& mesh) {
   const AccessorData pos = *readAttribute(model, prim, "POSITION", 3, 3, 0, context);
   const size_t n = pos.count;
   const auto normal = readAttribute(model, prim, "NORMAL", 3, 3, n, context);
   const auto uv = readAttribute(model, prim, "TEXCOORD_0", 2, 2, n, context);
+  const auto uv1 = readAttribute(model, prim, "TEXCOORD_1", 2, 2, n, context);
   const auto color = readAttribute(model, prim, "COLOR_0", 3, 4, n, context);
   const auto tangent =
       normal ? readAttribute(model, prim, "TANGENT", 4, 4, n, context) : std::nullopt;
@@ -132,6 +133,7 @@ void readVertices(const tinygltf::Model& model, const tinygltf::Primitive& prim,
     mesh.positions.emplace_back(pos.at(i, 0), pos.at(i, 1), pos.at(i, 2));
     if (normal) mesh.normals.emplace_back(normal->at(i, 0), normal->at(i, 1), normal->at(i, 2));
     if (uv) mesh.uvs.emplace_back(uv->at(i, 0), uv->at(i, 1));
+    if (uv1) mesh.uvs1.emplace_back(uv1->at(i, 0), uv1->at(i, 1));
     if (color) mesh.colors.emplace_back(color->at(i, 0), color->at(i, 1), color->at(i, 2));
     if (tangent) {
       mesh.tangents.emplace_back(tangent->at(i, 0), tangent->at(i, 1), tangent->at(i, 2),

@@ -5,6 +5,7 @@
 #include "tessera/core/error.h"
 #include "tessera/geometry/load_util.h"
 
+#include <cmath>
 #include <memory>
 #include <optional>
 
@@ -31,20 +32,37 @@ class TextureConverter {
                    std::vector<std::string>* warnings)
       : model_(model), path_(path), warnings_(warnings), embedded_(model.images.size()) {}
 
-  // Texture `index` as material slot `slot` uses it; absent (with a warning when unusable).
-  ImportedTexture convert(int index, int texCoord, const char* slot, const std::string& context) {
+  // The texture a textureInfo (TextureInfo, NormalTextureInfo, OcclusionTextureInfo) gives
+  // material slot `slot`: its image, sampler, UV set and KHR_texture_transform; absent (with a
+  // warning when unusable).
+  template <class Info>
+  ImportedTexture convert(const Info& info, const char* slot, const std::string& context) {
+    ImportedTexture out = convert(info.index, slot, context);
+    if (!out.present()) return out;
+    int texCoord = info.texCoord;
+    const auto ext = info.extensions.find("KHR_texture_transform");
+    if (ext != info.extensions.end()) {
+      readTextureTransform(ext->second, context + ": " + slot + " texture KHR_texture_transform",
+                           out, texCoord);
+    }
+    out.uvSet = texCoord == 1 ? 1 : 0;
+    if (texCoord != 0 && texCoord != 1 && !warnedTexCoord_) {
+      warnedTexCoord_ = true;  // once per file
+      reportWarnings(context,
+                     std::string(slot) + " texture uses TEXCOORD_" + std::to_string(texCoord) +
+                         "; only TEXCOORD_0 and TEXCOORD_1 are read, so TEXCOORD_0 is used "
+                         "instead (warned once per file)",
+                     warnings_);
+    }
+    return out;
+  }
+
+  // Texture `index` as material slot `slot` uses it: image and wrap modes.
+  ImportedTexture convert(int index, const char* slot, const std::string& context) {
     if (index < 0) return {};
     if (static_cast<size_t>(index) >= model_.textures.size()) {
       throw InputError(context + ": " + slot + " texture " + std::to_string(index) +
                        " does not exist");
-    }
-    if (texCoord != 0 && !warnedTexCoord_) {
-      warnedTexCoord_ = true;  // once per file
-      reportWarnings(context,
-                     std::string(slot) + " texture uses TEXCOORD_" + std::to_string(texCoord) +
-                         "; only TEXCOORD_0 is read, so it is used instead (warned once per "
-                         "file)",
-                     warnings_);
     }
     const tinygltf::Texture& texture = model_.textures[static_cast<size_t>(index)];
     const int source = texture.source;
@@ -66,7 +84,35 @@ class TextureConverter {
     return out;
   }
 
- private:
+  // KHR_texture_transform's offset, rotation, scale and texCoord override (defaults: none).
+  static void readTextureTransform(const tinygltf::Value& v, const std::string& where,
+                                   ImportedTexture& out, int& texCoord) {
+    if (!v.IsObject()) throw InputError(where + ": expected an object");
+    const auto vec2 = [&](const char* key, glm::vec2& value) {
+      if (!v.Has(key)) return;
+      const tinygltf::Value& a = v.Get(key);
+      if (!a.IsArray() || a.ArrayLen() != 2 || !a.Get(0).IsNumber() || !a.Get(1).IsNumber())
+        throw InputError(where + "." + key + ": expected 2 numbers");
+      value = glm::vec2(a.Get(0).GetNumberAsDouble(), a.Get(1).GetNumberAsDouble());
+    };
+    vec2("offset", out.uvOffset);
+    vec2("scale", out.uvScale);
+    if (v.Has("rotation")) {
+      if (!v.Get("rotation").IsNumber()) throw InputError(where + ".rotation: expected a number");
+      out.uvRotation = static_cast<float>(v.Get("rotation").GetNumberAsDouble());
+    }
+    if (v.Has("texCoord")) {
+      const tinygltf::Value& t = v.Get("texCoord");
+      if (!t.IsNumber() || t.GetNumberAsDouble() < 0)
+        throw InputError(where + ".texCoord: expected an integer >= 0");
+      texCoord = static_cast<int>(t.GetNumberAsDouble());
+    }
+    const bool finite = std::isfinite(out.uvOffset.x) && std::isfinite(out.uvOffset.y) &&
+                        std::isfinite(out.uvScale.x) && std::isfinite(out.uvScale.y) &&
+                        std::isfinite(out.uvRotation);
+    if (!finite) throw InputError(where + ": values must be finite");
+  }
+
   // Fills `out`'s image: the external file, or the embedded bytes (shared); false if neither.
   bool imageOf(size_t source, ImportedTexture& out) {
     const tinygltf::Image& image = model_.images[source];
@@ -100,10 +146,10 @@ std::optional<double> extensionNumber(const tinygltf::Material& mat, const char*
   return v.GetNumberAsDouble();
 }
 
-// Converts one material's metallic-roughness model, normal map and emission.
+// Converts one material's metallic-roughness model, normal and occlusion maps and emission.
 ImportedMaterial convertMaterial(const tinygltf::Material& mat, const std::string& name,
                                  const std::string& context, TextureConverter& textures,
-                                 std::vector<std::string>* warnings) {
+                                 std::vector<std::string>* /*warnings*/) {
   ImportedMaterial m;
   m.name = name;
   const tinygltf::PbrMetallicRoughness& pbr = mat.pbrMetallicRoughness;
@@ -113,13 +159,12 @@ ImportedMaterial convertMaterial(const tinygltf::Material& mat, const std::strin
   m.metallic = static_cast<float>(pbr.metallicFactor);
   m.roughness = static_cast<float>(pbr.roughnessFactor);
   m.normalScale = static_cast<float>(mat.normalTexture.scale);
-  m.baseColorMap = textures.convert(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
-                                    "base colour", context);
+  m.baseColorMap = textures.convert(pbr.baseColorTexture, "base colour", context);
   m.metallicRoughnessMap =
-      textures.convert(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-                       "metallic-roughness", context);
-  m.normalMap =
-      textures.convert(mat.normalTexture.index, mat.normalTexture.texCoord, "normal", context);
+      textures.convert(pbr.metallicRoughnessTexture, "metallic-roughness", context);
+  m.normalMap = textures.convert(mat.normalTexture, "normal", context);
+  m.occlusionMap = textures.convert(mat.occlusionTexture, "occlusion", context);
+  m.occlusionStrength = static_cast<float>(mat.occlusionTexture.strength);
   // Every glTF material is a metallic-roughness one, with the specification's defaults where
   // the file says nothing (metallic 1, roughness 1): what glTF viewers and Blender show.
   m.principled = true;
@@ -131,10 +176,8 @@ ImportedMaterial convertMaterial(const tinygltf::Material& mat, const std::strin
           extensionNumber(mat, "KHR_materials_emissive_strength", "emissiveStrength")) {
     m.emission *= static_cast<float>(*strength);
   }
-  if (mat.emissiveTexture.index >= 0) {
-    reportWarnings(context, "emissive texture is not supported; the emissive factor is used alone",
-                   warnings);
-  }
+  // The emissive texture (sRGB) multiplies the factor: glTF's emission = factor x texture.
+  m.emissionMap = textures.convert(mat.emissiveTexture, "emissive", context);
   return m;
 }
 

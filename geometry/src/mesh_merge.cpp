@@ -40,6 +40,7 @@ void appendMesh(TriangleMesh& dst, const TriangleMesh& src) {
   // Vertex attributes.
   appendAttribute(dst.normals, dstVertices, source->normals, srcVertices, glm::vec3(0, 0, 1));
   appendAttribute(dst.uvs, dstVertices, source->uvs, srcVertices, glm::vec2(0.0f));
+  appendAttribute(dst.uvs1, dstVertices, source->uvs1, srcVertices, glm::vec2(0.0f));
   appendAttribute(dst.colors, dstVertices, source->colors, srcVertices, glm::vec3(1.0f));
   appendAttribute(dst.tangents, dstVertices, source->tangents, srcVertices, glm::vec4(0.0f));
   dst.positions.insert(dst.positions.end(), source->positions.begin(), source->positions.end());

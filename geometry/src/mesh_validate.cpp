@@ -47,6 +47,7 @@ void checkSizes(const TriangleMesh& m, const std::string& context) {
   const size_t n = m.positions.size();
   checkAttributeSize(m.normals, n, "normals", context);
   checkAttributeSize(m.uvs, n, "uvs", context);
+  checkAttributeSize(m.uvs1, n, "uvs1", context);
   checkAttributeSize(m.colors, n, "colors", context);
   checkAttributeSize(m.tangents, n, "tangents", context);
   if (!m.triangleMaterial.empty() && m.triangleMaterial.size() != m.triangles.size()) {
@@ -61,6 +62,7 @@ void checkVertexValues(const TriangleMesh& m, const std::string& context) {
   checkFinite(m.positions, "position", context);
   checkFinite(m.normals, "normal", context);
   checkFinite(m.uvs, "uv", context);
+  checkFinite(m.uvs1, "uv1", context);
   checkFinite(m.colors, "color", context);
   checkFinite(m.tangents, "tangent", context);
   for (size_t i = 0; i < m.normals.size(); ++i) {

@@ -1,6 +1,7 @@
 // glTF materials as the loader imports them: images from external files, data URIs and GLB
 // buffer views; metallic-roughness factors and textures; normal-map scale; sampler wrap modes;
-// embedded images shared between materials; the TEXCOORD warning.
+// embedded images shared between materials; per-texture UV sets (TEXCOORD_0/1) and
+// KHR_texture_transform; occlusion and emissive textures.
 #include "gltf_files.h"
 #include "tessera/geometry/gltf_loader.h"
 #include "test_util.h"
@@ -134,21 +135,80 @@ TEST(GltfMaterials, SamplerWrapModes) {
   }
 }
 
-TEST(GltfMaterials, OtherTexCoordSetWarnsOnce) {
+TEST(GltfMaterials, EveryTextureKeepsItsTexCoord) {
+  ScratchDir dir;
+  TexturedQuad q;
+  q.uv1 = {0.5f, 0.5f, 1, 0.5f, 1, 1, 0.5f, 1};
+  q.images = {kImageA};
+  q.textures = {R"({"source": 0})"};
+  q.materials = {R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 1},
+                      "metallicRoughnessTexture": {"index": 0}},
+                     "normalTexture": {"index": 0, "texCoord": 1},
+                     "occlusionTexture": {"index": 0, "texCoord": 1, "strength": 0.25},
+                     "emissiveFactor": [1, 1, 1], "emissiveTexture": {"index": 0}})"};
+  std::vector<std::string> warnings;
+  const TriangleMesh m = loadGltf(q.write(dir.file(""), "uv1", ImageSource::DataUri), &warnings);
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  // TEXCOORD_1 is read as the second UV set, vertex for vertex.
+  ASSERT_EQ(m.uvs1.size(), m.positions.size());
+  ASSERT_EQ(m.uvs.size(), m.positions.size());
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    EXPECT_EQ(m.uvs1[i], 0.5f * m.uvs[i] + glm::vec2(0.5f)) << i;
+  }
+  const ImportedMaterial& im = m.importedMaterials.at(0);
+  EXPECT_EQ(im.baseColorMap.uvSet, 1);
+  EXPECT_EQ(im.metallicRoughnessMap.uvSet, 0);
+  EXPECT_EQ(im.normalMap.uvSet, 1);
+  EXPECT_EQ(im.occlusionMap.uvSet, 1);
+  EXPECT_FLOAT_EQ(im.occlusionStrength, 0.25f);
+  EXPECT_TRUE(im.emissionMap.present());
+  EXPECT_EQ(im.emissionMap.uvSet, 0);
+}
+
+TEST(GltfMaterials, TexCoordBeyondOneWarnsOnceAndUsesTheFirstSet) {
   ScratchDir dir;
   TexturedQuad q;
   q.images = {kImageA};
   q.textures = {R"({"source": 0})"};
-  q.materials = {R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 1},
-                      "metallicRoughnessTexture": {"index": 0, "texCoord": 1}}})"};
+  q.materials = {R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "texCoord": 2},
+                      "metallicRoughnessTexture": {"index": 0, "texCoord": 3}}})"};
   std::vector<std::string> warnings;
-  const TriangleMesh m = loadGltf(q.write(dir.file(""), "uv1", ImageSource::DataUri), &warnings);
+  const TriangleMesh m = loadGltf(q.write(dir.file(""), "uv2", ImageSource::DataUri), &warnings);
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("TEXCOORD_1"), std::string::npos) << warnings[0];
-  EXPECT_TRUE(m.importedMaterials.at(0).baseColorMap.present());  // still used, on TEXCOORD_0
+  EXPECT_NE(warnings[0].find("TEXCOORD_2"), std::string::npos) << warnings[0];
+  EXPECT_EQ(m.importedMaterials.at(0).baseColorMap.uvSet, 0);
 }
 
-TEST(GltfMaterials, EmissionStrengthAndUnsupportedEmissiveTexture) {
+TEST(GltfMaterials, TextureTransformOnEveryTextureInfo) {
+  ScratchDir dir;
+  TexturedQuad q;
+  q.uv1 = q.uv0;
+  q.images = {kImageA};
+  q.textures = {R"({"source": 0})"};
+  q.materials = {R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions":
+      {"KHR_texture_transform": {"offset": [0.25, -0.5], "rotation": 1.5, "scale": [2, 3]}}}},
+    "normalTexture": {"index": 0, "extensions": {"KHR_texture_transform": {"texCoord": 1}}},
+    "occlusionTexture": {"index": 0, "texCoord": 1,
+                         "extensions": {"KHR_texture_transform": {"texCoord": 0}}}})"};
+  const TriangleMesh m = loadGltf(q.write(dir.file(""), "xf", ImageSource::DataUri));
+  const ImportedMaterial& im = m.importedMaterials.at(0);
+  EXPECT_EQ(im.baseColorMap.uvOffset, glm::vec2(0.25f, -0.5f));
+  EXPECT_FLOAT_EQ(im.baseColorMap.uvRotation, 1.5f);
+  EXPECT_EQ(im.baseColorMap.uvScale, glm::vec2(2.0f, 3.0f));
+  EXPECT_EQ(im.baseColorMap.uvSet, 0);
+  // texCoord in the extension overrides the textureInfo's.
+  EXPECT_EQ(im.normalMap.uvSet, 1);
+  EXPECT_EQ(im.normalMap.uvScale, glm::vec2(1.0f));
+  EXPECT_EQ(im.occlusionMap.uvSet, 0);
+
+  q.materials = {R"({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0, "extensions":
+      {"KHR_texture_transform": {"scale": [2]}}}}})"};
+  const std::string bad = q.write(dir.file(""), "badxf", ImageSource::DataUri);
+  test::expectInputError([&] { loadGltf(bad); },
+                         {bad, "base colour texture KHR_texture_transform.scale", "2 numbers"});
+}
+
+TEST(GltfMaterials, EmissionStrengthAndEmissiveTexture) {
   ScratchDir dir;
   TexturedQuad q;
   q.images = {kImageA};
@@ -158,9 +218,9 @@ TEST(GltfMaterials, EmissionStrengthAndUnsupportedEmissiveTexture) {
   std::vector<std::string> warnings;
   const TriangleMesh m = loadGltf(q.write(dir.file(""), "glow", ImageSource::DataUri), &warnings);
   EXPECT_EQ(m.importedMaterials.at(0).emission, glm::vec3(4.0f, 2.0f, 0.0f));
-  ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("emissive texture is not supported"), std::string::npos)
-      << warnings[0];
+  EXPECT_TRUE(warnings.empty()) << warnings.front();  // the texture is supported
+  ASSERT_NE(m.importedMaterials[0].emissionMap.bytes, nullptr);
+  EXPECT_EQ(*m.importedMaterials[0].emissionMap.bytes, kImageA);
 }
 
 }  // namespace

@@ -2,11 +2,14 @@
 #include "tessera/geometry/mesh_merge.h"
 #include "tessera/geometry/mesh_normals.h"
 #include "tessera/geometry/mesh_transform.h"
+#include "tessera/geometry/mesh_validate.h"
 #include "tessera/geometry/shapes.h"
 #include "test_util.h"
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
+
+#include <limits>
 
 namespace tessera {
 namespace {
@@ -129,6 +132,29 @@ TEST(MeshMeasure, BoundsIgnoreUnreferencedVertices) {
   quad.positions.emplace_back(100.0f, 100.0f, 100.0f);
   EXPECT_EQ(meshBounds(quad).hi, glm::vec3(0.5f, 0.0f, 0.5f));
   EXPECT_TRUE(MeshBounds{}.empty());
+}
+
+// The second UV set follows the vertices through merging (padded with (0, 0) where a side has
+// none), transforms, validation and the removal of degenerate triangles.
+TEST(AppendMesh, SecondUvSetIsKeptLikeTheFirst) {
+  TriangleMesh a = makeQuad();
+  TriangleMesh b = makeQuad();
+  b.uvs1.assign(b.positions.size(), glm::vec2(0.25f, 0.75f));
+  appendMesh(a, b);
+  ASSERT_EQ(a.uvs1.size(), 8u);
+  EXPECT_EQ(a.uvs1[0], glm::vec2(0.0f));
+  EXPECT_EQ(a.uvs1[7], glm::vec2(0.25f, 0.75f));
+  transformMesh(a, glm::scale(glm::mat4(1.0f), glm::vec3(2.0f)));
+  EXPECT_EQ(a.uvs1[7], glm::vec2(0.25f, 0.75f));  // UVs are not spatial
+  a.triangles.push_back({0, 0, 1});               // degenerate
+  validateMesh(a, "merged");
+  removeDegenerateTriangles(a);
+  EXPECT_EQ(a.triangles.size(), 4u);
+  EXPECT_EQ(a.uvs1.size(), a.positions.size());
+  a.uvs1.pop_back();
+  test::expectInputError([&] { validateMesh(a, "short"); }, {"short", "7 uvs1"});
+  a.uvs1.push_back(glm::vec2(std::numeric_limits<float>::quiet_NaN()));
+  test::expectInputError([&] { validateMesh(a, "nan"); }, {"vertex 7", "non-finite uv1"});
 }
 
 }  // namespace

@@ -81,8 +81,12 @@ enum class ImageSource { ExternalFile, DataUri, BufferView };
 
 // A quad over [-1, 1]^2 in z = 0 facing +z, uv (0, 0) at its top-left corner (-1, 1), drawn
 // once per material (one primitive each, same vertices). `materials`, `textures` and
-// `samplers` are the JSON objects of those arrays; `images` the encoded image files.
+// `samplers` are the JSON objects of those arrays; `images` the encoded image files. `uv0`
+// is TEXCOORD_0 of the corners (-1, 1), (1, 1), (1, -1), (-1, -1); `uv1`, when not empty,
+// TEXCOORD_1.
 struct TexturedQuad {
+  std::vector<float> uv0{0, 0, 1, 0, 1, 1, 0, 1};
+  std::vector<float> uv1;
   std::vector<std::vector<unsigned char>> images;
   std::vector<std::string> materials{R"({"name": "m0"})"};
   std::vector<std::string> textures;
@@ -94,11 +98,12 @@ struct TexturedQuad {
     ByteWriter w;
     const size_t pos = w.put(std::vector<float>{-1, 1, 0, 1, 1, 0, 1, -1, 0, -1, -1, 0});
     const size_t nrm = w.put(std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1});
-    const size_t uv = w.put(std::vector<float>{0, 0, 1, 0, 1, 1, 0, 1});
+    const size_t uv = w.put(uv0);
     const size_t idx = w.put(std::vector<uint16_t>{0, 3, 2, 0, 2, 1});
+    const size_t uvSet1 = w.put(uv1.empty() ? uv0 : uv1);  // view 4, used only with uv1
     const size_t geometryBytes = w.bytes.size();
-    std::string views =
-        view(pos, 48) + "," + view(nrm, 48) + "," + view(uv, 32) + "," + view(idx, 12);
+    std::string views = view(pos, 48) + "," + view(nrm, 48) + "," + view(uv, 32) + "," +
+                        view(idx, 12) + "," + view(uvSet1, 32);
     std::string images;
     for (size_t i = 0; i < this->images.size(); ++i) {
       if (i > 0) images += ",";
@@ -115,7 +120,7 @@ struct TexturedQuad {
         const size_t offset = w.put(this->images[i]);
         views += ',';
         views += view(offset, this->images[i].size());
-        images += R"({"bufferView": )" + std::to_string(4 + i) + R"(, "mimeType": "image/png"})";
+        images += R"({"bufferView": )" + std::to_string(5 + i) + R"(, "mimeType": "image/png"})";
       }
     }
     const bool binary = source == ImageSource::BufferView;
@@ -128,9 +133,9 @@ struct TexturedQuad {
     std::string prims;
     for (size_t m = 0; m < materials.size(); ++m) {
       if (m > 0) prims += ",";
-      prims += R"({"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2}, "indices": 3,
-                  "material": )" +
-               std::to_string(m) + "}";
+      prims += R"({"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2)" +
+               std::string(uv1.empty() ? "" : R"(, "TEXCOORD_1": 4)") +
+               R"(}, "indices": 3, "material": )" + std::to_string(m) + "}";
     }
     std::string json = R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}],
       "nodes": [{"mesh": 0}], "meshes": [{"primitives": [)" +
@@ -144,7 +149,8 @@ struct TexturedQuad {
          "min": [-1, -1, 0], "max": [1, 1, 0]},
         {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC3"},
         {"bufferView": 2, "componentType": 5126, "count": 4, "type": "VEC2"},
-        {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"}]})";
+        {"bufferView": 3, "componentType": 5123, "count": 6, "type": "SCALAR"},
+        {"bufferView": 4, "componentType": 5126, "count": 4, "type": "VEC2"}]})";
     const std::string path = dir + "/" + stem + (binary ? ".glb" : ".gltf");
     if (binary) {
       writeGlbFile(path, json, w.bytes);

@@ -74,6 +74,11 @@ SurfaceDifferentials attributeDifferentials(const TriangleMesh& m, const glm::uv
     sd.duvdx = t1 * bx.x + t2 * bx.y;
     sd.duvdy = t1 * by.x + t2 * by.y;
   }
+  if (!m.uvs1.empty()) {
+    const glm::vec2 t1 = m.uvs1[tri.y] - m.uvs1[tri.x], t2 = m.uvs1[tri.z] - m.uvs1[tri.x];
+    sd.duv1dx = t1 * bx.x + t2 * bx.y;
+    sd.duv1dy = t1 * by.x + t2 * by.y;
+  }
   if (!m.normals.empty()) {
     const glm::vec3 n1 = m.normals[tri.y] - m.normals[tri.x],
                     n2 = m.normals[tri.z] - m.normals[tri.x];
@@ -121,15 +126,29 @@ RayDifferential refractDifferential(const glm::vec3& d, const glm::vec3& n, floa
   return out;
 }
 
-tex::Footprint footprintAt(const glm::vec2& uv, const SurfaceDifferentials& sd) {
+tex::Footprint footprintAt(const glm::vec2& uv, const glm::vec2& duvdx, const glm::vec2& duvdy) {
   tex::Footprint fp;
   fp.u = uv.x;
   fp.v = uv.y;
-  fp.dudx = clampDerivative(sd.duvdx.x);
-  fp.dvdx = clampDerivative(sd.duvdx.y);
-  fp.dudy = clampDerivative(sd.duvdy.x);
-  fp.dvdy = clampDerivative(sd.duvdy.y);
+  fp.dudx = clampDerivative(duvdx.x);
+  fp.dvdx = clampDerivative(duvdx.y);
+  fp.dudy = clampDerivative(duvdy.x);
+  fp.dvdy = clampDerivative(duvdy.y);
   return fp;
+}
+
+tex::Footprint footprintAt(const glm::vec2& uv, const SurfaceDifferentials& sd) {
+  return footprintAt(uv, sd.duvdx, sd.duvdy);
+}
+
+void footprintsAt(const glm::vec2& uv, const glm::vec2& uv1, const SurfaceDifferentials* sd,
+                  tex::Footprint& set0, tex::Footprint& set1) {
+  set0 = sd ? footprintAt(uv, *sd) : tex::Footprint{};
+  set0.u = uv.x;
+  set0.v = uv.y;
+  set1 = sd ? footprintAt(uv1, sd->duv1dx, sd->duv1dy) : tex::Footprint{};
+  set1.u = uv1.x;
+  set1.v = uv1.y;
 }
 
 }  // namespace tessera

@@ -26,7 +26,11 @@ LightSampler::LightSampler(const Scene& scene) {
                d.kind);
   }
   firstEmitter_ = static_cast<int>(lights_.size());
+  // Selection weights use the emission factor's power even for textured emitters: the sample's
+  // radiance is evaluated exactly (factor x texel), so any positive selection probability keeps
+  // the estimator unbiased; only its variance depends on how well power matches.
   for (const AreaEmitter& e : scene.emitters) add(makeLight(e));
+  addEmissionTextures(scene);
   // A light whose power estimate is zero but which exists still gets a small chance.
   float maxWeight = 0.0f;
   for (float w : weights) maxWeight = std::max(maxWeight, w);
@@ -44,6 +48,13 @@ bool LightSampler::sample(const glm::vec3& p, float uSelect, const glm::vec2& u,
   if (index < 0 || pmf <= 0.0f) return false;
   const LightRecord& l = lights_[index];
   if (!lights::sampleLight(l, environment_.get(), p, u, out)) return false;
+  if (!texturedEmitters_.empty() && index >= firstEmitter_) {
+    const int textured = emitterTexture_[index - firstEmitter_];
+    if (textured >= 0) {
+      // The same point sampleTriangle chose.
+      out.radiance *= emissionTexel(textured, lights::uniformTriangleBarycentrics(u));
+    }
+  }
   out.pdf *= pmf;
   return out.pdf > 0.0f;
 }
@@ -65,10 +76,48 @@ float LightSampler::pdfEnvironment(const glm::vec3& direction) const {
   return selection_.pmf(environmentIndex_) * environment_->pdf(direction);
 }
 
-glm::vec3 LightSampler::areaRadiance(int emitter, const glm::vec3& n, const glm::vec3& wo) const {
+glm::vec3 LightSampler::areaRadiance(int emitter, const glm::vec3& n, const glm::vec3& wo,
+                                     const glm::vec2& b) const {
   if (emitter < 0 || lights_.empty()) return glm::vec3(0.0f);
   const LightRecord& l = lights_[firstEmitter_ + emitter];
-  return glm::dot(n, wo) > 0.0f ? l.power : glm::vec3(0.0f);
+  if (!(glm::dot(n, wo) > 0.0f)) return glm::vec3(0.0f);
+  if (!texturedEmitters_.empty() && emitterTexture_[emitter] >= 0)
+    return l.power * emissionTexel(emitterTexture_[emitter], b);
+  return l.power;
+}
+
+void LightSampler::addEmissionTextures(const Scene& scene) {
+  textures_ = &scene.textures;
+  for (std::size_t i = 0; i < scene.emitters.size(); ++i) {
+    const AreaEmitter& e = scene.emitters[i];
+    const Shape& shape = scene.shapes[e.shape];
+    const TextureRef& r = scene.materials[shape.triangleMaterial[e.triangle]].emissionTexture;
+    if (r.index < 0) continue;
+    if (emitterTexture_.empty()) emitterTexture_.assign(scene.emitters.size(), -1);
+    TexturedEmitter t;
+    t.texture = r.index;
+    t.transform = r.transform;
+    const std::vector<glm::vec2>& uvs = r.uvSet == 1 ? shape.mesh.uvs1 : shape.mesh.uvs;
+    if (!uvs.empty()) {  // without UVs every point reads texel (0, 0)
+      const glm::uvec3 tri = shape.mesh.triangles[e.triangle];
+      t.uv0 = uvs[tri.x];
+      t.uv1 = uvs[tri.y];
+      t.uv2 = uvs[tri.z];
+    }
+    emitterTexture_[i] = static_cast<int>(texturedEmitters_.size());
+    texturedEmitters_.push_back(t);
+  }
+}
+
+glm::vec3 LightSampler::emissionTexel(int textured, const glm::vec2& b) const {
+  const TexturedEmitter& t = texturedEmitters_[textured];
+  const glm::vec2 uv = (1.0f - b.x - b.y) * t.uv0 + b.x * t.uv1 + b.y * t.uv2;
+  tex::Footprint fp;
+  fp.u = uv.x;
+  fp.v = uv.y;
+  const SceneTexture& st = (*textures_)[t.texture];
+  const tex::Rgba c = tex::sample(*st.image, t.transform.apply(fp), st.filter);
+  return {c.r, c.g, c.b};
 }
 
 }  // namespace tessera

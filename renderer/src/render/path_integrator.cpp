@@ -119,15 +119,19 @@ void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& 
   std::copy(s.masks.begin(), s.masks.end(), result.aov(Aov::Mask));
   result.setAov(Aov::AmbientOcclusion, s.ambientOcclusion);
   result.setAov(Aov::Cavity, s.cavity);
-  // Level-of-detail AOVs: the material's first texture (scene/material.h, forEachTexture order).
   const Material& m = scene_.materials[hit.material];
+  tex::Footprint set0, set1;  // the footprints of both UV sets
+  if (m.usesTextures) footprintsAt(hit.uv, hit.uv1, sd, set0, set1);
+  // The baked occlusion map, read only here: it does not darken the beauty.
+  result.setAov(Aov::Occlusion, occlusionAt(scene_, m.occlusion, set0, set1));
+  // Level-of-detail AOVs: the material's first texture (scene/material.h, forEachTexture order).
   if (!m.usesTextures || !sd) return;
   bool found = false;
   forEachTexture(m, [&](const TextureRef& r) {
     if (found || r.index < 0) return;
     found = true;
     const SceneTexture& t = scene_.textures[r.index];
-    const tex::FootprintLod lod = tex::footprintLod(*t.image, footprintAt(hit.uv, *sd), t.filter);
+    const tex::FootprintLod lod = tex::footprintLod(*t.image, r.footprint(set0, set1), t.filter);
     result.setAov(Aov::MipLevel, lod.mipLevel);
     result.setAov(Aov::Anisotropy, lod.anisotropy);
   });
@@ -288,7 +292,7 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
 
 void PathIntegrator::addEmission(const PathState& path, const SurfaceHit& hit, const glm::vec3& wo,
                                  PathResult& result) const {
-  const glm::vec3 le = lights_.areaRadiance(hit.emitter, hit.geometricNormal, wo);
+  const glm::vec3 le = lights_.areaRadiance(hit.emitter, hit.geometricNormal, wo, hit.barycentrics);
   const float w =
       path.specular
           ? 1.0f

@@ -18,6 +18,13 @@ glm::vec4 lookup(const Scene& scene, int texture, const tex::Footprint& fp) {
   return {c.r, c.g, c.b, c.a};
 }
 
+// True for a UV transform that keeps the directions of increasing u and v (a positive
+// per-axis scale and an offset): the mesh's tangents still point along u.
+bool keepsUvDirections(const UvTransform& t) {
+  return t.identity || (t.linear[0][1] == 0.0f && t.linear[1][0] == 0.0f && t.linear[0][0] > 0.0f &&
+                        t.linear[1][1] > 0.0f);
+}
+
 // A layer's BSDF from its input values alone: what it is before textures, the vertex-colour
 // tint and the clamp of the base colour (which shadeSurface and shadeConstant apply).
 mat::Bsdf inputValues(const SurfaceInputs& s) {
@@ -37,9 +44,7 @@ class SurfaceShader {
     const Shape& shape = ctx.scene.shapes[ctx.hit.shape];
     mesh_ = &shape.mesh;
     tri_ = shape.mesh.triangles[ctx.hit.triangle];
-    footprint_ = ctx.differentials ? footprintAt(ctx.hit.uv, *ctx.differentials) : tex::Footprint{};
-    footprint_.u = ctx.hit.uv.x;
-    footprint_.v = ctx.hit.uv.y;
+    footprintsAt(ctx.hit.uv, ctx.hit.uv1, ctx.differentials, footprint_, footprint1_);
   }
 
   ShadedSurface shade(const Material& m) {
@@ -85,9 +90,19 @@ class SurfaceShader {
   }
 
  private:
+  // The texture's filtered value at its UV set's footprint, transformed.
+  glm::vec4 texel(const TextureRef& r) const {
+    return lookup(ctx_.scene, r.index, r.footprint(footprint_, footprint1_));
+  }
+
+  // The mesh's UVs of set `uvSet` (empty when it has none).
+  const std::vector<glm::vec2>& uvsOf(int uvSet) const {
+    return uvSet == 1 ? mesh_->uvs1 : mesh_->uvs;
+  }
+
   float scalar(const ScalarInput& s) const {
     if (s.texture.index < 0) return s.value;
-    float t = lookup(ctx_.scene, s.texture.index, footprint_)[s.channel];
+    float t = texel(s.texture)[s.channel];
     if (s.invert) t = 1.0f - t;
     return std::clamp(s.value * t, 0.0f, 1.0f);
   }
@@ -95,8 +110,7 @@ class SurfaceShader {
   mat::Bsdf parameters(const SurfaceInputs& s, bool vertexColourTints) const {
     mat::Bsdf b = inputValues(s);
     glm::vec3 color = b.baseColor;
-    if (s.baseColor.texture.index >= 0)
-      color *= glm::vec3(lookup(ctx_.scene, s.baseColor.texture.index, footprint_));
+    if (s.baseColor.texture.index >= 0) color *= glm::vec3(texel(s.baseColor.texture));
     if (vertexColourTints) color *= ctx_.hit.vertexColor;  // glTF: COLOR_0 multiplies base colour
     b.baseColor = glm::clamp(color, glm::vec3(0.0f), glm::vec3(1.0f));
     b.roughness = scalar(s.roughness);
@@ -105,14 +119,17 @@ class SurfaceShader {
     return b;
   }
 
-  // dp/du and dp/dv of the hit triangle (zero for degenerate UVs).
-  void surfaceTangents(glm::vec3& dpdu, glm::vec3& dpdv) const {
+  // dp/du and dp/dv of the hit triangle in texture `r`'s (transformed) UVs (zero for
+  // degenerate UVs).
+  void surfaceTangents(const TextureRef& r, glm::vec3& dpdu, glm::vec3& dpdv) const {
     dpdu = dpdv = glm::vec3(0.0f);
-    if (mesh_->uvs.empty()) return;
+    const std::vector<glm::vec2>& uvs = uvsOf(r.uvSet);
+    if (uvs.empty()) return;
     const glm::vec3 e1 = mesh_->positions[tri_.y] - mesh_->positions[tri_.x];
     const glm::vec3 e2 = mesh_->positions[tri_.z] - mesh_->positions[tri_.x];
-    const glm::vec2 t1 = mesh_->uvs[tri_.y] - mesh_->uvs[tri_.x],
-                    t2 = mesh_->uvs[tri_.z] - mesh_->uvs[tri_.x];
+    const glm::vec2 uv0 = r.transform.apply(uvs[tri_.x]);
+    const glm::vec2 t1 = r.transform.apply(uvs[tri_.y]) - uv0,
+                    t2 = r.transform.apply(uvs[tri_.z]) - uv0;
     const float det = t1.x * t2.y - t1.y * t2.x;
     if (!(std::abs(det) > 1e-20f)) return;
     dpdu = (t2.y * e1 - t1.y * e2) / det;
@@ -123,9 +140,10 @@ class SurfaceShader {
   // tangents (glTF TANGENT) when the triangle has them, interpolated and made orthogonal to n
   // (Gram-Schmidt), the sign chosen so that the bitangent is the one the tangents define,
   // w cross(N, T) with N the vertex normal, whichever way n faces; otherwise the frame from the
-  // triangle's UVs.
-  mat::TangentFrame tangentFrame(const glm::vec3& n) const {
-    if (!mesh_->tangents.empty()) {
+  // triangle's UVs (those the normal map `r` reads, transformed: also when the transform
+  // turns the UV axes, which the vertex tangents do not follow).
+  mat::TangentFrame tangentFrame(const glm::vec3& n, const TextureRef& r) const {
+    if (!mesh_->tangents.empty() && keepsUvDirections(r.transform)) {
       const glm::vec4 &t0 = mesh_->tangents[tri_.x], &t1 = mesh_->tangents[tri_.y],
                       &t2 = mesh_->tangents[tri_.z];
       const glm::vec2 b = ctx_.hit.barycentrics;
@@ -144,24 +162,26 @@ class SurfaceShader {
         return frame;
       }
     }
+    const std::vector<glm::vec2>& uvs = uvsOf(r.uvSet);
     return mat::tangentFromTriangle(mesh_->positions[tri_.x], mesh_->positions[tri_.y],
-                                    mesh_->positions[tri_.z], mesh_->uvs[tri_.x],
-                                    mesh_->uvs[tri_.y], mesh_->uvs[tri_.z], n);
+                                    mesh_->positions[tri_.z], r.transform.apply(uvs[tri_.x]),
+                                    r.transform.apply(uvs[tri_.y]), r.transform.apply(uvs[tri_.z]),
+                                    n);
   }
 
   glm::vec3 shadingNormal(const SurfaceInputs& s) const {
     if (s.normalMap.texture.index < 0 && s.bump.texture.index < 0) return ctx_.normal;
     glm::vec3 n = ctx_.normal;
-    if (s.normalMap.texture.index >= 0 && !mesh_->uvs.empty()) {
-      const glm::vec3 rgb(lookup(ctx_.scene, s.normalMap.texture.index, footprint_));
+    if (s.normalMap.texture.index >= 0 && !uvsOf(s.normalMap.texture.uvSet).empty()) {
+      const glm::vec3 rgb(texel(s.normalMap.texture));
       const auto convention = s.normalMap.directX ? mat::NormalMapConvention::DirectX
                                                   : mat::NormalMapConvention::OpenGL;
       const glm::vec3 nt =
           mat::scaleNormalStrength(mat::decodeNormalMap(rgb, convention), s.normalMap.strength);
-      const mat::TangentFrame frame = tangentFrame(n);
+      const mat::TangentFrame frame = tangentFrame(n, s.normalMap.texture);
       n = mat::perturbNormal(n, frame.tangent, frame.bitangentSign, nt);
     }
-    if (s.bump.texture.index >= 0 && !mesh_->uvs.empty()) n = bumped(s.bump, n);
+    if (s.bump.texture.index >= 0 && !uvsOf(s.bump.texture.uvSet).empty()) n = bumped(s.bump, n);
     const bool finite = std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z);
     return finite && glm::dot(n, n) > 0.0f ? glm::normalize(n) : ctx_.normal;
   }
@@ -170,18 +190,19 @@ class SurfaceShader {
   // du = (|du/dx| + |du/dy|) / 2, or a small constant when the footprint is zero).
   glm::vec3 bumped(const BumpInput& b, const glm::vec3& n) const {
     glm::vec3 dpdu, dpdv;
-    surfaceTangents(dpdu, dpdv);
+    surfaceTangents(b.texture, dpdu, dpdv);
     const tex::Texture& image = *ctx_.scene.textures[b.texture.index].image;
-    float du = 0.5f * (std::abs(footprint_.dudx) + std::abs(footprint_.dudy));
-    float dv = 0.5f * (std::abs(footprint_.dvdx) + std::abs(footprint_.dvdy));
+    const tex::Footprint fp = b.texture.footprint(footprint_, footprint1_);
+    float du = 0.5f * (std::abs(fp.dudx) + std::abs(fp.dudy));
+    float dv = 0.5f * (std::abs(fp.dvdx) + std::abs(fp.dvdy));
     du = std::max(du, 0.5f / image.width());
     dv = std::max(dv, 0.5f / image.height());
-    tex::Footprint shifted = footprint_;
-    const float h0 = lookup(ctx_.scene, b.texture.index, footprint_)[b.channel];
-    shifted.u = footprint_.u + du;
+    tex::Footprint shifted = fp;
+    const float h0 = lookup(ctx_.scene, b.texture.index, fp)[b.channel];
+    shifted.u = fp.u + du;
     const float hu = lookup(ctx_.scene, b.texture.index, shifted)[b.channel];
-    shifted.u = footprint_.u;
-    shifted.v = footprint_.v + dv;
+    shifted.u = fp.u;
+    shifted.v = fp.v + dv;
     const float hv = lookup(ctx_.scene, b.texture.index, shifted)[b.channel];
     return mat::bumpNormal(n, dpdu, dpdv, (hu - h0) / du, (hv - h0) / dv, b.strength);
   }
@@ -189,6 +210,7 @@ class SurfaceShader {
   MaskHit maskHit() const {
     return {ctx_.scene,
             footprint_,
+            footprint1_,
             ctx_.hit.vertexColor,
             ctx_.hit.position,
             ctx_.geometricNormal,
@@ -197,7 +219,8 @@ class SurfaceShader {
             tri_,
             ctx_.hit.barycentrics,
             ctx_.query,
-            ctx_.sampler};
+            ctx_.sampler,
+            fileOcclusion()};
   }
 
   // The mask's source (scene/layer_mask.h) through its operators, times its multiply chain
@@ -209,10 +232,20 @@ class SurfaceShader {
     return mat::applyMaskOps(k.ops, raw, second);
   }
 
+  // The mesh file's occlusion map of the hit triangle's material there, if the shape keeps
+  // them (Shape::fileOcclusion).
+  const OcclusionInput* fileOcclusion() const {
+    const Shape& shape = ctx_.scene.shapes[ctx_.hit.shape];
+    if (shape.fileOcclusion.empty() || mesh_->triangleMaterial.empty()) return nullptr;
+    const int local = mesh_->triangleMaterial[ctx_.hit.triangle];
+    return local >= 0 ? &shape.fileOcclusion[local] : nullptr;
+  }
+
   const ShadingContext& ctx_;
   const TriangleMesh* mesh_;
   glm::uvec3 tri_;
-  tex::Footprint footprint_;
+  tex::Footprint footprint_;   // of UV set 0
+  tex::Footprint footprint1_;  // of UV set 1
 };
 
 }  // namespace
@@ -231,6 +264,18 @@ bool constantBsdf(const Material& m, mat::Bsdf& out) {
 
 ShadedSurface shadeSurface(const Material& material, const ShadingContext& ctx) {
   return SurfaceShader(ctx).shade(material);
+}
+
+glm::vec4 lookupTexture(const Scene& scene, const TextureRef& r, const tex::Footprint& set0,
+                        const tex::Footprint& set1) {
+  return lookup(scene, r.index, r.footprint(set0, set1));
+}
+
+float occlusionAt(const Scene& scene, const OcclusionInput& o, const tex::Footprint& set0,
+                  const tex::Footprint& set1) {
+  if (o.texture.index < 0) return 1.0f;
+  const float t = lookupTexture(scene, o.texture, set0, set1)[o.channel];
+  return 1.0f + o.strength * (t - 1.0f);
 }
 
 }  // namespace tessera

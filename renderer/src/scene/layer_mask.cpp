@@ -6,16 +6,21 @@
 #include <array>
 
 #include "tessera/renderer/render/sampler.h"
+#include "tessera/renderer/render/shading.h"
 #include "tessera/renderer/render/surface_hit.h"
 #include "tessera/renderer/scene/kind_table.h"
 #include "tessera/renderer/scene/scene.h"
 
 namespace tessera {
 
-glm::vec4 MaskHit::texture(int index) const {
-  const SceneTexture& t = scene.textures[index];
-  const tex::Rgba c = tex::sample(*t.image, footprint, t.filter);
-  return {c.r, c.g, c.b, c.a};
+glm::vec4 MaskHit::texture(const TextureRef& r) const {
+  return lookupTexture(scene, r, footprint, footprint1);
+}
+
+int parseUvSet(JsonObject& o) {
+  const int set = o.getInt("uv_set", 0);
+  if (set != 0 && set != 1) o.fail("uv_set", "must be 0 or 1");
+  return set;
 }
 
 float MaskHit::interpolatedCurvature() const {
@@ -36,10 +41,11 @@ TextureMask TextureMask::parse(JsonObject& o, const MaskParseContext& ctx) {
   TextureMask m;
   m.texture = ctx.texture(o, "texture");
   m.channel = ctx.channel(o, "channel");
+  m.texture.uvSet = parseUvSet(o);
   return m;
 }
 float TextureMask::evaluate(const MaskHit& hit, MaskReadings&) const {
-  return hit.texture(texture.index)[channel];
+  return hit.texture(texture)[channel];
 }
 
 VertexColorMask VertexColorMask::parse(JsonObject& o, const MaskParseContext& ctx) {
@@ -49,8 +55,23 @@ float VertexColorMask::evaluate(const MaskHit& hit, MaskReadings&) const {
   return channel < 3 ? hit.vertexColor[channel] : 1.0f;
 }
 
-AmbientOcclusionMask AmbientOcclusionMask::parse(JsonObject& o, const MaskParseContext&) {
+AmbientOcclusionMask AmbientOcclusionMask::parse(JsonObject& o, const MaskParseContext& ctx) {
   AmbientOcclusionMask m;
+  const std::string source =
+      o.getChoice("source", o.has("texture") ? "texture" : "rays", {"rays", "texture", "mesh"});
+  if (source == "texture") {
+    m.source = Source::Texture;
+    m.texture = ctx.texture(o, "texture");
+    m.channel = ctx.channel(o, "channel");
+    m.texture.uvSet = parseUvSet(o);
+  } else if (source == "mesh") {
+    m.source = Source::Mesh;
+  }
+  if (m.source != Source::Rays) {  // the baked sources
+    m.strength = static_cast<float>(o.getNumber("strength", 1.0));
+    if (m.strength < 0.0f || m.strength > 1.0f) o.fail("strength", "must be in [0, 1]");
+    return m;
+  }
   m.radius = static_cast<float>(o.getNumber("radius", 1.0));
   m.rays = o.getInt("rays", 8);
   if (m.radius <= 0.0f) o.fail("radius", "must be > 0");
@@ -58,6 +79,18 @@ AmbientOcclusionMask AmbientOcclusionMask::parse(JsonObject& o, const MaskParseC
   return m;
 }
 float AmbientOcclusionMask::evaluate(const MaskHit& hit, MaskReadings& readings) const {
+  if (source != Source::Rays) {
+    float ao = 1.0f;
+    if (source == Source::Texture) {
+      ao = 1.0f + strength * (hit.texture(texture)[channel] - 1.0f);
+    } else if (hit.fileOcclusion) {
+      ao = 1.0f +
+           strength *
+               (occlusionAt(hit.scene, *hit.fileOcclusion, hit.footprint, hit.footprint1) - 1.0f);
+    }
+    readings.ambientOcclusion = ao;
+    return ao;
+  }
   if (!hit.query || !hit.sampler) return 1.0f;
   std::array<glm::vec2, 256> u;
   for (int i = 0; i < rays; ++i) u[i] = hit.sampler->uniform2();
@@ -110,6 +143,14 @@ MaskInput parseMask(JsonObject o, const MaskParseContext& ctx) {
     m.multiply = DeepCopied<MaskInput>(parseMask(o.getObject("multiply"), ctx));
   o.finish();
   return m;
+}
+
+bool readsFileOcclusion(const MaskInput& mask) {
+  for (const MaskInput* k = &mask; k; k = k->multiply.get()) {
+    const auto* ao = std::get_if<AmbientOcclusionMask>(&k->source);
+    if (ao && ao->source == AmbientOcclusionMask::Source::Mesh) return true;
+  }
+  return false;
 }
 
 bool readsCurvature(const MaskInput& mask) {

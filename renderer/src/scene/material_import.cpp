@@ -36,8 +36,8 @@ TextureRef MaterialImporter::addLoadedTexture(const std::string& name,
 
 // The scene texture of a mesh file's texture: each image is loaded once per colour space and
 // wrap modes, however many materials (or shapes using the same file) refer to it.
-TextureRef MaterialImporter::importTexture(const ImportedTexture& t, tex::ColorSpace colorSpace,
-                                           const std::string& jsonPath) {
+TextureRef MaterialImporter::imageTexture(const ImportedTexture& t, tex::ColorSpace colorSpace,
+                                          const std::string& jsonPath) {
   tex::TextureDesc desc;
   desc.colorSpace = colorSpace;
   desc.wrapU = t.wrapU;
@@ -63,6 +63,24 @@ TextureRef MaterialImporter::importTexture(const ImportedTexture& t, tex::ColorS
   } catch (const tex::TextureError& e) {
     fail(jsonPath, e.what());
   }
+}
+
+TextureRef MaterialImporter::importTexture(const ImportedTexture& t, tex::ColorSpace colorSpace,
+                                           const std::string& jsonPath) {
+  TextureRef ref = imageTexture(t, colorSpace, jsonPath);
+  ref.uvSet = t.uvSet;
+  ref.transform = UvTransform::fromGltf(t.uvOffset, t.uvRotation, t.uvScale);
+  return ref;
+}
+
+OcclusionInput MaterialImporter::importOcclusion(const ImportedMaterial& im,
+                                                 const std::string& shapePath) {
+  OcclusionInput o;
+  if (!im.occlusionMap.present()) return o;
+  const std::string where = shapePath + " (material '" + im.name + "' map)";
+  o.texture = importTexture(im.occlusionMap, tex::ColorSpace::Linear, where);
+  o.strength = std::clamp(im.occlusionStrength, 0.0f, 1.0f);
+  return o;
 }
 
 // A glTF metallic-roughness material: factors x textures (base colour sRGB; roughness from
@@ -98,6 +116,11 @@ int MaterialImporter::importMaterial(const ImportedMaterial& im, const std::stri
   if (im.principled) {
     Material m = principledMaterial(im, where);
     m.emission = glm::max(im.emission, glm::vec3(0.0f));
+    // Emission = factor x texture (sRGB); the baked occlusion feeds the AOV and masks only.
+    if (im.emissionMap.present() && m.isEmissive())  // a zero factor emits nothing: not loaded
+      m.emissionTexture = importTexture(im.emissionMap, tex::ColorSpace::Srgb, where);
+    m.occlusion = importOcclusion(im, shapePath);
+    m.usesTextures = m.usesTextures || m.emissionTexture.present() || m.occlusion.texture.present();
     textures_.scene.materials.push_back(std::move(m));
     return static_cast<int>(textures_.scene.materials.size()) - 1;
   }

@@ -33,12 +33,18 @@ class MaterialImporter {
   // Appends the scene material for `im` (used by the shape at JSON path `shapePath`); returns
   // its index.
   int importMaterial(const ImportedMaterial& im, const std::string& shapePath);
+  // The occlusion map of `im` as a scene texture input (absent when it has none); for `ao`
+  // masks reading the mesh file's occlusion under a scene material.
+  OcclusionInput importOcclusion(const ImportedMaterial& im, const std::string& shapePath);
 
  private:
   [[noreturn]] void fail(const std::string& path, const std::string& message) const;
   TextureRef addLoadedTexture(const std::string& name, std::shared_ptr<const tex::Texture> image);
+  // The scene texture of `t`'s image (loaded once), with `t`'s UV set and UV transform.
   TextureRef importTexture(const ImportedTexture& t, tex::ColorSpace colorSpace,
                            const std::string& jsonPath);
+  TextureRef imageTexture(const ImportedTexture& t, tex::ColorSpace colorSpace,
+                          const std::string& jsonPath);
   Material principledMaterial(const ImportedMaterial& im, const std::string& where);
 
   TextureRegistry textures_;

@@ -25,6 +25,7 @@ class MaterialParser : public MaskParseContext {
     if (m.emission.x < 0 || m.emission.y < 0 || m.emission.z < 0)
       o.fail("emission", "components must be >= 0");
     m.energyCompensation = o.getBool("energy_compensation", true);
+    textureInputs(o, m);
     if (type == "emissive") {
       m.kind = MaterialKind::Emissive;
       m.layers.emplace_back();
@@ -82,6 +83,7 @@ class MaterialParser : public MaskParseContext {
     } else if (v.is_object()) {
       JsonObject t = o.getObject(key);
       c.texture = textureName(t, "texture", t.requireString("texture"));
+      c.texture.uvSet = parseUvSet(t);
       c.value = t.getVec3("scale", glm::vec3(1.0f));
       t.finish();
     } else {
@@ -108,6 +110,7 @@ class MaterialParser : public MaskParseContext {
     if (v.is_object()) {
       JsonObject t = o.getObject(key);
       s.texture = textureName(t, "texture", t.requireString("texture"));
+      s.texture.uvSet = parseUvSet(t);
       s.channel = channel(t, "channel");
       s.value = static_cast<float>(t.getNumber("scale", 1.0));
       s.invert = t.getBool("invert", false);
@@ -129,6 +132,7 @@ class MaterialParser : public MaskParseContext {
       } else {
         JsonObject n = o.getObject("normal_map");
         s.normalMap.texture = textureName(n, "texture", n.requireString("texture"));
+        s.normalMap.texture.uvSet = parseUvSet(n);
         s.normalMap.directX =
             n.getChoice("convention", "opengl", {"opengl", "directx"}) == "directx";
         s.normalMap.strength = static_cast<float>(n.getNumber("strength", 1.0));
@@ -138,6 +142,7 @@ class MaterialParser : public MaskParseContext {
     if (o.has("bump_map")) {
       JsonObject b = o.getObject("bump_map");
       s.bump.texture = textureName(b, "texture", b.requireString("texture"));
+      s.bump.texture.uvSet = parseUvSet(b);
       s.bump.channel = channel(b, "channel");
       s.bump.strength = static_cast<float>(b.getNumber("strength", 0.01));
       b.finish();
@@ -188,10 +193,38 @@ class MaterialParser : public MaskParseContext {
     }
   }
 
+  // A texture given as a name or as {"texture", "uv_set"} plus the keys `more` reads.
+  template <class More>
+  TextureRef textureInput(JsonObject& o, const std::string& key, More&& more) const {
+    if (o.raw(key).is_string()) return textureName(o, key, o.requireString(key));
+    JsonObject t = o.getObject(key);
+    TextureRef r = textureName(t, "texture", t.requireString("texture"));
+    r.uvSet = parseUvSet(t);
+    more(t);
+    t.finish();
+    return r;
+  }
+
+  // The material-wide texture inputs: the emission texture and the baked occlusion map.
+  void textureInputs(JsonObject& o, Material& m) const {
+    if (o.has("emission_texture"))
+      m.emissionTexture = textureInput(o, "emission_texture", [](JsonObject&) {});
+    if (o.has("occlusion")) {
+      m.occlusion.texture = textureInput(o, "occlusion", [&](JsonObject& t) {
+        m.occlusion.channel = channel(t, "channel");
+        m.occlusion.strength = static_cast<float>(t.getNumber("strength", 1.0));
+        if (m.occlusion.strength < 0.0f || m.occlusion.strength > 1.0f)
+          t.fail("strength", "must be in [0, 1]");
+      });
+    }
+    m.usesTextures = m.emissionTexture.present() || m.occlusion.texture.present();
+  }
+
   static void noteUses(const SurfaceInputs& s, Material& m) {
     m.transmissive = m.transmissive || s.transmission > 0.0f;
     forEachTexture(s, [&](const TextureRef& r) { m.usesTextures = m.usesTextures || r.present(); });
     m.usesCurvature = m.usesCurvature || readsCurvature(s.mask);
+    m.usesFileOcclusion = m.usesFileOcclusion || readsFileOcclusion(s.mask);
   }
 
   const std::vector<std::string>& textures_;

@@ -246,7 +246,13 @@ class Builder {
   void resolveMaterials(const ShapeDecl& s, Shape& shape) {
     const std::size_t n = shape.mesh.triangles.size();
     if (!s.material.empty()) {
-      shape.triangleMaterial.assign(n, materialIndex_.at(s.material));
+      const int material = materialIndex_.at(s.material);
+      shape.triangleMaterial.assign(n, material);
+      // Masks of the scene material may read the mesh file's own occlusion maps.
+      if (scene_.materials[material].usesFileOcclusion) {
+        for (const auto& im : shape.mesh.importedMaterials)
+          shape.fileOcclusion.push_back(importer().importOcclusion(im, s.jsonPath));
+      }
       return;
     }
     std::vector<int> imported;

@@ -13,14 +13,20 @@
 namespace tessera {
 
 // A texture a mesh file's material refers to: its image — an external file, or the encoded
-// bytes of an image embedded in the mesh file (a .glb buffer view, a data URI) — and its wrap
-// modes. Exactly one of `path` and `bytes` is set when the texture is present.
+// bytes of an image embedded in the mesh file (a .glb buffer view, a data URI) — its wrap
+// modes, the UV set it reads and the transform of those UVs (glTF KHR_texture_transform:
+// uv' = offset + R(rotation) (scale * uv), docs/gltf.md). Exactly one of `path` and `bytes` is
+// set when the texture is present.
 struct ImportedTexture {
   std::string path;                                         // resolved image file path
   std::shared_ptr<const std::vector<unsigned char>> bytes;  // encoded image (PNG, JPEG, ...)
   std::string name;  // embedded image's identity and name in messages, e.g. "model.glb#image3"
   tex::WrapMode wrapU = tex::WrapMode::Repeat;
   tex::WrapMode wrapV = tex::WrapMode::Repeat;
+  int uvSet = 0;  // 0: TriangleMesh::uvs (TEXCOORD_0), 1: TriangleMesh::uvs1 (TEXCOORD_1)
+  glm::vec2 uvOffset{0.0f};
+  float uvRotation = 0.0f;  // radians, counter-clockwise in UV space (v down)
+  glm::vec2 uvScale{1.0f};
   bool present() const { return !path.empty() || bytes != nullptr; }
 };
 
@@ -39,6 +45,9 @@ struct ImportedMaterial {
   ImportedTexture metallicRoughnessMap;  // linear: G x roughness, B x metallic
   ImportedTexture normalMap;             // linear, tangent space, +Y up (OpenGL)
   float normalScale = 1.0f;              // normal map strength
+  ImportedTexture occlusionMap;          // linear, R = ambient occlusion (baked)
+  float occlusionStrength = 1.0f;        // occlusion = 1 + strength (R - 1)
+  ImportedTexture emissionMap;           // sRGB, multiplies `emission`
 };
 
 // Indexed triangles. Optional attributes are either empty or have one entry per position.
@@ -47,6 +56,7 @@ struct TriangleMesh {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;
   std::vector<glm::vec2> uvs;
+  std::vector<glm::vec2> uvs1;  // a second UV set (glTF TEXCOORD_1), same convention
   std::vector<glm::vec3> colors;
   // glTF TANGENT: xyz the unit tangent (direction of increasing u), w = +-1 the bitangent sign,
   // B = w cross(N, T) pointing to image up (decreasing v), N the vertex normal. A vertex with

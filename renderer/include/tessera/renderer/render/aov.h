@@ -26,6 +26,7 @@ enum class Aov {
   Cavity,            // cavity.Y: the first hit's cavity/curvature mask value
   MipLevel,          // mip_level.Y: MIP level the filter uses at the first hit's first texture
   Anisotropy,        // anisotropy.Y: that footprint's anisotropy (0: no texture)
+  Occlusion,  // occlusion.Y: the first hit's baked occlusion map, 1 + strength (t - 1) (1: none)
 };
 
 // How a pixel's samples make its value.
@@ -65,6 +66,7 @@ inline constexpr auto kAovs = aov_detail::withOffsets(std::to_array<AovInfo>({
     {Aov::Cavity, "cavity", "Y", "", 1, AovMean::Plain},
     {Aov::MipLevel, "mip_level", "Y", "", 1, AovMean::Plain},
     {Aov::Anisotropy, "anisotropy", "Y", "", 1, AovMean::Plain},
+    {Aov::Occlusion, "occlusion", "Y", "", 1, AovMean::Plain},
 }));
 
 // All AOV floats of one sample or pixel.

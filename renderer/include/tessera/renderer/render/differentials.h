@@ -37,7 +37,8 @@ struct RayDifferential {
 struct SurfaceDifferentials {
   glm::vec3 dpdx{0.0f}, dpdy{0.0f};
   glm::vec2 duvdx{0.0f}, duvdy{0.0f};
-  glm::vec3 dndx{0.0f}, dndy{0.0f};  // of the unit shading normal
+  glm::vec2 duv1dx{0.0f}, duv1dy{0.0f};  // of the second UV set (TriangleMesh::uvs1)
+  glm::vec3 dndx{0.0f}, dndy{0.0f};      // of the unit shading normal
 };
 
 constexpr float kMaxUvDerivative = 1e4f;
@@ -60,8 +61,13 @@ RayDifferential refractDifferential(const glm::vec3& d, const glm::vec3& n, floa
                                     const glm::vec3& t, const SurfaceDifferentials& sd,
                                     const RayDifferential& in);
 
-// The texture footprint at uv with the given derivatives (clamped, finite).
+// The texture footprint at uv with the given derivatives (clamped, finite); the second form
+// for the first UV set's derivatives.
+tex::Footprint footprintAt(const glm::vec2& uv, const glm::vec2& duvdx, const glm::vec2& duvdy);
 tex::Footprint footprintAt(const glm::vec2& uv, const SurfaceDifferentials& sd);
+// The footprints of both UV sets at a hit with those UVs (zero derivatives without `sd`).
+void footprintsAt(const glm::vec2& uv, const glm::vec2& uv1, const SurfaceDifferentials* sd,
+                  tex::Footprint& set0, tex::Footprint& set1);
 
 // pbrt-v4's sample-count scale for camera differentials: max(1/8, 1/sqrt(spp)).
 float differentialScale(int spp);

@@ -28,8 +28,11 @@ class LightSampler {
   float pdfArea(int emitter, const glm::vec3& p, const glm::vec3& q, const glm::vec3& n) const;
   float pdfEnvironment(const glm::vec3& direction) const;
   const EnvironmentLight* environment() const { return environment_.get(); }
-  // Emitted radiance of an area light seen from direction wo (zero on its back side).
-  glm::vec3 areaRadiance(int emitter, const glm::vec3& n, const glm::vec3& wo) const;
+  // Emitted radiance of an area light seen from direction wo (zero on its back side) at the
+  // point of barycentrics b (of vertices 1 and 2) of its triangle, where an emission texture
+  // is evaluated.
+  glm::vec3 areaRadiance(int emitter, const glm::vec3& n, const glm::vec3& wo,
+                         const glm::vec2& b = glm::vec2(0.0f)) const;
 
  private:
   std::vector<LightRecord> lights_;  // declared lights in file order, then the emitters
@@ -37,6 +40,19 @@ class LightSampler {
   Distribution1D selection_;
   std::unique_ptr<EnvironmentLight> environment_;
   int environmentIndex_ = -1;
+
+  // Emitters whose material has an emission texture: the texture (UV set, transform) and the
+  // triangle's vertex UVs of that set. Looked up without a footprint (the finest level).
+  struct TexturedEmitter {
+    int texture = -1;
+    UvTransform transform;
+    glm::vec2 uv0{0.0f}, uv1{0.0f}, uv2{0.0f};
+  };
+  void addEmissionTextures(const Scene& scene);
+  glm::vec3 emissionTexel(int textured, const glm::vec2& b) const;
+  const std::vector<SceneTexture>* textures_ = nullptr;
+  std::vector<TexturedEmitter> texturedEmitters_;
+  std::vector<int> emitterTexture_;  // per Scene::emitters entry: texturedEmitters_ index or -1
 };
 
 }  // namespace tessera

@@ -113,11 +113,19 @@ inline bool sampleDirectional(const LightRecord& l, const glm::vec2& u, LightSam
   return true;
 }
 
+// The barycentrics (of vertices 1 and 2) of a uniform point on a triangle from two uniform
+// numbers (square-root parametrisation, Turk 1990).
+inline glm::vec2 uniformTriangleBarycentrics(const glm::vec2& u) {
+  const float su = std::sqrt(u.x);
+  return {1.0f - su, u.y * su};
+}
+
+// A uniform point on the triangle; the radiance is the record's (LightSampler::sample
+// multiplies in an emission texture).
 inline bool sampleTriangle(const LightRecord& l, const glm::vec3& p, const glm::vec2& u,
                            LightSample& out) {
-  // Uniform point on the triangle (square-root parametrisation, Turk 1990).
-  const float su = std::sqrt(u.x);
-  const float b1 = 1.0f - su, b2 = u.y * su;
+  const glm::vec2 b = uniformTriangleBarycentrics(u);
+  const float b1 = b.x, b2 = b.y;
   const glm::vec3 q = l.p0 + b1 * l.e1 + b2 * l.e2;
   const glm::vec3 d = q - p;
   const float dist2 = glm::dot(d, d);

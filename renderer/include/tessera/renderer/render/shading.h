@@ -39,6 +39,14 @@ struct ShadedSurface {
 
 ShadedSurface shadeSurface(const Material& material, const ShadingContext& ctx);
 
+// Texture `r`'s filtered value given the footprints of the hit's two UV sets (its own set's,
+// transformed by its UV transform).
+glm::vec4 lookupTexture(const Scene& scene, const TextureRef& r, const tex::Footprint& set0,
+                        const tex::Footprint& set1);
+// A baked occlusion input's value, 1 + strength (t - 1); 1 without a texture.
+float occlusionAt(const Scene& scene, const OcclusionInput& o, const tex::Footprint& set0,
+                  const tex::Footprint& set1);
+
 // Materials whose BSDF is the same at every hit but for the vertex-colour tint: one layer, no
 // texture input, not emissive. For them `constantBsdf` gives that BSDF (untinted) once, and
 // shadeConstant gives at a hit exactly what shadeSurface would, without evaluating inputs.

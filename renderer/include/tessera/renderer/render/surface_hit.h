@@ -1,5 +1,5 @@
 // What the integrator knows about a ray-surface intersection: position, normals (geometric
-// from the triangle's winding, shading interpolated), UV, vertex colour and material.
+// from the triangle's winding, shading interpolated), UVs, vertex colour and material.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -19,6 +19,7 @@ struct SurfaceHit {
   glm::vec3 geometricNormal{0.0f, 0.0f, 1.0f};  // unit, counter-clockwise front face
   glm::vec3 shadingNormal{0.0f, 0.0f, 1.0f};    // unit, on the same side as geometricNormal
   glm::vec2 uv{0.0f};
+  glm::vec2 uv1{0.0f};  // the second UV set (TriangleMesh::uvs1; zero without one)
   glm::vec3 vertexColor{1.0f};
   glm::vec2 barycentrics{0.0f};  // of vertices 1 and 2
   int shape = -1, triangle = -1;
@@ -59,6 +60,7 @@ inline SurfaceHit makeSurfaceHit(const Scene& scene, const RayHit& hit) {
     }
   }
   if (!m.uvs.empty()) s.uv = b0 * m.uvs[tri.x] + hit.b1 * m.uvs[tri.y] + hit.b2 * m.uvs[tri.z];
+  if (!m.uvs1.empty()) s.uv1 = b0 * m.uvs1[tri.x] + hit.b1 * m.uvs1[tri.y] + hit.b2 * m.uvs1[tri.z];
   if (!m.colors.empty()) {
     s.vertexColor = b0 * m.colors[tri.x] + hit.b1 * m.colors[tri.y] + hit.b2 * m.colors[tri.z];
   }

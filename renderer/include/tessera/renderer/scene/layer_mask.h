@@ -28,12 +28,14 @@
 namespace tessera {
 
 struct Scene;
+struct OcclusionInput;
 class PathSampler;
 
 // What a mask may read at a surface hit.
 struct MaskHit {
   const Scene& scene;
-  tex::Footprint footprint;  // texture lookups
+  tex::Footprint footprint;   // texture lookups in UV set 0 ...
+  tex::Footprint footprint1;  // ... and in UV set 1
   glm::vec3 vertexColor;
   glm::vec3 position;
   glm::vec3 geometricNormal;            // flipped to the viewer's side
@@ -43,9 +45,10 @@ struct MaskHit {
   glm::vec2 barycentrics;               // of vertices 1 and 2
   const mat::SceneQuery* query;         // ambient-occlusion rays (null: AO = 1)
   PathSampler* sampler;                 // ... and their random numbers (null: AO = 1)
+  const OcclusionInput* fileOcclusion;  // the mesh file's occlusion map here (null: none)
 
-  glm::vec4 texture(int index) const;   // the texture's filtered value at the footprint
-  float interpolatedCurvature() const;  // mean curvature at the hit (0 without curvature)
+  glm::vec4 texture(const TextureRef& r) const;  // filtered value at r's (UV set's) footprint
+  float interpolatedCurvature() const;           // mean curvature at the hit (0 without curvature)
 };
 
 // Values some sources leave for the AOVs: the last ambient-occlusion and cavity/curvature
@@ -95,13 +98,25 @@ struct VertexColorMask {
   float evaluate(const MaskHit& hit, MaskReadings& readings) const;
 };
 
-// "ao": {"radius": r > 0 (default 1), "rays": 1..256 (default 8)} — ambient occlusion at the
-// hit (mat::ambientOcclusion); draws `rays` uniform2 numbers from the path's sampler.
+// "ao": ambient occlusion at the hit, from one of three sources ("source"):
+//  - "rays" (default without "texture"): {"radius": r > 0 (default 1), "rays": 1..256
+//    (default 8)} — traced at shading time (mat::ambientOcclusion); draws `rays` uniform2
+//    numbers from the path's sampler;
+//  - "texture" (default with "texture"): {"texture": name, "channel": c (default r),
+//    "uv_set": 0|1, "strength": 0..1 (default 1)} — a baked map: 1 + strength (t - 1);
+//  - "mesh": the baked occlusion map of the mesh file's own material at the hit (glTF
+//    occlusionTexture with its strength, texCoord and KHR_texture_transform), for a scene
+//    material that overrides the file's materials; 1 where that material has none.
 struct AmbientOcclusionMask {
   static constexpr std::string_view kType = "ao";
   static constexpr bool kReadsCurvature = false;
+  enum class Source { Rays, Texture, Mesh };
+  Source source = Source::Rays;
   float radius = 1.0f;
   int rays = 8;
+  TextureRef texture;  // Source::Texture
+  int channel = 0;
+  float strength = 1.0f;
   static AmbientOcclusionMask parse(JsonObject& o, const MaskParseContext& ctx);
   float evaluate(const MaskHit& hit, MaskReadings& readings) const;
 };
@@ -171,6 +186,11 @@ MaskInput parseMask(JsonObject o, const MaskParseContext& ctx);
 
 // Whether any mask down the chain reads the mesh curvature.
 bool readsCurvature(const MaskInput& mask);
+// Whether any mask down the chain reads the mesh file's occlusion maps ("ao", "source": "mesh").
+bool readsFileOcclusion(const MaskInput& mask);
+
+// The optional "uv_set" key of a texture input: 0 (default) or 1.
+int parseUvSet(JsonObject& o);
 
 // fn(TextureRef&) for the texture of every source down the chain that has one, outer first.
 template <class Mask, class Fn>

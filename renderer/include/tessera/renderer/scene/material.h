@@ -36,6 +36,15 @@ struct NormalMapInput {
   float strength = 1.0f;
 };
 
+// A baked ambient-occlusion map (glTF occlusionTexture): occlusion = 1 + strength (t - 1) with t
+// the texture's `channel` (R). Not applied to the beauty — a path tracer computes its own
+// occlusion; the `occlusion` AOV and `ao` masks with "source": "mesh" read it.
+struct OcclusionInput {
+  TextureRef texture;
+  float strength = 1.0f;  // 0..1
+  int channel = 0;
+};
+
 struct BumpInput {
   TextureRef texture;
   int channel = 0;
@@ -63,10 +72,13 @@ struct Material {
   MaterialKind kind = MaterialKind::Diffuse;
   std::vector<SurfaceInputs> layers;  // bottom to top; one entry unless Layered
   glm::vec3 emission{0.0f};
+  TextureRef emissionTexture;  // sRGB, multiplies `emission` (the radiance is emission x texel)
+  OcclusionInput occlusion;    // baked occlusion (AOV and masks only)
   bool energyCompensation = true;
-  bool usesTextures = false;   // any texture input (needs footprints)
-  bool usesCurvature = false;  // needs per-vertex curvature on its meshes
-  bool transmissive = false;   // some layer transmits (its shading frame is not flipped)
+  bool usesTextures = false;       // any texture input (needs footprints)
+  bool usesCurvature = false;      // needs per-vertex curvature on its meshes
+  bool usesFileOcclusion = false;  // a mask reads the mesh file's occlusion maps
+  bool transmissive = false;       // some layer transmits (its shading frame is not flipped)
   bool isEmissive() const { return emission.x > 0.0f || emission.y > 0.0f || emission.z > 0.0f; }
 };
 
@@ -88,11 +100,14 @@ void forEachTexture(Surface& s, Fn&& fn) {
   forEachTexture(s.mask, fn);
 }
 
-// Every texture slot of every layer, bottom layer first.
+// Every texture slot of every layer, bottom layer first, then the material's emission and
+// occlusion textures.
 template <class M, class Fn>
 requires std::same_as<std::remove_const_t<M>, Material>
 void forEachTexture(M& material, Fn&& fn) {
   for (auto& layer : material.layers) forEachTexture(layer, fn);
+  fn(material.emissionTexture);
+  fn(material.occlusion.texture);
 }
 
 }  // namespace tessera

@@ -29,6 +29,10 @@ struct Shape {
   int emitterOffset = -1;            // first Scene::emitters index of this shape, or -1
   std::vector<int> triangleEmitter;  // per triangle: Scene::emitters index or -1; empty = none
   std::vector<float> curvature;      // per vertex mean curvature (when a material needs it)
+  // Per material of the mesh file (TriangleMesh::importedMaterials, indexed by
+  // mesh.triangleMaterial): its baked occlusion map. Filled only when the shape's scene
+  // material has an `ao` mask reading it (layer_mask.h, "source": "mesh").
+  std::vector<OcclusionInput> fileOcclusion;
 };
 
 // One emissive triangle of positive area: an area light, in world space.
