@@ -11,6 +11,10 @@ tessera_add_test(peer_cornell_test LABELS convergence SOURCES peer_cornell_test.
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
 tessera_add_test(gltf_materials_render_test LABELS gltf SOURCES gltf_materials_render_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
+tessera_add_test(gltf_texture_maps_test LABELS gltf SOURCES gltf_texture_maps_test.cpp
+  LIBS tessera_test_support OpenImageIO::OpenImageIO)
+tessera_add_test(gltf_emission_test LABELS gltf SOURCES gltf_emission_test.cpp
+  LIBS tessera_test_support OpenImageIO::OpenImageIO)
 tessera_add_test(watertight_test LABELS watertight SOURCES watertight_test.cpp
   LIBS tessera::renderer tessera::geometry)
 # `tessera compare-filters` on the scenes in scenes/filtering/ (docs/filtering.md).

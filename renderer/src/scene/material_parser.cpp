@@ -225,6 +225,7 @@ class MaterialParser : public MaskParseContext {
     forEachTexture(s, [&](const TextureRef& r) { m.usesTextures = m.usesTextures || r.present(); });
     m.usesCurvature = m.usesCurvature || readsCurvature(s.mask);
     m.usesFileOcclusion = m.usesFileOcclusion || readsFileOcclusion(s.mask);
+    m.usesTextures = m.usesTextures || m.usesFileOcclusion;  // the file's maps need footprints
   }
 
   const std::vector<std::string>& textures_;
