@@ -151,6 +151,18 @@ std::vector<BadScene> badScenes() {
       {"camera_up_parallel",
        R"({"camera": {"position": [0, 5, 0], "look_at": [0, 0, 0]}})",
        {"camera.up", "parallel"}},
+      {"uv_set_out_of_range",
+       withCamera(R"("textures": {"t": {"type": "checker"}},
+                     "materials": {"m": {"base_color": {"texture": "t", "uv_set": 2}}})"),
+       {"materials.m.base_color.uv_set", "must be 0 or 1"}},
+      {"ao_mask_unknown_source",
+       withCamera(R"("materials": {"m": {"type": "layered", "layers": [{},
+                       {"mask": {"type": "ao", "source": "baked"}}]}})"),
+       {"materials.m.layers[1].mask.source", "unknown value 'baked'"}},
+      {"occlusion_strength_above_one",
+       withCamera(R"("textures": {"t": {"type": "checker"}},
+                     "materials": {"m": {"occlusion": {"texture": "t", "strength": 2}}})"),
+       {"materials.m.occlusion.strength", "[0, 1]"}},
       {"root_not_object", "[1, 2, 3]", {"expected an object"}},
   };
 }

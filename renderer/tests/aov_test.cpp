@@ -46,7 +46,7 @@ TEST(AovTable, OffsetsFollowTheRowsAndNameEveryChannel) {
   EXPECT_EQ(findAov("beauty"), nullptr);
   EXPECT_EQ(outputLayerNames(),
             (std::vector<std::string>{"beauty", "albedo", "normal", "depth", "mask", "ao", "cavity",
-                                      "mip_level", "anisotropy"}));
+                                      "mip_level", "anisotropy", "occlusion"}));
 }
 
 TEST(AovTable, TheParserAcceptsAndListsTheTablesNames) {
@@ -95,7 +95,7 @@ TEST(TextureSlots, OrderIsBaseRoughnessMetallicSpecularMapsThenTheMaskChain) {
     "textures": {"a": {"type": "checker"}, "b": {"type": "checker"}, "c": {"type": "checker"},
                  "d": {"type": "checker"}, "e": {"type": "checker"}, "f": {"type": "checker"},
                  "g": {"type": "checker"}, "h": {"type": "checker"}},
-    "materials": {"m": {"type": "layered", "layers": [
+    "materials": {"m": {"type": "layered", "emission_texture": "a", "occlusion": "b", "layers": [
       {"type": "diffuse"},
       {"base_color": "a", "roughness": "b", "metallic": "c", "specular": "d", "normal_map": "e",
        "bump_map": {"texture": "f"},
@@ -105,7 +105,7 @@ TEST(TextureSlots, OrderIsBaseRoughnessMetallicSpecularMapsThenTheMaskChain) {
   const Material& m = d.materials.at(0);
   std::string order;
   forEachTexture(m, [&](const TextureRef& r) { order += r.present() ? r.name : "-"; });
-  EXPECT_EQ(order, "------abcdefgh");
+  EXPECT_EQ(order, "------abcdefghab");  // then the emission and occlusion textures
   EXPECT_TRUE(m.usesTextures);
   EXPECT_TRUE(m.usesCurvature);  // the cavity mask, second in the chain
 }

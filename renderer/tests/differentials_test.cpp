@@ -7,6 +7,7 @@
 
 #include "tessera/renderer/render/camera.h"
 #include "tessera/renderer/render/differentials.h"
+#include "tessera/renderer/scene/texture_ref.h"
 #include "test_support.h"
 
 namespace tessera {
@@ -242,6 +243,63 @@ TEST(SpecularTransfer, ManyMirrorBouncesStayFinite) {
   }
   // The paths really bounce: far more rays than two per path.
   EXPECT_GT(stats.rays, 10u * stats.paths);
+}
+
+// The second UV set has its own derivatives (here twice the first set's, mirrored in u), and
+// footprintsAt gives both sets' footprints.
+TEST(SurfaceTransfer, SecondUvSetHasItsOwnDerivatives) {
+  TriangleMesh quad = groundQuad();
+  for (const glm::vec2& uv : quad.uvs) quad.uvs1.emplace_back(2.0f - 2.0f * uv.x, 2.0f * uv.y);
+  const glm::vec3 dpdx(0.1f, 0.0f, 0.02f), dpdy(-0.03f, 0.0f, 0.2f);
+  const SurfaceDifferentials sd =
+      attributeDifferentials(quad, quad.triangles[0], dpdx, dpdy, {0, 1, 0});
+  EXPECT_NEAR(sd.duv1dx.x, -2.0f * sd.duvdx.x, 1e-6f);
+  EXPECT_NEAR(sd.duv1dx.y, 2.0f * sd.duvdx.y, 1e-6f);
+  EXPECT_NEAR(sd.duv1dy.x, -2.0f * sd.duvdy.x, 1e-6f);
+  EXPECT_NEAR(sd.duv1dy.y, 2.0f * sd.duvdy.y, 1e-6f);
+  tex::Footprint set0, set1;
+  footprintsAt({0.25f, 0.5f}, {1.5f, 1.0f}, &sd, set0, set1);
+  EXPECT_EQ(set0.u, 0.25f);
+  EXPECT_EQ(set1.v, 1.0f);
+  EXPECT_FLOAT_EQ(set1.dudy, sd.duv1dy.x);
+  footprintsAt({0.25f, 0.5f}, {1.5f, 1.0f}, nullptr, set0, set1);
+  EXPECT_EQ(set1.dudx, 0.0f);  // no differentials: zero derivatives
+  EXPECT_EQ(set1.u, 1.5f);
+}
+
+// KHR_texture_transform: uv' = offset + R S uv with R counter-clockwise in UV space (v down):
+// 90 degrees takes +u to -v; the footprint's derivatives get the same linear part.
+TEST(UvTransform, GltfRotationScaleOffsetOnPointsAndFootprints) {
+  const UvTransform identity = UvTransform::fromGltf({0, 0}, 0.0f, {1, 1});
+  EXPECT_TRUE(identity.identity);
+  const UvTransform t = UvTransform::fromGltf({0.5f, 1.0f}, 1.5707963f, {2.0f, 3.0f});
+  EXPECT_FALSE(t.identity);
+  // (1, 0) -> scale (2, 0) -> rotate (0, -2) -> offset (0.5, -1).
+  const glm::vec2 a = t.apply(glm::vec2(1.0f, 0.0f));
+  EXPECT_NEAR(a.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(a.y, -1.0f, 1e-6f);
+  // (0, 1) -> (0, 3) -> (3, 0) -> (3.5, 1).
+  const glm::vec2 b = t.apply(glm::vec2(0.0f, 1.0f));
+  EXPECT_NEAR(b.x, 3.5f, 1e-6f);
+  EXPECT_NEAR(b.y, 1.0f, 1e-6f);
+  tex::Footprint fp;
+  fp.u = 1.0f;
+  fp.v = 0.0f;
+  fp.dudx = 0.01f;  // along +u
+  fp.dvdy = 0.02f;  // along +v
+  const tex::Footprint out = t.apply(fp);
+  EXPECT_NEAR(out.u, 0.5f, 1e-6f);
+  EXPECT_NEAR(out.v, -1.0f, 1e-6f);
+  EXPECT_NEAR(out.dudx, 0.0f, 1e-7f);
+  EXPECT_NEAR(out.dvdx, -0.02f, 1e-7f);  // 2 x 0.01 along -v
+  EXPECT_NEAR(out.dudy, 0.06f, 1e-7f);   // 3 x 0.02 along +u
+  EXPECT_NEAR(out.dvdy, 0.0f, 1e-7f);
+  // A texture reference picks its UV set's footprint, then transforms it.
+  TextureRef r;
+  r.uvSet = 1;
+  r.transform = t;
+  tex::Footprint other;
+  EXPECT_NEAR(r.footprint(other, fp).dvdx, -0.02f, 1e-7f);
 }
 
 }  // namespace
