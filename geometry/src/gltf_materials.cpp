@@ -57,6 +57,7 @@ class TextureConverter {
     return out;
   }
 
+ private:
   // Texture `index` as material slot `slot` uses it: image and wrap modes.
   ImportedTexture convert(int index, const char* slot, const std::string& context) {
     if (index < 0) return {};
