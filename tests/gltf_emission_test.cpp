@@ -61,22 +61,23 @@ TEST(GltfEmission, CameraSeesTheEmissiveTexture) {
 }
 
 // The mean pixel value of a camera looking down at a white diffuse floor (y = 0) from below
-// the emitter quad (facing down at y = 1, x and z in [-1, 1]): a mean of irradiance / pi over
-// a region symmetric about x = 0. Direct light only, next-event estimation and emitter hits
-// combined by MIS. Nothing lies between floor and emitter, so shadow rays are left out: they
-// would only add occlusion tests that must all pass.
+// the emitter quad (facing down at y = 1.5, x and z in [-1, 1]): a mean of irradiance / pi
+// over a region symmetric about x = 0. Direct light only: next-event estimation and emitter
+// hits combined by MIS. (At height 1 the shadow rays of floor points within 1 of the origin
+// would end exactly on the emitter: their origin offset, 1e-4 along the normal, cancels the
+// relative 1e-4 by which they are shortened, and most would count as occluded.)
 double floorMean(const std::string& emitter, int seed) {
   const Film film = test::renderJson(R"({
     "camera": {"type": "perspective", "position": [0, 0.5, 0], "look_at": [0, 0, 0],
                "up": [0, 0, 1], "fov_y": 90, "resolution": [16, 16]},
-    "render": {"spp": 8, "max_depth": 1, "shadows": false, "seed": )" +
+    "render": {"spp": 8, "max_depth": 1, "seed": )" +
                                      std::to_string(seed) + R"(},
     "materials": {"white": {"type": "diffuse", "base_color": [1, 1, 1]}},
     "shapes": [
       {"type": "quad", "material": "white", "transform": {"scale": 8}},
       {"type": "mesh", "file": ")" + emitter +
                                      R"(",
-       "transform": {"position": [0, 1, 0], "rotation_deg": [90, 0, 0]}}]
+       "transform": {"position": [0, 1.5, 0], "rotation_deg": [90, 0, 0]}}]
   })");
   double sum = 0.0;
   for (const glm::vec3& c : film.beauty) sum += c.x;
