@@ -17,6 +17,10 @@ tessera_add_test(gltf_instancing_test LABELS gltf SOURCES gltf_instancing_test.c
   LIBS tessera_test_support)
 tessera_add_test(gltf_extensions_render_test LABELS gltf SOURCES gltf_extensions_render_test.cpp
   LIBS tessera_test_support)
+tessera_add_test(gltf_texture_maps_test LABELS gltf SOURCES gltf_texture_maps_test.cpp
+  LIBS tessera_test_support OpenImageIO::OpenImageIO)
+tessera_add_test(gltf_emission_test LABELS gltf SOURCES gltf_emission_test.cpp
+  LIBS tessera_test_support OpenImageIO::OpenImageIO)
 tessera_add_test(watertight_test LABELS watertight SOURCES watertight_test.cpp
   LIBS tessera::renderer tessera::geometry)
 # `tessera compare-filters` on the scenes in scenes/filtering/ (docs/filtering.md).

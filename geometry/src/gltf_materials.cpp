@@ -33,20 +33,38 @@ class TextureConverter {
                    std::vector<std::string>* warnings)
       : model_(model), path_(path), warnings_(warnings), embedded_(model.images.size()) {}
 
-  // Texture `index` as material slot `slot` uses it; absent (with a warning when unusable).
-  ImportedTexture convert(int index, int texCoord, const char* slot, const std::string& context) {
+  // The texture a textureInfo (TextureInfo, NormalTextureInfo, OcclusionTextureInfo) gives
+  // material slot `slot`: its image, sampler, UV set and KHR_texture_transform; absent (with a
+  // warning when unusable).
+  template <class Info>
+  ImportedTexture convert(const Info& info, const char* slot, const std::string& context) {
+    ImportedTexture out = convert(info.index, slot, context);
+    if (!out.present()) return out;
+    int texCoord = info.texCoord;
+    const auto ext = info.extensions.find("KHR_texture_transform");
+    if (ext != info.extensions.end()) {
+      readTextureTransform(ext->second, context + ": " + slot + " texture KHR_texture_transform",
+                           out, texCoord);
+    }
+    out.uvSet = texCoord == 1 ? 1 : 0;
+    if (texCoord != 0 && texCoord != 1 && !warnedTexCoord_) {
+      warnedTexCoord_ = true;  // once per file
+      reportWarnings(context,
+                     std::string(slot) + " texture uses TEXCOORD_" + std::to_string(texCoord) +
+                         "; only TEXCOORD_0 and TEXCOORD_1 are read, so TEXCOORD_0 is used "
+                         "instead (warned once per file)",
+                     warnings_);
+    }
+    return out;
+  }
+
+ private:
+  // Texture `index` as material slot `slot` uses it: image and wrap modes.
+  ImportedTexture convert(int index, const char* slot, const std::string& context) {
     if (index < 0) return {};
     if (static_cast<size_t>(index) >= model_.textures.size()) {
       throw InputError(context + ": " + slot + " texture " + std::to_string(index) +
                        " does not exist");
-    }
-    if (texCoord != 0 && !warnedTexCoord_) {
-      warnedTexCoord_ = true;  // once per file
-      reportWarnings(context,
-                     std::string(slot) + " texture uses TEXCOORD_" + std::to_string(texCoord) +
-                         "; only TEXCOORD_0 is read, so it is used instead (warned once per "
-                         "file)",
-                     warnings_);
     }
     const tinygltf::Texture& texture = model_.textures[static_cast<size_t>(index)];
     const int source = texture.source;
@@ -68,7 +86,35 @@ class TextureConverter {
     return out;
   }
 
- private:
+  // KHR_texture_transform's offset, rotation, scale and texCoord override (defaults: none).
+  static void readTextureTransform(const tinygltf::Value& v, const std::string& where,
+                                   ImportedTexture& out, int& texCoord) {
+    if (!v.IsObject()) throw InputError(where + ": expected an object");
+    const auto vec2 = [&](const char* key, glm::vec2& value) {
+      if (!v.Has(key)) return;
+      const tinygltf::Value& a = v.Get(key);
+      if (!a.IsArray() || a.ArrayLen() != 2 || !a.Get(0).IsNumber() || !a.Get(1).IsNumber())
+        throw InputError(where + "." + key + ": expected 2 numbers");
+      value = glm::vec2(a.Get(0).GetNumberAsDouble(), a.Get(1).GetNumberAsDouble());
+    };
+    vec2("offset", out.uvOffset);
+    vec2("scale", out.uvScale);
+    if (v.Has("rotation")) {
+      if (!v.Get("rotation").IsNumber()) throw InputError(where + ".rotation: expected a number");
+      out.uvRotation = static_cast<float>(v.Get("rotation").GetNumberAsDouble());
+    }
+    if (v.Has("texCoord")) {
+      const tinygltf::Value& t = v.Get("texCoord");
+      if (!t.IsNumber() || t.GetNumberAsDouble() < 0)
+        throw InputError(where + ".texCoord: expected an integer >= 0");
+      texCoord = static_cast<int>(t.GetNumberAsDouble());
+    }
+    const bool finite = std::isfinite(out.uvOffset.x) && std::isfinite(out.uvOffset.y) &&
+                        std::isfinite(out.uvScale.x) && std::isfinite(out.uvScale.y) &&
+                        std::isfinite(out.uvRotation);
+    if (!finite) throw InputError(where + ": values must be finite");
+  }
+
   // Fills `out`'s image: the external file, or the embedded bytes (shared); false if neither.
   bool imageOf(size_t source, ImportedTexture& out) {
     const tinygltf::Image& image = model_.images[source];
@@ -163,12 +209,20 @@ class ExtensionReader {
     const std::string path = where_ + "." + key;
     if (!info.IsObject() || !info.Has("index") || !info.Get("index").IsInt())
       throw InputError(path + ": expected a texture info with an integer \"index\"");
-    int texCoord = 0;
+    // As a core textureInfo: index, texCoord and its own extensions (KHR_texture_transform).
+    tinygltf::TextureInfo core;
+    core.index = info.Get("index").GetNumberAsInt();
+    core.texCoord = 0;
     if (info.Has("texCoord")) {
       if (!info.Get("texCoord").IsInt()) throw InputError(path + ".texCoord: expected an integer");
-      texCoord = info.Get("texCoord").GetNumberAsInt();
+      core.texCoord = info.Get("texCoord").GetNumberAsInt();
     }
-    return textures.convert(info.Get("index").GetNumberAsInt(), texCoord, slot, path);
+    if (info.Has("extensions")) {
+      const tinygltf::Value& extensions = info.Get("extensions");
+      for (const std::string& name : extensions.Keys())
+        core.extensions[name] = extensions.Get(name);
+    }
+    return textures.convert(core, slot, path);
   }
 
  private:
@@ -248,7 +302,7 @@ void convertClearcoat(const tinygltf::Material& mat, const std::string& context,
   }
 }
 
-// Converts one material's metallic-roughness model, normal map and emission.
+// Converts one material's metallic-roughness model, normal and occlusion maps and emission.
 ImportedMaterial convertMaterial(const tinygltf::Material& mat, const std::string& name,
                                  const std::string& context, TextureConverter& textures,
                                  std::vector<std::string>* warnings) {
@@ -264,13 +318,12 @@ ImportedMaterial convertMaterial(const tinygltf::Material& mat, const std::strin
   m.metallic = static_cast<float>(pbr.metallicFactor);
   m.roughness = static_cast<float>(pbr.roughnessFactor);
   m.normalScale = static_cast<float>(mat.normalTexture.scale);
-  m.baseColorMap = textures.convert(pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
-                                    "base colour", context);
+  m.baseColorMap = textures.convert(pbr.baseColorTexture, "base colour", context);
   m.metallicRoughnessMap =
-      textures.convert(pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
-                       "metallic-roughness", context);
-  m.normalMap =
-      textures.convert(mat.normalTexture.index, mat.normalTexture.texCoord, "normal", context);
+      textures.convert(pbr.metallicRoughnessTexture, "metallic-roughness", context);
+  m.normalMap = textures.convert(mat.normalTexture, "normal", context);
+  m.occlusionMap = textures.convert(mat.occlusionTexture, "occlusion", context);
+  m.occlusionStrength = static_cast<float>(mat.occlusionTexture.strength);
   // Every glTF material is a metallic-roughness one, with the specification's defaults where
   // the file says nothing (metallic 1, roughness 1): what glTF viewers and Blender show.
   m.principled = true;
@@ -284,10 +337,8 @@ ImportedMaterial convertMaterial(const tinygltf::Material& mat, const std::strin
   }
   convertDielectric(mat, context, textures, warnings, m.dielectric);
   convertClearcoat(mat, context, textures, warnings, m.dielectric);
-  if (mat.emissiveTexture.index >= 0) {
-    reportWarnings(context, "emissive texture is not supported; the emissive factor is used alone",
-                   warnings);
-  }
+  // The emissive texture (sRGB) multiplies the factor: glTF's emission = factor x texture.
+  m.emissionMap = textures.convert(mat.emissiveTexture, "emissive", context);
   return m;
 }
 

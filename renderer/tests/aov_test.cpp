@@ -46,7 +46,7 @@ TEST(AovTable, OffsetsFollowTheRowsAndNameEveryChannel) {
   EXPECT_EQ(findAov("beauty"), nullptr);
   EXPECT_EQ(outputLayerNames(),
             (std::vector<std::string>{"beauty", "albedo", "normal", "depth", "mask", "ao", "cavity",
-                                      "mip_level", "anisotropy"}));
+                                      "mip_level", "anisotropy", "occlusion"}));
 }
 
 TEST(AovTable, TheParserAcceptsAndListsTheTablesNames) {
@@ -96,7 +96,7 @@ TEST(TextureSlots, OrderIsBaseRoughnessMetallicSpecularMapsThenTheMaskChain) {
                  "d": {"type": "checker"}, "e": {"type": "checker"}, "f": {"type": "checker"},
                  "g": {"type": "checker"}, "h": {"type": "checker"}, "i": {"type": "checker"},
                  "j": {"type": "checker"}, "k": {"type": "checker"}},
-    "materials": {"m": {"type": "layered", "layers": [
+    "materials": {"m": {"type": "layered", "emission_texture": "a", "occlusion": "b", "layers": [
       {"type": "diffuse"},
       {"base_color": "a", "roughness": "b", "metallic": "c", "specular": "d", "normal_map": "e",
        "bump_map": {"texture": "f"}, "specular_tint": "i", "clearcoat": "j",
@@ -108,9 +108,9 @@ TEST(TextureSlots, OrderIsBaseRoughnessMetallicSpecularMapsThenTheMaskChain) {
   std::string order;
   forEachTexture(m, [&](const TextureRef& r) { order += r.present() ? r.name : "-"; });
   // Per layer: base, roughness, metallic, specular, normal, bump, specular tint, transmission
-  // (glTF only), clear coat, clear-coat roughness, then the mask chain;
-  // last the material's (absent) alpha texture.
-  EXPECT_EQ(order, "----------abcdefi-jkgh-");
+  // (glTF only), clear coat, clear-coat roughness, then the mask chain; then the material's
+  // alpha (absent here), emission and occlusion textures.
+  EXPECT_EQ(order, "----------abcdefi-jkgh-ab");
   EXPECT_TRUE(m.usesTextures);
   EXPECT_TRUE(m.usesCurvature);  // the cavity mask, second in the chain
 }

@@ -20,18 +20,20 @@ bool shapeHasAlpha(const Scene& scene, const Shape& shape) {
   return false;
 }
 
-glm::vec2 alphaTexCoord(const TriangleMesh& mesh, const glm::uvec3& tri, const glm::vec2& b) {
-  if (mesh.uvs.empty()) return glm::vec2(0.0f);
+glm::vec2 alphaTexCoord(const TriangleMesh& mesh, const glm::uvec3& tri, const glm::vec2& b,
+                        const TextureRef& texture) {
+  const std::vector<glm::vec2>& uvs = texture.uvSet == 1 ? mesh.uvs1 : mesh.uvs;
+  if (uvs.empty()) return glm::vec2(0.0f);
   const float b0 = 1.0f - b.x - b.y;
-  return b0 * mesh.uvs[tri.x] + b.x * mesh.uvs[tri.y] + b.y * mesh.uvs[tri.z];
+  return texture.transform.apply(b0 * uvs[tri.x] + b.x * uvs[tri.y] + b.y * uvs[tri.z]);
 }
 
 float surfaceAlpha(const Scene& scene, const Material& material, const Shape& shape, int triangle,
                    const glm::vec2& b) {
   const ScalarInput& a = material.alpha.alpha;
   if (a.texture.index < 0) return std::clamp(a.value, 0.0f, 1.0f);
-  const glm::vec2 uv =
-      alphaTexCoord(shape.mesh, shape.mesh.triangles[static_cast<std::size_t>(triangle)], b);
+  const glm::vec2 uv = alphaTexCoord(
+      shape.mesh, shape.mesh.triangles[static_cast<std::size_t>(triangle)], b, a.texture);
   const SceneTexture& t = scene.textures[static_cast<std::size_t>(a.texture.index)];
   tex::Footprint fp;
   fp.u = uv.x;

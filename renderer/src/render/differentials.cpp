@@ -80,6 +80,11 @@ SurfaceDifferentials attributeDifferentials(const HitTriangle& tri, const glm::v
     sd.duvdx = t1 * bx.x + t2 * bx.y;
     sd.duvdy = t1 * by.x + t2 * by.y;
   }
+  if (tri.hasUvs(1)) {
+    const glm::vec2 t1 = tri.uv(1, 1) - tri.uv(1, 0), t2 = tri.uv(1, 2) - tri.uv(1, 0);
+    sd.duv1dx = t1 * bx.x + t2 * bx.y;
+    sd.duv1dy = t1 * by.x + t2 * by.y;
+  }
   if (tri.hasNormals()) {
     const glm::vec3 n0 = tri.normal(0);
     const glm::vec3 n1 = tri.normal(1) - n0, n2 = tri.normal(2) - n0;
@@ -127,15 +132,29 @@ RayDifferential refractDifferential(const glm::vec3& d, const glm::vec3& n, floa
   return out;
 }
 
-tex::Footprint footprintAt(const glm::vec2& uv, const SurfaceDifferentials& sd) {
+tex::Footprint footprintAt(const glm::vec2& uv, const glm::vec2& duvdx, const glm::vec2& duvdy) {
   tex::Footprint fp;
   fp.u = uv.x;
   fp.v = uv.y;
-  fp.dudx = clampDerivative(sd.duvdx.x);
-  fp.dvdx = clampDerivative(sd.duvdx.y);
-  fp.dudy = clampDerivative(sd.duvdy.x);
-  fp.dvdy = clampDerivative(sd.duvdy.y);
+  fp.dudx = clampDerivative(duvdx.x);
+  fp.dvdx = clampDerivative(duvdx.y);
+  fp.dudy = clampDerivative(duvdy.x);
+  fp.dvdy = clampDerivative(duvdy.y);
   return fp;
+}
+
+tex::Footprint footprintAt(const glm::vec2& uv, const SurfaceDifferentials& sd) {
+  return footprintAt(uv, sd.duvdx, sd.duvdy);
+}
+
+void footprintsAt(const glm::vec2& uv, const glm::vec2& uv1, const SurfaceDifferentials* sd,
+                  tex::Footprint& set0, tex::Footprint& set1) {
+  set0 = sd ? footprintAt(uv, *sd) : tex::Footprint{};
+  set0.u = uv.x;
+  set0.v = uv.y;
+  set1 = sd ? footprintAt(uv1, sd->duv1dx, sd->duv1dy) : tex::Footprint{};
+  set1.u = uv1.x;
+  set1.v = uv1.y;
 }
 
 }  // namespace tessera

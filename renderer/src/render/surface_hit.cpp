@@ -28,6 +28,7 @@ SurfaceHit makeInstanceSurfaceHit(const Scene& scene, const RayHit& hit) {
     }
   }
   if (tri.hasUvs()) s.uv = b0 * tri.uv(0) + b.x * tri.uv(1) + b.y * tri.uv(2);
+  if (tri.hasUvs(1)) s.uv1 = b0 * tri.uv(1, 0) + b.x * tri.uv(1, 1) + b.y * tri.uv(1, 2);
   if (!shape.mesh.colors.empty()) {
     s.vertexColor = b0 * tri.color(0) + b.x * tri.color(1) + b.y * tri.color(2);
   }

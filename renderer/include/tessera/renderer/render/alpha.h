@@ -22,7 +22,8 @@ bool shapeHasAlpha(const Scene& scene, const Shape& shape);
 
 // The texture coordinates alpha textures are read at: the triangle's UVs at barycentrics
 // (b1, b2) of vertices 1 and 2 ((0, 0) without UVs). The one place alpha reads UVs.
-glm::vec2 alphaTexCoord(const TriangleMesh& mesh, const glm::uvec3& tri, const glm::vec2& b);
+glm::vec2 alphaTexCoord(const TriangleMesh& mesh, const glm::uvec3& tri, const glm::vec2& b,
+                        const TextureRef& texture);
 
 // The material's alpha at a point of the triangle: value x the texture channel (point-sampled:
 // the texture's filter at a zero footprint), in [0, 1].

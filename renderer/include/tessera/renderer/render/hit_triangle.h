@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include <utility>
+#include <vector>
 
 #include "tessera/geometry/mesh.h"
 #include "tessera/geometry/mesh_transform.h"
@@ -28,6 +29,7 @@ struct HitTriangle {
 
   bool hasNormals() const { return !mesh->normals.empty(); }
   bool hasUvs() const { return !mesh->uvs.empty(); }
+  bool hasUvs(int set) const { return !uvSet(set).empty(); }
   bool hasTangents() const { return !mesh->tangents.empty(); }
 
   glm::vec3 position(int c) const {
@@ -43,6 +45,9 @@ struct HitTriangle {
     return placement ? placement->tangent(t) : t;
   }
   const glm::vec2& uv(int c) const { return mesh->uvs[corners[c]]; }
+  // Corner c's coordinates in UV set `set` (0: TEXCOORD_0, 1: TEXCOORD_1).
+  const glm::vec2& uv(int set, int c) const { return uvSet(set)[corners[c]]; }
+  const std::vector<glm::vec2>& uvSet(int set) const { return set == 1 ? mesh->uvs1 : mesh->uvs; }
   const glm::vec3& color(int c) const { return mesh->colors[corners[c]]; }
 
   // Barycentric interpolation at b (weights of corners 1 and 2), as interpolateAt does it.

@@ -36,6 +36,15 @@ struct NormalMapInput {
   float strength = 1.0f;
 };
 
+// A baked ambient-occlusion map (glTF occlusionTexture): occlusion = 1 + strength (t - 1) with t
+// the texture's `channel` (R). Not applied to the beauty — a path tracer computes its own
+// occlusion; the `occlusion` AOV and `ao` masks with "source": "mesh" read it.
+struct OcclusionInput {
+  TextureRef texture;
+  float strength = 1.0f;  // 0..1
+  int channel = 0;
+};
+
 struct BumpInput {
   TextureRef texture;
   int channel = 0;
@@ -87,6 +96,8 @@ struct Material {
   MaterialKind kind = MaterialKind::Diffuse;
   std::vector<SurfaceInputs> layers;  // bottom to top; one entry unless Layered
   glm::vec3 emission{0.0f};
+  TextureRef emissionTexture;  // sRGB, multiplies `emission` (the radiance is emission x texel)
+  OcclusionInput occlusion;    // baked occlusion (AOV and masks only)
   bool energyCompensation = true;
   AlphaInput alpha;  // coverage; applied by the ray tracer's hit filter (render/alpha.h)
   // glTF doubleSided, carried for information: both sides of every surface are rendered and
@@ -94,6 +105,7 @@ struct Material {
   bool doubleSided = true;
   bool usesTextures = false;   // any texture input (needs footprints)
   bool usesCurvature = false;  // needs per-vertex curvature on its meshes
+  bool usesFileOcclusion = false;  // a mask reads the mesh file's occlusion maps
   bool transmissive = false;   // some layer transmits (its shading frame is not flipped)
   bool isEmissive() const { return emission.x > 0.0f || emission.y > 0.0f || emission.z > 0.0f; }
 };
@@ -121,12 +133,15 @@ void forEachTexture(Surface& s, Fn&& fn) {
   forEachTexture(s.mask, fn);
 }
 
-// Every texture slot of every layer, bottom layer first, then the alpha texture.
+// Every texture slot of every layer, bottom layer first, then the material's alpha, emission
+// and occlusion textures.
 template <class M, class Fn>
 requires std::same_as<std::remove_const_t<M>, Material>
 void forEachTexture(M& material, Fn&& fn) {
   for (auto& layer : material.layers) forEachTexture(layer, fn);
   fn(material.alpha.alpha.texture);
+  fn(material.emissionTexture);
+  fn(material.occlusion.texture);
 }
 
 }  // namespace tessera

@@ -36,6 +36,10 @@ struct Shape {
   std::vector<int> triangleEmitter;  // per triangle: Scene::emitters index or -1; empty = none
   std::vector<float> curvature;      // per vertex mean curvature (when a material needs it)
   std::vector<MeshPlacement> instances;
+  // Per material of the mesh file (TriangleMesh::importedMaterials, indexed by
+  // mesh.triangleMaterial): its baked occlusion map. Filled only when the shape's scene
+  // material has an `ao` mask reading it (layer_mask.h, "source": "mesh").
+  std::vector<OcclusionInput> fileOcclusion;
 };
 
 // One emissive triangle of positive area: an area light, in world space.
