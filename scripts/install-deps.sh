@@ -12,6 +12,9 @@ PACKAGES=(
   libtinygltf-dev libtinyobjloader-dev
   libglm-dev nlohmann-json3-dev libtbb-dev
   libgtest-dev libbenchmark-dev
+  # The peer test against Blender Cycles (tests/peer_cycles): Blender and the numpy its glTF
+  # importer needs.
+  blender python3-numpy
 )
 
 missing=()

@@ -9,6 +9,7 @@ tessera_add_test(scene_errors_test LABELS scene-errors SOURCES scene_errors_test
   LIBS tessera_test_support)
 tessera_add_test(peer_cornell_test LABELS convergence SOURCES peer_cornell_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
+add_subdirectory(peer_cycles)
 tessera_add_test(gltf_materials_render_test LABELS gltf SOURCES gltf_materials_render_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
 tessera_add_test(watertight_test LABELS watertight SOURCES watertight_test.cpp
