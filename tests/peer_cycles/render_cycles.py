@@ -5,29 +5,35 @@ Run inside Blender (Debian's blender 3.4):
     blender -b --factory-startup --python-exit-code 1 \
         --python render_cycles.py -- SCENE.json OUTPUT.exr --spp N --seed S
 
-SCENE.json is the Tessera scene the test renders with `tessera render` (docs/scene-format.md);
-this script reads the subset it needs and builds the same scene in Blender:
+SCENE.json is the Tessera scene the test renders with `tessera render`
+(docs/scene-format.md); this script reads the subset it needs and builds the
+same scene in Blender:
 
-- `camera`: perspective `position`, `look_at`, `up`, `fov_y` (vertical, as in Tessera) and
-  `resolution`;
-- `render.max_depth`: Tessera's maximum number of bounces (pbrt-v4 convention: a path has up to
-  max_depth + 1 segments) becomes Cycles' max_bounces = max_depth - 1 (Cycles counts the
-  bounces after the first hit: 0 is direct lighting only);
-- `shapes`: `mesh` shapes whose `file` is a .gltf/.glb, imported with Blender's own glTF
-  importer (no `transform`); a shape naming a Tessera `diffuse` material gets a Cycles Diffuse
-  BSDF (roughness 0 = Lambert) of that `base_color` instead of the file's materials;
-- `lights`: `directional` (irradiance in W/m^2 = Cycles sun strength; `angular_radius_deg` =
-  half the sun's angle), `point` (intensity in W/sr; a Cycles point light of power P radiates
-  P / (4 pi) W/sr, as Blender's glTF importer converts KHR_lights_punctual) and a uniform
-  `environment` `radiance` (the world's background colour, strength 1).
+- `camera`: perspective `position`, `look_at`, `up`, `fov_y` (vertical, as in
+  Tessera) and `resolution`;
+- `render.max_depth`: Tessera's maximum number of bounces (pbrt-v4 convention:
+  a path has up to max_depth + 1 segments) becomes Cycles' max_bounces =
+  max_depth - 1 (Cycles counts the bounces after the first hit: 0 is direct
+  lighting only);
+- `shapes`: `mesh` shapes whose `file` is a .gltf/.glb, imported with Blender's
+  own glTF importer (no `transform`); a shape naming a Tessera `diffuse`
+  material gets a Cycles Diffuse BSDF (roughness 0 = Lambert) of that
+  `base_color` instead of the file's materials;
+- `lights`: `directional` (irradiance in W/m^2 = Cycles sun strength;
+  `angular_radius_deg` = half the sun's angle), `point` (intensity in W/sr; a
+  Cycles point light of power P radiates P / (4 pi) W/sr, as Blender's glTF
+  importer converts KHR_lights_punctual) and a uniform `environment` `radiance`
+  (the world's background colour, strength 1).
 
-Coordinates: Tessera uses the glTF frame (+Y up); Blender is +Z up and its glTF importer maps a
-glTF point (x, y, z) to (x, -z, y), so every position and direction here is mapped the same way.
+Coordinates: Tessera uses the glTF frame (+Y up); Blender is +Z up and its glTF
+importer maps a glTF point (x, y, z) to (x, -z, y), so every position and
+direction here is mapped the same way.
 
-Cycles is set up as an unbiased path tracer with Tessera's conventions: CPU, box pixel filter
-one pixel wide, no denoising, no clamping, no adaptive sampling, no light threshold, no glossy
-filter, Principled GGX with multiple scattering (Tessera compensates the GGX energy loss), the
-"Standard" view transform (no Filmic), and a 32-bit float linear OpenEXR output.
+Cycles is set up as an unbiased path tracer with Tessera's conventions: CPU,
+box pixel filter one pixel wide, no denoising, no clamping, no adaptive
+sampling, no light threshold, no glossy filter, Principled GGX with multiple
+scattering (Tessera compensates the GGX energy loss), the "Standard" view
+transform (no Filmic), and a 32-bit float linear OpenEXR output.
 """
 
 import argparse
@@ -47,7 +53,8 @@ def parse_arguments():
     parser = argparse.ArgumentParser(prog="render_cycles.py")
     parser.add_argument("scene", help="Tessera scene JSON")
     parser.add_argument("output", help="linear OpenEXR image to write")
-    parser.add_argument("--spp", type=int, default=64, help="samples per pixel")
+    parser.add_argument("--spp", type=int, default=64,
+                        help="samples per pixel")
     parser.add_argument("--seed", type=int, default=0, help="Cycles seed")
     parser.add_argument("--threads", type=int, default=0,
                         help="render threads, 0 = all cores")
@@ -67,7 +74,7 @@ def vec3(value):
 
 
 def colour_and_strength(rgb):
-    """Split an RGB quantity into a colour of maximum 1 and a scalar strength."""
+    """Split an RGB quantity into a colour of maximum 1 and a strength."""
     strength = max(rgb)
     if strength <= 0.0:
         return (0.0, 0.0, 0.0), 0.0
@@ -81,9 +88,10 @@ def clear_scene():
 
 
 def import_gltf(path):
-    """Import a glTF file with Blender's importer; return the objects it created."""
-    # Debian's numpy 1.24 removed the deprecated alias np.bool, which Blender 3.4's importer
-    # still uses (io_scene_gltf2/blender/imp/gltf2_blender_mesh.py); restore it.
+    """Import a glTF file with Blender's importer; return its new objects."""
+    # Debian's numpy 1.24 removed the deprecated alias np.bool, which Blender
+    # 3.4's importer still uses (io_scene_gltf2/blender/imp/
+    # gltf2_blender_mesh.py); restore it.
     if not hasattr(np, "bool"):
         np.bool = bool
     before = set(bpy.data.objects)
@@ -94,7 +102,7 @@ def import_gltf(path):
 
 
 def lambert_material(name, base_color):
-    """A Cycles Diffuse BSDF of roughness 0 (Lambert), like Tessera's `diffuse` material."""
+    """A Cycles Diffuse BSDF of roughness 0: Lambert, like Tessera's."""
     material = bpy.data.materials.new(name)
     material.use_nodes = True
     nodes = material.node_tree.nodes
@@ -103,7 +111,8 @@ def lambert_material(name, base_color):
     diffuse.inputs["Color"].default_value = (*base_color, 1.0)
     diffuse.inputs["Roughness"].default_value = 0.0
     output = nodes.new("ShaderNodeOutputMaterial")
-    material.node_tree.links.new(diffuse.outputs["BSDF"], output.inputs["Surface"])
+    material.node_tree.links.new(diffuse.outputs["BSDF"],
+                                 output.inputs["Surface"])
     return material
 
 
@@ -123,15 +132,18 @@ def add_shapes(scene, base_dir):
     materials = scene.get("materials", {})
     for index, shape in enumerate(scene.get("shapes", [])):
         if shape.get("type") != "mesh" or "transform" in shape:
-            raise ValueError("shapes[%d]: only mesh shapes without a transform" % index)
+            raise ValueError(
+                "shapes[%d]: only mesh shapes without a transform" % index)
         objects = import_gltf(os.path.join(base_dir, shape["file"]))
         if "material" not in shape:
             use_multiscatter_ggx(objects)
             continue
         desc = materials[shape["material"]]
         if desc.get("type", "diffuse") != "diffuse":
-            raise ValueError("shapes[%d]: only diffuse material overrides" % index)
-        override = lambert_material(shape["material"], vec3(desc.get("base_color", 0.8)))
+            raise ValueError(
+                "shapes[%d]: only diffuse material overrides" % index)
+        override = lambert_material(shape["material"],
+                                    vec3(desc.get("base_color", 0.8)))
         for obj in objects:
             if obj.type == "MESH":
                 obj.data.materials.clear()
@@ -139,7 +151,7 @@ def add_shapes(scene, base_dir):
 
 
 def add_camera(scene, camera):
-    """A perspective camera with Tessera's vertical field of view and look-at frame."""
+    """A perspective camera with Tessera's vertical field of view."""
     data = bpy.data.cameras.new("camera")
     data.sensor_fit = "VERTICAL"
     data.angle_y = math.radians(float(camera.get("fov_y", 40.0)))
@@ -148,12 +160,15 @@ def add_camera(scene, camera):
     obj = bpy.data.objects.new("camera", data)
     scene.collection.objects.link(obj)
     position = to_blender(vec3(camera.get("position", [0, 1, 5])))
-    forward = (to_blender(vec3(camera.get("look_at", [0, 0, 0]))) - position).normalized()
-    right = forward.cross(to_blender(vec3(camera.get("up", [0, 1, 0])))).normalized()
+    target = to_blender(vec3(camera.get("look_at", [0, 0, 0])))
+    forward = (target - position).normalized()
+    up_hint = to_blender(vec3(camera.get("up", [0, 1, 0])))
+    right = forward.cross(up_hint).normalized()
     up = right.cross(forward)
     # A Blender camera looks down its local -Z with +Y up and +X right.
     rotation = mathutils.Matrix((right, up, -forward)).transposed()
-    obj.matrix_world = mathutils.Matrix.Translation(position) @ rotation.to_4x4()
+    translation = mathutils.Matrix.Translation(position)
+    obj.matrix_world = translation @ rotation.to_4x4()
     scene.camera = obj
     width, height = camera.get("resolution", [640, 480])
     scene.render.resolution_x = int(width)
@@ -168,7 +183,8 @@ def add_light(scene, index, desc):
     if kind == "directional":
         light = bpy.data.lights.new("light%d" % index, "SUN")
         colour, light.energy = colour_and_strength(vec3(desc["irradiance"]))
-        light.angle = 2.0 * math.radians(float(desc.get("angular_radius_deg", 0.0)))
+        radius = float(desc.get("angular_radius_deg", 0.0))
+        light.angle = 2.0 * math.radians(radius)
         travel = to_blender(vec3(desc["direction"])).normalized()
         # A sun shines down its local -Z axis.
         rotation = travel.to_track_quat("-Z", "Y").to_matrix().to_4x4()
@@ -178,7 +194,8 @@ def add_light(scene, index, desc):
         colour, strength = colour_and_strength(vec3(desc["intensity"]))
         light.energy = 4.0 * math.pi * strength
         light.shadow_soft_size = 0.0
-        matrix = mathutils.Matrix.Translation(to_blender(vec3(desc["position"])))
+        position = to_blender(vec3(desc["position"]))
+        matrix = mathutils.Matrix.Translation(position)
     else:
         raise ValueError("lights[%d]: unsupported type %s" % (index, kind))
     light.color = colour
@@ -188,7 +205,7 @@ def add_light(scene, index, desc):
 
 
 def set_world(scene, lights):
-    """A uniform background of the environment light's radiance (black without one)."""
+    """A uniform background of the environment's radiance (black if none)."""
     radiance = [0.0, 0.0, 0.0]
     for desc in lights:
         if desc["type"] == "environment":
@@ -243,7 +260,7 @@ def configure_cycles(scene, args, max_depth):
 
 
 def main():
-    """Build the scene described by the Tessera JSON and render it with Cycles."""
+    """Build the scene of the Tessera JSON and render it with Cycles."""
     args = parse_arguments()
     with open(args.scene, encoding="utf-8") as file:
         desc = json.load(file)
@@ -256,7 +273,8 @@ def main():
         if light["type"] != "environment":
             add_light(scene, index, light)
     set_world(scene, lights)
-    configure_cycles(scene, args, int(desc.get("render", {}).get("max_depth", 8)))
+    max_depth = int(desc.get("render", {}).get("max_depth", 8))
+    configure_cycles(scene, args, max_depth)
     scene.render.filepath = os.path.abspath(args.output)
     scene.render.use_file_extension = False
     bpy.ops.render.render(write_still=True)
