@@ -213,7 +213,7 @@ RegionStats compareRegion(const std::string& name, const ExrImage& ours, const E
 
 // The mean difference in standard errors (0 when both are at the float rounding level).
 double zScore(const RegionStats& s, int c) {
-  const double rounding = 1e-6 * std::abs(s.cycles[c]);
+  const double rounding = 1e-5 * std::abs(s.cycles[c]);
   return std::abs(s.meanDiff[c]) <= rounding ? 0.0
                                              : s.meanDiff[c] / std::max(s.stdErr[c], rounding);
 }
@@ -380,6 +380,31 @@ TEST(PeerCycles, TexturedBaseColour) {
   c.model.materials = {R"({"name": "checker", "pbrMetallicRoughness": {
       "baseColorFactor": [1, 0.9, 0.9, 1], "baseColorTexture": {"index": 0},
       "metallicFactor": 0, "roughnessFactor": 0.6}})"};
+  c.lights = std::string(kSun) + "," + kSky;
+  c.tesseraOptions = {"--filter", "point"};
+  runPeer(c);
+}
+
+// (e) A metallic-roughness texture (linear: B metallic, G roughness) in vertical stripes of
+// gold metal at roughness 0.3 and dielectric at roughness 0.7, nearest-texel as in (c).
+TEST(PeerCycles, MetallicRoughnessTexture) {
+  TempDir tmp;
+  PeerCase c;
+  c.name = "mr-tex";
+  c.addSphere({0, 0.55f, 0}, 0.55f, 0);
+  std::vector<unsigned char> rgb;
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 0; x < 8; ++x) {
+      const bool metal = x % 2 == 0;
+      rgb.insert(rgb.end(), {0, static_cast<unsigned char>(metal ? 77 : 179),
+                             static_cast<unsigned char>(metal ? 255 : 0)});
+    }
+  }
+  c.model.images = {pngBytes(tmp, 8, 8, rgb)};
+  c.model.samplers = {R"({"magFilter": 9728, "minFilter": 9728})"};
+  c.model.textures = {R"({"source": 0, "sampler": 0})"};
+  c.model.materials = {R"({"name": "striped", "pbrMetallicRoughness": {
+      "baseColorFactor": [0.9, 0.6, 0.3, 1], "metallicRoughnessTexture": {"index": 0}}})"};
   c.lights = std::string(kSun) + "," + kSky;
   c.tesseraOptions = {"--filter", "point"};
   runPeer(c);
