@@ -32,12 +32,21 @@ class EmbreeQuery : public mat::SceneQuery {
   uint32_t& rays_;
 };
 
-// Shadow ray of a next-event sample, shortened at the light end by a relative epsilon.
+// Shadow ray of a next-event sample, shortened at the light end by a relative epsilon. Towards a
+// point on an emissive surface the ray is aimed from the offset origin, which may lie nearer the
+// emitter than the hit point by more than that epsilon: measured from the hit point, the segment
+// would reach the emitter's own surface and count the light as occluded by itself.
 Ray shadowRay(const SurfaceHit& hit, const LightSample& ls) {
   Ray r;
   r.origin = offsetRayOrigin(hit.position, hit.geometricNormal, ls.direction);
   r.direction = ls.direction;
   r.tMax = std::isinf(ls.distance) ? ls.distance : ls.distance * (1.0f - 1e-4f);
+  if (!ls.delta && !std::isinf(ls.distance)) {
+    const glm::vec3 d = hit.position + ls.distance * ls.direction - r.origin;
+    const float length = glm::length(d);
+    r.direction = d / length;
+    r.tMax = length * (1.0f - 1e-4f);
+  }
   return r;
 }
 
