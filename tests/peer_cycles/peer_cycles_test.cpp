@@ -412,11 +412,8 @@ TEST(PeerCycles, MetallicRoughnessTexture) {
 
 // (d) Emission (emissiveFactor x KHR_materials_emissive_strength) lighting the floor under a
 // dim sky; the emitter's base colour is black, so its BSDFs barely matter and the whole floor
-// is compared. Disabled: Tessera's next-event shadow rays towards emissive triangles are
-// blocked by the emitter itself when the origin offset exceeds the ray's shortening (shadowRay
-// in renderer/src/render/path_integrator.cpp), so the floor is up to 15 % too dark here
-// (docs/peer-cycles.md). Enable it with the fix.
-TEST(PeerCycles, DISABLED_Emissive) {
+// is compared: next-event estimation towards emissive triangles against Cycles' light sampling.
+TEST(PeerCycles, Emissive) {
   PeerCase c;
   c.name = "emissive";
   c.addSphere({0, 0.55f, 0}, 0.55f, 0);
