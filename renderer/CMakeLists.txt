@@ -25,6 +25,7 @@ add_library(tessera_renderer STATIC
   src/scene/material_parser.cpp
   src/scene/gltf_scene_import.cpp
   src/scene/scene_builder.cpp
+  src/scene/scene_emitters.cpp
   src/scene/scene_parser.cpp
   src/scene/shape_types.cpp
   src/scene/texture_types.cpp
