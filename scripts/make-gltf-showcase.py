@@ -84,7 +84,7 @@ def uv_grid_texture(size=128, cells=4):
 
 def brushed_metal_texture(size=128):
     """metallicRoughness: B = 1 (metal); G = roughness in bands along v, brushed along u."""
-    bands = [0.12, 0.5, 0.12, 0.5, 0.12, 0.5, 0.12, 0.5]
+    bands = [0.42, 0.85, 0.42, 0.85, 0.42, 0.85, 0.42, 0.85]
 
     def pixel(x, y):
         band = bands[y * len(bands) // size]
@@ -312,7 +312,7 @@ def add_materials(g):
             "baseColorFactor": [0.7, 0.04, 0.03, 1], "metallicFactor": 0,
             "roughnessFactor": 0.55},
          "extensions": {"KHR_materials_clearcoat": {
-             "clearcoatFactor": 1.0, "clearcoatRoughnessFactor": 0.08}}},
+             "clearcoatFactor": 1.0, "clearcoatRoughnessFactor": 0.15}}},
         {"name": "glass", "pbrMetallicRoughness": {
             "baseColorFactor": [0.92, 0.97, 1.0, 1], "metallicFactor": 0,
             "roughnessFactor": 0},
@@ -332,27 +332,27 @@ def add_materials(g):
              "roughnessFactor": 0.6}},
         {"name": "glowing-sign", "emissiveFactor": [1, 1, 1],
          "emissiveTexture": {"index": sign},
-         "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 6.0}},
+         "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 3.0}},
          "pbrMetallicRoughness": {"baseColorFactor": [0.02, 0.02, 0.02, 1],
                                   "metallicFactor": 0, "roughnessFactor": 0.4}},
         {"name": "gold-pebble", "pbrMetallicRoughness": {
             "baseColorFactor": [1.0, 0.76, 0.33, 1], "metallicFactor": 1,
-            "roughnessFactor": 0.3}},
+            "roughnessFactor": 0.45}},
     ]
     return {spec["name"]: g.add("materials", spec) for spec in specs}
 
 
 def add_lights(g, roots):
-    sun_lux = 2.6 * LUMINOUS_EFFICACY
-    spot_cd = 60.0 * LUMINOUS_EFFICACY
+    sun_lux = 1.5 * LUMINOUS_EFFICACY
+    spot_cd = 12.0 * LUMINOUS_EFFICACY
     g.gltf["extensions"] = {"KHR_lights_punctual": {"lights": [
         {"name": "sun", "type": "directional", "color": [1.0, 0.95, 0.86],
          "intensity": sun_lux},
-        {"name": "spot", "type": "spot", "color": [0.85, 0.9, 1.0], "intensity": spot_cd,
-         "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.45}}]}}
+        {"name": "spot", "type": "spot", "color": [1.0, 0.85, 0.7], "intensity": spot_cd,
+         "spot": {"innerConeAngle": 0.35, "outerConeAngle": 0.75}}]}}
     roots.append(g.node("sun", matrix=look_at_matrix([-5.0, 3.8, 1.6], [0, 0, 0]),
                         extensions={"KHR_lights_punctual": {"light": 0}}))
-    roots.append(g.node("spot", matrix=look_at_matrix([3.5, 3.5, 2.5], [1.2, 0.5, -0.3]),
+    roots.append(g.node("spot", matrix=look_at_matrix([3.2, 3.2, 2.8], [0.8, 0.4, 0.0]),
                         extensions={"KHR_lights_punctual": {"light": 1}}))
 
 
