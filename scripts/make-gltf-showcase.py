@@ -343,6 +343,8 @@ def add_materials(g):
 
 
 def add_lights(g, roots):
+    """A sun from the left (its cut-out shadow of the screen falls on the floor) and a warm spot
+    from the front right; intensities in lux and candela, 683 lm/W from Tessera's W/m², W/sr."""
     sun_lux = 1.5 * LUMINOUS_EFFICACY
     spot_cd = 12.0 * LUMINOUS_EFFICACY
     g.gltf["extensions"] = {"KHR_lights_punctual": {"lights": [
@@ -357,6 +359,8 @@ def add_lights(g, roots):
 
 
 def build():
+    """The showcase's nodes: one mesh per material, sharing the sphere's accessors; the pebbles
+    are one mesh placed by seven nodes (instanced)."""
     g = GlbBuilder()
     mat = add_materials(g)
     sphere, box, square = g.geometry(uv_sphere()), g.geometry(cube()), g.geometry(quad())
