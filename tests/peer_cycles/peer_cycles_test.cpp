@@ -29,6 +29,8 @@
 #include <string>
 #include <vector>
 
+#include <glm/gtc/quaternion.hpp>
+
 #include "peer_models.h"
 #include "test_support.h"
 
@@ -76,12 +78,12 @@ ExrImage readExr(const std::string& path) {
   return image;
 }
 
-// Encodes 8-bit RGB texels (row-major) as PNG bytes.
+// Encodes 8-bit RGB (or, with channels 4, RGBA) texels (row-major) as PNG bytes.
 std::vector<unsigned char> pngBytes(const TempDir& dir, int w, int h,
-                                    const std::vector<unsigned char>& rgb) {
+                                    const std::vector<unsigned char>& rgb, int channels = 3) {
   const std::string path = dir.file("encode.png");
   auto out = OIIO::ImageOutput::create(path);
-  EXPECT_TRUE(out && out->open(path, OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8)));
+  EXPECT_TRUE(out && out->open(path, OIIO::ImageSpec(w, h, channels, OIIO::TypeDesc::UINT8)));
   EXPECT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, rgb.data()));
   out->close();
   std::ifstream in(path, std::ios::binary);
@@ -96,6 +98,13 @@ std::string blender() {
 
 bool haveBlender() {
   return std::system(("command -v '" + blender() + "' >/dev/null 2>&1").c_str()) == 0;
+}
+
+// Both renderers' seed: $TESSERA_PEER_CYCLES_SEED, else 1 (another seed checks that a
+// difference near the tolerance is noise).
+std::string seed() {
+  const char* value = std::getenv("TESSERA_PEER_CYCLES_SEED");
+  return value && *value ? value : "1";
 }
 
 // Where the test's files go: a temporary folder, or $TESSERA_PEER_CYCLES_KEEP/<model> when set
@@ -128,7 +137,16 @@ struct PeerCase {
   // (0: the whole floor): the light a sphere reflects onto the floor differs as its BSDF
   // does, and falls off as (radius / distance)^3.
   float floorClearance = 4.0f;
+  // Only floor points with z at least this are compared (the pixel centre's point on the floor).
+  float floorMinZ = -1e30f;
   std::vector<std::string> tesseraOptions;  // extra `tessera render` options
+  std::vector<std::string> cyclesOptions;   // extra render_cycles.py options
+  // The camera and the KHR_lights_punctual lights come from model.glb in both renderers (the
+  // scene's `camera: {gltf}` and the shape's `import_lights`; Blender's importer for Cycles).
+  bool gltfCameraAndLights = false;
+  int maxDepth = kMaxDepth;
+  // The object is the same model in both renderers (Lambert), so its pixels are compared too.
+  bool objectIsLambert = false;
 
   void addSphere(const glm::vec3& centre, float radius, int material) {
     model.primitives.push_back(uvSphere(centre, radius, material));
@@ -140,18 +158,22 @@ struct PeerCase {
 std::string sceneJson(const PeerCase& c) {
   std::string materials =
       R"("floor": {"type": "diffuse", "base_color": )" + std::to_string(kFloorAlbedo) + "}";
-  std::string model = R"({"type": "mesh", "file": "model.glb"})";
+  const std::string lights = c.gltfCameraAndLights ? R"(, "import_lights": true)" : "";
+  std::string model = R"({"type": "mesh", "file": "model.glb")" + lights + "}";
   if (!c.lambertOverride.empty()) {
     materials += R"(, "object": {"type": "diffuse", "base_color": )" + c.lambertOverride + "}";
-    model = R"({"type": "mesh", "file": "model.glb", "material": "object"})";
+    model = R"({"type": "mesh", "file": "model.glb", "material": "object")" + lights + "}";
   }
+  const std::string view = c.gltfCameraAndLights
+                               ? R"("gltf": "model.glb")"
+                               : R"("position": )" + vec(kEye) + R"(, "look_at": )" + vec(kTarget) +
+                                     R"(, "up": [0, 1, 0], "fov_y": )" + std::to_string(kFovY);
   return R"({
-  "camera": {"position": )" +
-         vec(kEye) + R"(, "look_at": )" + vec(kTarget) + R"(, "up": [0, 1, 0], "fov_y": )" +
-         std::to_string(kFovY) + R"(, "resolution": [)" + std::to_string(kWidth) + ", " +
-         std::to_string(kHeight) + R"(]},
+  "camera": {)" +
+         view + R"(, "resolution": [)" + std::to_string(kWidth) + ", " + std::to_string(kHeight) +
+         R"(]},
   "render": {"max_depth": )" +
-         std::to_string(kMaxDepth) + R"(},
+         std::to_string(c.maxDepth) + R"(},
   "output": {"aovs": ["beauty", "albedo", "depth"]},
   "materials": {)" +
          materials + R"(},
@@ -247,16 +269,17 @@ void renderBoth(const PeerCase& c, const std::string& dir) {
   const std::string scene = dir + "/scene.json";
   std::ofstream(scene) << sceneJson(c);
   std::vector<std::string> args = {
-      "render", scene, "-o",     dir + "/tessera.exr", "--spp", std::to_string(kTesseraSpp),
-      "--seed", "1",   "--quiet"};
+      "render", scene,  "-o",     dir + "/tessera.exr", "--spp", std::to_string(kTesseraSpp),
+      "--seed", seed(), "--quiet"};
   args.insert(args.end(), c.tesseraOptions.begin(), c.tesseraOptions.end());
   const CommandResult t = runTessera(args);
   ASSERT_EQ(t.exitCode, 0) << t.output;
-  const std::string cycles =
-      "'" + blender() + "' -b --factory-startup --python-exit-code 1 --python '" +
-      std::string(TESSERA_SOURCE_DIR) + "/tests/peer_cycles/render_cycles.py' -- '" + scene +
-      "' '" + dir + "/cycles.exr' --spp " + std::to_string(kCyclesSpp) + " --seed 1 > '" + dir +
-      "/blender.log' 2>&1";
+  std::string cycles = "'" + blender() + "' -b --factory-startup --python-exit-code 1 --python '" +
+                       std::string(TESSERA_SOURCE_DIR) +
+                       "/tests/peer_cycles/render_cycles.py' -- '" + scene + "' '" + dir +
+                       "/cycles.exr' --spp " + std::to_string(kCyclesSpp) + " --seed " + seed();
+  for (const std::string& option : c.cyclesOptions) cycles += " " + option;
+  cycles += " > '" + dir + "/blender.log' 2>&1";
   ASSERT_EQ(std::system(cycles.c_str()), 0) << "blender failed, see " << dir << "/blender.log";
 }
 
@@ -284,7 +307,7 @@ void runPeer(const PeerCase& c) {
                ours.at(p, "albedo.B") == kFloorAlbedo) {
       // Every sample hit the floor (the objects have other albedos).
       const bool below = floorPoint(p % kWidth, p / kWidth, onFloor);
-      bool clear = below;
+      bool clear = below && onFloor.z >= c.floorMinZ;
       for (const glm::vec4& s : c.spheres) {
         if (!below) break;
         const float d = glm::length(glm::vec2(onFloor.x - s.x, onFloor.z - s.z));
@@ -304,7 +327,7 @@ void runPeer(const PeerCase& c) {
   ASSERT_GT(floor.size(), 1000u);
   expectWithinNoise(c.name, skyStats);
   expectWithinNoise(c.name, floorStats);
-  if (!c.lambertOverride.empty()) expectWithinNoise(c.name, objectStats);
+  if (!c.lambertOverride.empty() || c.objectIsLambert) expectWithinNoise(c.name, objectStats);
   for (int ch = 0; ch < 3; ++ch) {
     EXPECT_LT(std::abs(image.meanDiff[ch]), kMeanColourTolerance * image.cycles[ch])
         << c.name << " mean colour, channel " << ch << ": Tessera " << image.tessera[ch]
@@ -424,6 +447,169 @@ TEST(PeerCycles, Emissive) {
   c.model.extensionsUsed = {"KHR_materials_emissive_strength"};
   c.lights = R"({"type": "environment", "radiance": [0.05, 0.06, 0.08]})";
   c.floorClearance = 0.0f;
+  runPeer(c);
+}
+
+// A glTF node rotation (quaternion x, y, z, w) turning the node's -Z towards `forward`, with its
+// +Y as near the world's +Y as possible: how a glTF camera or light is aimed.
+std::string aimRotation(const glm::vec3& forward) {
+  const glm::vec3 back = -glm::normalize(forward);
+  const glm::vec3 hint = std::abs(back.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+  const glm::vec3 right = glm::normalize(glm::cross(hint, back));
+  const glm::quat q = glm::quat_cast(glm::mat3(right, glm::cross(back, right), back));
+  return "[" + std::to_string(q.x) + ", " + std::to_string(q.y) + ", " + std::to_string(q.z) +
+         ", " + std::to_string(q.w) + "]";
+}
+
+// (f) The camera and the lights read from the glTF by both renderers: a perspective camera at
+// the test's view, a directional light in lux and a point light in candela
+// (KHR_lights_punctual), which Tessera converts with 683 lm/W (docs/gltf.md, "Units") and
+// Blender's importer with its PBR_WATTS_TO_LUMENS = 683; the sphere is Lambertian in both, so
+// every region is compared. The point light is far (8.6 units from the floor's centre): Blender's
+// importer leaves a new light's radius at its 0.25 default, and Cycles' disk of radius r then
+// gives d^2 / (d^2 + r^2) of the point's irradiance, 0.1 % there (of the point light's share).
+TEST(PeerCycles, GltfCameraAndLights) {
+  PeerCase c;
+  c.name = "gltf-lights";
+  c.addSphere({0, 0.55f, 0}, 0.55f, 0);
+  c.model.materials = {kOrange};
+  c.model.cameras = {R"({"type": "perspective", "perspective": {"yfov": )" +
+                     std::to_string(glm::radians(kFovY)) +
+                     R"(, "aspectRatio": 1.3333333, "znear": 0.01}})"};
+  c.model.punctualLights = {R"({"type": "directional", "intensity": )" +
+                                std::to_string(683.0 * 2.4) +
+                                R"(, "color": [1, 0.9583333, 0.875]})",
+                            R"({"type": "point", "intensity": )" + std::to_string(683.0 * 60.0) +
+                                R"(, "color": [1, 0.9, 0.8]})"};
+  c.model.extensionsUsed = {"KHR_lights_punctual"};
+  c.model.extraNodes = {
+      R"({"camera": 0, "translation": )" + vec(kEye) + R"(, "rotation": )" +
+          aimRotation(kTarget - kEye) + "}",
+      R"({"extensions": {"KHR_lights_punctual": {"light": 0}}, "rotation": )" +
+          aimRotation({-0.35f, -0.8f, -0.5f}) + "}",
+      R"({"extensions": {"KHR_lights_punctual": {"light": 1}}, "translation": [3, 7, 4]})"};
+  c.gltfCameraAndLights = true;
+  c.lights = kSky;
+  c.lambertOverride = "[0.8, 0.35, 0.2]";
+  c.floorClearance = 0.0f;
+  runPeer(c);
+}
+
+// (g) alphaMode MASK: a horizontal grey quad above the floor whose base colour texture's alpha
+// is a sharp pattern (stripes of 0 and 255, nearest-texel in both), casting a striped shadow.
+// Tessera removes the masked-out hits for every ray (docs/gltf.md, "How alpha is applied");
+// Blender's importer sets blend_method CLIP (an EEVEE setting) and links the texture's alpha to
+// the Principled BSDF's Alpha, which Cycles renders as transparency: binary here, so the same
+// cut-out. Direct lighting only (max_depth 1, Cycles 0 bounces; transparent bounces are
+// counted apart in Cycles): the floor, seen through and around the quad, lit by the sun and
+// the sky both partly blocked by the quad, is then the same model and compared whole.
+TEST(PeerCycles, AlphaMask) {
+  TempDir tmp;
+  PeerCase c;
+  c.name = "alpha-mask";
+  c.model.primitives = {horizontalQuad(0.9f, 0.6f, 0)};
+  std::vector<unsigned char> rgba;
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 0; x < 8; ++x) {
+      const bool solid = x % 3 == 0 || y == 2;
+      rgba.insert(rgba.end(), {150, 150, 150, static_cast<unsigned char>(solid ? 255 : 0)});
+    }
+  }
+  c.model.images = {pngBytes(tmp, 8, 8, rgba, 4)};
+  c.model.samplers = {R"({"magFilter": 9728, "minFilter": 9728})"};
+  c.model.textures = {R"({"source": 0, "sampler": 0})"};
+  c.model.materials = {R"({"name": "stencil", "alphaMode": "MASK", "doubleSided": true,
+      "pbrMetallicRoughness": {"baseColorTexture": {"index": 0},
+      "metallicFactor": 0, "roughnessFactor": 1}})"};
+  c.lights =
+      std::string(
+          R"({"type": "directional", "direction": [0.2, -0.7, 0.6], "irradiance": [2.4, 2.3, 2.1]})") +
+      "," + kSky;
+  c.maxDepth = 1;
+  c.floorClearance = 0.0f;
+  c.tesseraOptions = {"--filter", "point"};
+  runPeer(c);
+}
+
+// (h) A tangent-space normal map (linear PNG, OpenGL +Y green, nearest-texel) on a sphere
+// without TANGENT: Tessera generates MikkTSpace-style per-vertex tangents, Blender's importer
+// links a Normal Map node in tangent space, whose tangents Cycles takes from MikkTSpace. The
+// texels tilt the normal by 24 degrees in four directions (+-tangent x +-bitangent), so a
+// wrong handedness or green convention shows. The material is Lambert in both: Tessera's
+// principled material with metallic 0 and KHR_materials_specular factor 0 is exactly Lambert,
+// and render_cycles.py's --lambert-principled swaps each imported Principled BSDF for a Diffuse
+// BSDF of roughness 0 with the same base colour and Normal input; every region is compared.
+TEST(PeerCycles, NormalMap) {
+  TempDir tmp;
+  PeerCase c;
+  c.name = "normal-map";
+  c.addSphere({0, 0.55f, 0}, 0.55f, 0);
+  std::vector<unsigned char> rgb;
+  for (int y = 0; y < 8; ++y) {
+    for (int x = 0; x < 8; ++x) {
+      const glm::vec3 n =
+          glm::normalize(glm::vec3(x % 2 ? 0.32f : -0.32f, y % 2 ? 0.32f : -0.32f, 1.0f));
+      for (int i = 0; i < 3; ++i) {
+        rgb.push_back(static_cast<unsigned char>(std::lround((n[i] * 0.5f + 0.5f) * 255.0f)));
+      }
+    }
+  }
+  c.model.images = {pngBytes(tmp, 8, 8, rgb)};
+  c.model.samplers = {R"({"magFilter": 9728, "minFilter": 9728})"};
+  c.model.textures = {R"({"source": 0, "sampler": 0})"};
+  c.model.materials = {R"({"name": "bumpy", "normalTexture": {"index": 0},
+      "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.35, 0.2, 1],
+      "metallicFactor": 0, "roughnessFactor": 1},
+      "extensions": {"KHR_materials_specular": {"specularFactor": 0}}})"};
+  c.model.extensionsUsed = {"KHR_materials_specular"};
+  c.lights = std::string(kSun) + "," + kSky;
+  c.floorClearance = 0.0f;
+  c.objectIsLambert = true;
+  c.tesseraOptions = {"--filter", "point"};
+  c.cyclesOptions = {"--lambert-principled"};
+  runPeer(c);
+}
+
+// (i) An emissive texture (sRGB, nearest-texel) times emissiveFactor x
+// KHR_materials_emissive_strength on a black upright panel facing the camera, standing on the
+// floor it lights, under a dim sky. Tessera's area lights are one-sided (the front emits) and
+// Cycles' mesh emission two-sided: the floor behind the panel (z < 0) sees its back, so only
+// floor points at least 0.25 in front of it are compared (a pixel's footprint on the floor is
+// ~0.15 deep there), and the back stays out of view.
+// Tessera evaluates the texture where next-event estimation samples the panel (docs/gltf.md),
+// Cycles through the importer's Emission input. Direct lighting only, so the floor is the same
+// model and compared whole. The factor is grey: Blender 3.4's importer puts a grey factor into
+// the Emission Strength, but links a coloured one's Multiply node by its disabled float output
+// (`outputs[0]`, io_scene_gltf2 gltf2_blender_pbrMetallicRoughness.py `emission`), so a
+// textured emitter with a coloured factor emits nothing in Blender (docs/peer-cycles.md).
+TEST(PeerCycles, EmissiveTexture) {
+  TempDir tmp;
+  PeerCase c;
+  c.name = "emissive-tex";
+  c.model.primitives = {verticalQuad({0, 0.55f, 0}, 0.5f, 0)};
+  c.floorMinZ = 0.25f;
+  std::vector<unsigned char> rgb;
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 4; ++x) {
+      const bool warm = x < 2;
+      const bool bright = (x + y) % 2 == 0;
+      rgb.insert(rgb.end(), {static_cast<unsigned char>(warm ? 255 : 60),
+                             static_cast<unsigned char>(bright ? 200 : 90),
+                             static_cast<unsigned char>(warm ? 40 : 255)});
+    }
+  }
+  c.model.images = {pngBytes(tmp, 4, 4, rgb)};
+  c.model.samplers = {R"({"magFilter": 9728, "minFilter": 9728})"};
+  c.model.textures = {R"({"source": 0, "sampler": 0})"};
+  c.model.materials = {R"({"name": "panel", "pbrMetallicRoughness": {
+      "baseColorFactor": [0, 0, 0, 1], "metallicFactor": 0, "roughnessFactor": 1},
+      "emissiveTexture": {"index": 0}, "emissiveFactor": [0.9, 0.9, 0.9],
+      "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 4}}})"};
+  c.model.extensionsUsed = {"KHR_materials_emissive_strength"};
+  c.lights = R"({"type": "environment", "radiance": [0.05, 0.06, 0.08]})";
+  c.maxDepth = 1;
+  c.floorClearance = 0.0f;
+  c.tesseraOptions = {"--filter", "point"};
   runPeer(c);
 }
 

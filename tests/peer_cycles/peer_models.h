@@ -51,6 +51,32 @@ inline PeerPrimitive uvSphere(const glm::vec3& centre, float radius, int materia
   return p;
 }
 
+// A horizontal square of side 2 * halfSize at height y, facing +Y, UVs 0..1 (u along +X, v
+// along +Z).
+inline PeerPrimitive horizontalQuad(float y, float halfSize, int material) {
+  PeerPrimitive p;
+  p.material = material;
+  const float s = halfSize;
+  p.positions = {-s, y, -s, -s, y, s, s, y, s, s, y, -s};
+  p.normals = {0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0};
+  p.uvs = {0, 0, 0, 1, 1, 1, 1, 0};
+  p.indices = {0, 1, 2, 0, 2, 3};
+  return p;
+}
+
+// A vertical square of side 2 * halfSize centred at `centre`, facing +Z, UVs 0..1 (u along +X,
+// v downwards: the image upright seen from the front).
+inline PeerPrimitive verticalQuad(const glm::vec3& centre, float halfSize, int material) {
+  PeerPrimitive p;
+  p.material = material;
+  const float s = halfSize, x = centre.x, y = centre.y, z = centre.z;
+  p.positions = {x - s, y - s, z, x + s, y - s, z, x + s, y + s, z, x - s, y + s, z};
+  p.normals = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+  p.uvs = {0, 1, 1, 1, 1, 0, 0, 0};
+  p.indices = {0, 1, 2, 0, 2, 3};
+  return p;
+}
+
 // A square floor in the plane y = 0, side 2 * halfSize, facing +Y.
 inline PeerPrimitive floorQuad(float halfSize, int material) {
   PeerPrimitive p;
@@ -64,7 +90,8 @@ inline PeerPrimitive floorQuad(float halfSize, int material) {
 }
 
 // A glTF model: primitives, the JSON objects of its materials and textures, and encoded
-// images stored in the GLB's binary chunk.
+// images stored in the GLB's binary chunk; optionally camera and light nodes (each node's JSON,
+// placed after the mesh nodes) with their `cameras` and `KHR_lights_punctual` lights.
 struct PeerModel {
   std::vector<PeerPrimitive> primitives;
   std::vector<std::string> materials;
@@ -72,6 +99,9 @@ struct PeerModel {
   std::vector<std::string> samplers;
   std::vector<std::vector<unsigned char>> images;
   std::vector<std::string> extensionsUsed;
+  std::vector<std::string> extraNodes;
+  std::vector<std::string> cameras;
+  std::vector<std::string> punctualLights;
 
   // Writes the model as a binary glTF at `path`.
   void writeGlb(const std::string& path) const {
@@ -104,6 +134,7 @@ struct PeerModel {
                        R"(, "material": )" + std::to_string(p.material) + "}]}");
       nodes.push_back(R"({"mesh": )" + std::to_string(meshes.size() - 1) + "}");
     }
+    nodes.insert(nodes.end(), extraNodes.begin(), extraNodes.end());
     std::vector<std::string> images;
     for (const auto& bytes : this->images) {
       const size_t view = addView(w.put(bytes), bytes.size());
@@ -119,6 +150,11 @@ struct PeerModel {
     if (!textures.empty()) json += ", \"textures\": [" + join(textures) + "]";
     if (!samplers.empty()) json += ", \"samplers\": [" + join(samplers) + "]";
     if (!images.empty()) json += ", \"images\": [" + join(images) + "]";
+    if (!cameras.empty()) json += ", \"cameras\": [" + join(cameras) + "]";
+    if (!punctualLights.empty()) {
+      json +=
+          R"(, "extensions": {"KHR_lights_punctual": {"lights": [)" + join(punctualLights) + "]}}";
+    }
     if (!extensionsUsed.empty()) {
       std::vector<std::string> quoted;
       for (const std::string& e : extensionsUsed) quoted.push_back("\"" + e + "\"");

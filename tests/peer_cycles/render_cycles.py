@@ -58,6 +58,10 @@ def parse_arguments():
     parser.add_argument("--seed", type=int, default=0, help="Cycles seed")
     parser.add_argument("--threads", type=int, default=0,
                         help="render threads, 0 = all cores")
+    parser.add_argument("--lambert-principled", action="store_true",
+                        help="replace each imported Principled BSDF by a "
+                        "Diffuse BSDF (Lambert) with its base colour and "
+                        "normal")
     return parser.parse_args(argv)
 
 
@@ -116,6 +120,36 @@ def lambert_material(name, base_color):
     return material
 
 
+def lambert_from_principled(objects):
+    """Swap each imported Principled BSDF for a Lambertian Diffuse BSDF.
+
+    The Diffuse BSDF (roughness 0) takes the Principled node's Base Color
+    and Normal inputs, links included (the importer's texture and Normal Map
+    nodes), and feeds the material output in its place.
+    """
+    for obj in objects:
+        for slot in getattr(obj, "material_slots", []):
+            if slot.material is None or not slot.material.use_nodes:
+                continue
+            tree = slot.material.node_tree
+            for node in list(tree.nodes):
+                if node.type != "BSDF_PRINCIPLED":
+                    continue
+                diffuse = tree.nodes.new("ShaderNodeBsdfDiffuse")
+                diffuse.inputs["Roughness"].default_value = 0.0
+                for name in ("Color", "Normal"):
+                    source = node.inputs["Base Color" if name == "Color"
+                                         else name]
+                    if name == "Color":
+                        diffuse.inputs[name].default_value = \
+                            source.default_value
+                    for link in source.links:
+                        tree.links.new(link.from_socket, diffuse.inputs[name])
+                for link in list(node.outputs["BSDF"].links):
+                    tree.links.new(diffuse.outputs["BSDF"], link.to_socket)
+                tree.nodes.remove(node)
+
+
 def use_multiscatter_ggx(objects):
     """Switch the imported Principled BSDFs to multiple-scattering GGX."""
     for obj in objects:
@@ -127,15 +161,30 @@ def use_multiscatter_ggx(objects):
                     node.distribution = "MULTI_GGX"
 
 
-def add_shapes(scene, base_dir):
-    """Import every glTF mesh shape, applying diffuse material overrides."""
+def add_shapes(scene, base_dir, args):
+    """Import every glTF mesh shape, applying diffuse material overrides.
+
+    The file's lights are kept when the shape has Tessera's `import_lights`
+    (converted by Blender's importer, as they come), its cameras when the
+    scene's camera names this file (`camera.gltf`); otherwise both are
+    removed, as Tessera ignores them.
+    """
     materials = scene.get("materials", {})
+    camera_file = scene.get("camera", {}).get("gltf")
     for index, shape in enumerate(scene.get("shapes", [])):
         if shape.get("type") != "mesh" or "transform" in shape:
             raise ValueError(
                 "shapes[%d]: only mesh shapes without a transform" % index)
         objects = import_gltf(os.path.join(base_dir, shape["file"]))
+        for obj in list(objects):
+            keep = (obj.type == "LIGHT" and shape.get("import_lights")) or \
+                (obj.type == "CAMERA" and camera_file == shape["file"])
+            if obj.type in ("LIGHT", "CAMERA") and not keep:
+                objects.remove(obj)
+                bpy.data.objects.remove(obj, do_unlink=True)
         if "material" not in shape:
+            if args.lambert_principled:
+                lambert_from_principled(objects)
             use_multiscatter_ggx(objects)
             continue
         desc = materials[shape["material"]]
@@ -150,8 +199,29 @@ def add_shapes(scene, base_dir):
                 obj.data.materials.append(override)
 
 
+def set_resolution(scene, camera):
+    """The image size of the Tessera camera's `resolution`."""
+    width, height = camera.get("resolution", [640, 480])
+    scene.render.resolution_x = int(width)
+    scene.render.resolution_y = int(height)
+    scene.render.resolution_percentage = 100
+    scene.render.pixel_aspect_x = scene.render.pixel_aspect_y = 1.0
+
+
 def add_camera(scene, camera):
-    """A perspective camera with Tessera's vertical field of view."""
+    """A perspective camera with Tessera's vertical field of view.
+
+    With `gltf` the camera is the one Blender's importer made from that
+    file (vertical fit, its yfov as angle_y), as Tessera reads it.
+    """
+    set_resolution(scene, camera)
+    if "gltf" in camera:
+        cameras = [obj for obj in bpy.data.objects if obj.type == "CAMERA"]
+        if len(cameras) != 1:
+            raise ValueError("camera.gltf: expected one imported camera")
+        cameras[0].data.clip_start = 1e-3
+        scene.camera = cameras[0]
+        return
     data = bpy.data.cameras.new("camera")
     data.sensor_fit = "VERTICAL"
     data.angle_y = math.radians(float(camera.get("fov_y", 40.0)))
@@ -170,11 +240,6 @@ def add_camera(scene, camera):
     translation = mathutils.Matrix.Translation(position)
     obj.matrix_world = translation @ rotation.to_4x4()
     scene.camera = obj
-    width, height = camera.get("resolution", [640, 480])
-    scene.render.resolution_x = int(width)
-    scene.render.resolution_y = int(height)
-    scene.render.resolution_percentage = 100
-    scene.render.pixel_aspect_x = scene.render.pixel_aspect_y = 1.0
 
 
 def add_light(scene, index, desc):
@@ -240,7 +305,8 @@ def configure_cycles(scene, args, max_depth):
     cycles.diffuse_bounces = bounces
     cycles.glossy_bounces = bounces
     cycles.transmission_bounces = bounces
-    cycles.transparent_max_bounces = bounces
+    # Tessera's alpha cut-outs and stochastic transparency are not bounces.
+    cycles.transparent_max_bounces = 64
     cycles.volume_bounces = 0
     for layer in scene.view_layers:
         layer.cycles.use_denoising = False
@@ -266,7 +332,7 @@ def main():
         desc = json.load(file)
     scene = bpy.context.scene
     clear_scene()
-    add_shapes(desc, os.path.dirname(os.path.abspath(args.scene)))
+    add_shapes(desc, os.path.dirname(os.path.abspath(args.scene)), args)
     add_camera(scene, desc.get("camera", {}))
     lights = desc.get("lights", [])
     for index, light in enumerate(lights):
