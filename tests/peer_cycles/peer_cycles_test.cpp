@@ -582,9 +582,10 @@ TEST(PeerCycles, NormalMap) {
 // the Emission Strength, but links a coloured one's Multiply node by its disabled float output
 // (`outputs[0]`, io_scene_gltf2 gltf2_blender_pbrMetallicRoughness.py `emission`), so a
 // textured emitter with a coloured factor emits nothing in Blender (docs/peer-cycles.md).
-// Disabled: Tessera's floor disagrees with Cycles and with the closed form (docs/peer-cycles.md,
-// "The emissive texture case"); enable it with the fix.
-TEST(PeerCycles, DISABLED_EmissiveTexture) {
+// The panel's triangulation matters to Cycles 3.4, not to Tessera: split along the other
+// diagonal, Cycles' floor is 3.6 % too red and 3.0 % too little blue against the closed form
+// (docs/peer-cycles.md, "The emissive texture case"), Tessera's within 0.3 % in both splits.
+TEST(PeerCycles, EmissiveTexture) {
   TempDir tmp;
   PeerCase c;
   c.name = "emissive-tex";

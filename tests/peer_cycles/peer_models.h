@@ -65,7 +65,8 @@ inline PeerPrimitive horizontalQuad(float y, float halfSize, int material) {
 }
 
 // A vertical square of side 2 * halfSize centred at `centre`, facing +Z, UVs 0..1 (u along +X,
-// v downwards: the image upright seen from the front).
+// v downwards: the image upright seen from the front), split along its top-left to bottom-right
+// diagonal (Cycles 3.4 mis-weights an emission texture over the other split, docs/peer-cycles.md).
 inline PeerPrimitive verticalQuad(const glm::vec3& centre, float halfSize, int material) {
   PeerPrimitive p;
   p.material = material;
@@ -73,7 +74,7 @@ inline PeerPrimitive verticalQuad(const glm::vec3& centre, float halfSize, int m
   p.positions = {x - s, y - s, z, x + s, y - s, z, x + s, y + s, z, x - s, y + s, z};
   p.normals = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
   p.uvs = {0, 1, 1, 1, 1, 0, 0, 0};
-  p.indices = {0, 1, 2, 0, 2, 3};
+  p.indices = {0, 1, 3, 1, 2, 3};
   return p;
 }
 
