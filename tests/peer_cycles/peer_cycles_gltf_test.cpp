@@ -97,7 +97,10 @@ TEST(PeerCycles, AlphaMask) {
 // wrong handedness or green convention shows. The material is Lambert in both: Tessera's
 // principled material with metallic 0 and KHR_materials_specular factor 0 is exactly Lambert,
 // and render_cycles.py's --lambert-principled swaps each imported Principled BSDF for a Diffuse
-// BSDF of roughness 0 with the same base colour and Normal input; every region is compared.
+// BSDF of roughness 0 with the same base colour and Normal input. The sphere is compared, and
+// the floor beyond 4 radii: nearer, the light the sphere reflects onto it differs by ~0.15 %
+// (z 3 to 5, systematic across seeds), the two renderers' treatment of shading normals bent
+// away from the light or the viewer at grazing angles (docs/peer-cycles.md).
 TEST(PeerCycles, NormalMap) {
   TempDir tmp;
   PeerCase c;
@@ -122,8 +125,7 @@ TEST(PeerCycles, NormalMap) {
       "extensions": {"KHR_materials_specular": {"specularFactor": 0}}})"};
   c.model.extensionsUsed = {"KHR_materials_specular"};
   c.lights = std::string(kSun) + "," + kSky;
-  c.floorClearance = 0.0f;
-  c.objectIsLambert = true;
+    c.objectIsLambert = true;
   c.tesseraOptions = {"--filter", "point"};
   c.cyclesOptions = {"--lambert-principled"};
   runPeer(c);
