@@ -10,15 +10,23 @@ SCENE.json is the Tessera scene the test renders with `tessera render`
 same scene in Blender:
 
 - `camera`: perspective `position`, `look_at`, `up`, `fov_y` (vertical, as in
-  Tessera) and `resolution`;
+  Tessera) and `resolution`; or `gltf` (a file among the shapes): the camera
+  Blender's importer made from that file, with the scene's `resolution`;
 - `render.max_depth`: Tessera's maximum number of bounces (pbrt-v4 convention:
   a path has up to max_depth + 1 segments) becomes Cycles' max_bounces =
   max_depth - 1 (Cycles counts the bounces after the first hit: 0 is direct
-  lighting only);
+  lighting only); transparent bounces (alpha) are not limited, as Tessera's
+  alpha cut-outs are not bounces;
 - `shapes`: `mesh` shapes whose `file` is a .gltf/.glb, imported with Blender's
   own glTF importer (no `transform`); a shape naming a Tessera `diffuse`
   material gets a Cycles Diffuse BSDF (roughness 0 = Lambert) of that
-  `base_color` instead of the file's materials;
+  `base_color` instead of the file's materials; a shape with
+  `import_lights` keeps the lights the importer made from the file (its
+  KHR_lights_punctual, converted with 683 lm/W as Tessera does), otherwise
+  imported lights and cameras are deleted; `--lambert-principled` replaces
+  each imported Principled BSDF by a Lambertian Diffuse BSDF keeping its base
+  colour and normal (for glTF materials Tessera renders as exactly Lambert:
+  metallic 0, KHR_materials_specular factor 0);
 - `lights`: `directional` (irradiance in W/m^2 = Cycles sun strength;
   `angular_radius_deg` = half the sun's angle), `point` (intensity in W/sr; a
   Cycles point light of power P radiates P / (4 pi) W/sr, as Blender's glTF
