@@ -2,11 +2,7 @@
 // buffer views give the same texels and the same image; the metallic-roughness texture drives
 // metallic (B) and roughness (G); the normal map's scale, sampler wrap modes and shared images
 // reach the built Scene.
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
-
-#include <fstream>
-#include <iterator>
 
 #include "gltf_files.h"
 #include "tessera/core/error.h"
@@ -14,27 +10,15 @@
 #include "tessera/renderer/scene/json_reader.h"
 #include "tessera/renderer/scene/scene.h"
 #include "tessera/renderer/scene/scene_parser.h"
+#include "test_images.h"
 #include "test_support.h"
 
 namespace tessera {
 namespace {
 
-namespace OIIO = OIIO_NAMESPACE;
 using test::ImageSource;
 using test::TempDir;
 using test::TexturedQuad;
-
-// Encodes 8-bit RGB pixels (row-major, 3 per texel) as a PNG file's bytes.
-std::vector<unsigned char> pngBytes(const TempDir& dir, int w, int h,
-                                    const std::vector<unsigned char>& rgb) {
-  const std::string path = dir.file("encode.png");
-  auto out = OIIO::ImageOutput::create(path);
-  EXPECT_TRUE(out && out->open(path, OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::UINT8)));
-  EXPECT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, rgb.data()));
-  out->close();
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // An 8 x 8 image of distinct colours.
 std::vector<unsigned char> patternPng(const TempDir& dir) {
@@ -43,7 +27,7 @@ std::vector<unsigned char> patternPng(const TempDir& dir) {
     rgb.insert(rgb.end(), {static_cast<unsigned char>(i * 4), static_cast<unsigned char>(255 - i),
                            static_cast<unsigned char>((i * 37) % 256)});
   }
-  return pngBytes(dir, 8, 8, rgb);
+  return test::encodePng(dir, 8, 8, rgb);
 }
 
 // A flat colour image.
@@ -51,7 +35,7 @@ std::vector<unsigned char> flatPng(const TempDir& dir, unsigned char r, unsigned
                                    unsigned char b) {
   std::vector<unsigned char> rgb;
   for (int i = 0; i < 16; ++i) rgb.insert(rgb.end(), {r, g, b});
-  return pngBytes(dir, 4, 4, rgb);
+  return test::encodePng(dir, 4, 4, rgb);
 }
 
 // A scene looking straight at the quad (filling most of the frame) lit by a point light.

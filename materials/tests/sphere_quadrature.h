@@ -39,6 +39,12 @@ inline glm::vec3 directionFromZPhi(double z, double phi) {
                    static_cast<float>(z));
 }
 
+// A uniformly distributed unit direction (two of rng's numbers: z, then the azimuth).
+inline glm::vec3 uniformSphere(Rng& rng) {
+  const double z = 1.0 - 2.0 * rng.uniform();
+  return directionFromZPhi(z, 2.0 * kPiD * rng.uniform());
+}
+
 inline glm::vec3 directionFromTheta(double thetaDegrees) {
   const double t = thetaDegrees * kPiD / 180.0;
   return glm::vec3(static_cast<float>(std::sin(t)), 0.0f, static_cast<float>(std::cos(t)));

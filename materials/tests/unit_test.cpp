@@ -21,11 +21,7 @@ namespace tessera::mat {
 namespace {
 
 using test::Rng;
-
-glm::vec3 uniformSphere(Rng& rng) {
-  const double z = 1.0 - 2.0 * rng.uniform();
-  return test::directionFromZPhi(z, 2.0 * test::kPiD * rng.uniform());
-}
+using test::uniformSphere;
 
 Bsdf randomBsdf(Rng& rng) {
   Bsdf b;

@@ -12,6 +12,8 @@
 #include "tessera/renderer/render/alpha.h"
 #include "tessera/renderer/render/embree_scene.h"
 
+#include "embree_kernel_widths.h"
+
 namespace tessera {
 namespace {
 
@@ -107,14 +109,8 @@ TEST_P(EmbreeAlpha, OpaqueSceneHasNoFilterAndMayUseQuads) {
   EXPECT_TRUE(masked.intersect(raysThroughTheSphere(1)[0], hit));
 }
 
-INSTANTIATE_TEST_SUITE_P(KernelWidths, EmbreeAlpha,
-                         ::testing::Values(std::string(), std::string("isa=avx2"),
-                                           std::string("isa=sse4.2")),
-                         [](const auto& info) {
-                           return info.param.empty()                  ? std::string("native")
-                                  : info.param.substr(4, 4) == "sse4" ? std::string("sse42")
-                                                                      : info.param.substr(4);
-                         });
+INSTANTIATE_TEST_SUITE_P(KernelWidths, EmbreeAlpha, test::embreeKernelWidths(),
+                         test::embreeKernelWidthName);
 
 }  // namespace
 }  // namespace tessera

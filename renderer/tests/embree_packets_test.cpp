@@ -11,6 +11,8 @@
 #include "tessera/geometry/shapes.h"
 #include "tessera/renderer/render/embree_scene.h"
 
+#include "embree_kernel_widths.h"
+
 namespace tessera {
 namespace {
 
@@ -84,16 +86,8 @@ TEST_P(EmbreePackets, PartialPacketsMatchSingleRays) {
   EXPECT_GT(hitsSeen, rays.size() / 4);
 }
 
-// "" = the widest kernels this CPU has; the others force narrower ones (Embree falls back to the
-// widest available when a CPU lacks the one asked for).
-INSTANTIATE_TEST_SUITE_P(KernelWidths, EmbreePackets,
-                         ::testing::Values(std::string(), std::string("isa=avx2"),
-                                           std::string("isa=sse4.2")),
-                         [](const auto& info) {
-                           return info.param.empty()                  ? std::string("native")
-                                  : info.param.substr(4, 4) == "sse4" ? std::string("sse42")
-                                                                      : info.param.substr(4);
-                         });
+INSTANTIATE_TEST_SUITE_P(KernelWidths, EmbreePackets, test::embreeKernelWidths(),
+                         test::embreeKernelWidthName);
 
 }  // namespace
 }  // namespace tessera

@@ -16,8 +16,8 @@ namespace tessera {
 // uv' = linear * uv + offset. glTF's KHR_texture_transform is offset + R * S with
 // S = diag(scale) and R the rotation by `rotation` radians counter-clockwise in UV space, whose
 // v axis points down: u' = cos r u + sin r v, v' = -sin r u + cos r v (the matrix the
-// extension's example and the implementations use; Khronos glTF issue 1563 explains why the
-// README's GLSL listing, counter-clockwise with v up, is the other rotation).
+// extension's worked example, the sample models and other implementations use; the README's
+// GLSL listing turns counter-clockwise with v up, which is the other rotation).
 struct UvTransform {
   glm::mat2 linear{1.0f};
   glm::vec2 offset{0.0f};
