@@ -35,8 +35,10 @@ std::string shellQuote(const std::string& s) {
 }
 }  // namespace
 
-CommandResult runTessera(const std::vector<std::string>& args) {
-  std::string command = shellQuote(TESSERA_BINARY);
+namespace {
+
+CommandResult runShell(const std::string& prefix, const std::vector<std::string>& args) {
+  std::string command = prefix + shellQuote(TESSERA_BINARY);
   for (const auto& a : args) {
     command.push_back(' ');
     command.append(shellQuote(a));
@@ -50,6 +52,28 @@ CommandResult runTessera(const std::vector<std::string>& args) {
   while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
   const int status = ::pclose(pipe);
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+}  // namespace
+
+CommandResult runTessera(const std::vector<std::string>& args) {
+  return runShell("", args);
+}
+
+LimitedResult runTesseraLimited(const std::vector<std::string>& args, const RunLimits& limits) {
+  // `timeout` exits 124 after sending the signal; with -s KILL the child dies at once.
+  std::string prefix = "timeout -s KILL " + std::to_string(limits.seconds) + " ";
+  if (limits.addressSpaceMiB > 0 && !std::getenv("TESSERA_SANITIZE_RUN")) {
+    prefix += "prlimit --as=" + std::to_string(limits.addressSpaceMiB << 20) + " -- ";
+  }
+  LimitedResult result;
+  static_cast<CommandResult&>(result) = runShell(prefix, args);
+  // timeout reports 124 (timed out) or 128 + 9 when the child was killed.
+  if (result.exitCode == 124 || result.exitCode == 137) {
+    result.timedOut = true;
+    result.exitCode = -1;
+  }
   return result;
 }
 

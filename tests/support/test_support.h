@@ -20,6 +20,19 @@ struct CommandResult {
 // Runs the tessera binary with the given arguments (each is shell-quoted).
 CommandResult runTessera(const std::vector<std::string>& args);
 
+// Bounds for a run of the binary that must neither hang nor exhaust memory.
+struct RunLimits {
+  int seconds = 60;                        // wall-clock; killed (SIGKILL) after this
+  unsigned long long addressSpaceMiB = 0;  // RLIMIT_AS for the process; 0 = unlimited
+};
+// Like runTessera(), inside `timeout` and `prlimit`. A killed run reports exitCode -1 and
+// timedOut. Under sanitizers (TESSERA_SANITIZE_RUN set), which reserve terabytes of address
+// space, the address-space limit is not applied.
+struct LimitedResult : CommandResult {
+  bool timedOut = false;
+};
+LimitedResult runTesseraLimited(const std::vector<std::string>& args, const RunLimits& limits);
+
 // A fresh temporary directory, removed by the destructor.
 class TempDir {
  public:
