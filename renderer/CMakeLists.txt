@@ -26,6 +26,8 @@ add_library(tessera_renderer STATIC
   src/scene/gltf_scene_import.cpp
   src/scene/scene_builder.cpp
   src/scene/scene_emitters.cpp
+  src/scene/scene_limits.cpp
+  src/scene/json_duplicate_keys.cpp
   src/scene/scene_parser.cpp
   src/scene/shape_types.cpp
   src/scene/texture_types.cpp

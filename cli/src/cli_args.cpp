@@ -17,7 +17,7 @@ long long parseIntegerOption(const std::string& flag, const std::string& value, 
   }
   if (used != value.size() || v < lo || v > hi) {
     throw InputError(flag + ": expected an integer in " + std::to_string(lo) + ".." +
-                     std::to_string(hi) + ", got '" + value + "'");
+                     std::to_string(hi) + ", got '" + excerptForMessage(value) + "'");
   }
   return v;
 }

@@ -90,7 +90,7 @@ std::vector<tex::FilterMode> parseFilterList(const std::string& list) {
   while (std::getline(ss, name, ',')) {
     tex::FilterMode m;
     if (!tex::parseFilterMode(name, m))
-      throw InputError("--filters: unknown filter '" + name + "'");
+      throw InputError("--filters: unknown filter '" + excerptForMessage(name) + "'");
     if (std::find(modes.begin(), modes.end(), m) == modes.end()) modes.push_back(m);
   }
   if (modes.empty()) throw InputError("--filters: expected at least one filter");
@@ -101,15 +101,16 @@ double parseCutoff(const std::string& v) {
   char* end = nullptr;
   const double c = std::strtod(v.c_str(), &end);
   if (end == v.c_str() || *end != '\0' || !(c > 0.0 && c < 0.5)) {
-    throw InputError("--cutoff: expected a frequency in (0, 0.5) cycles per pixel, got '" + v +
-                     "'");
+    throw InputError("--cutoff: expected a frequency in (0, 0.5) cycles per pixel, got '" +
+                     excerptForMessage(v) + "'");
   }
   return c;
 }
 
 void parseResolution(const std::string& v, Options& o) {
   const auto x = v.find('x');
-  if (x == std::string::npos) throw InputError("--resolution: expected WxH, got '" + v + "'");
+  if (x == std::string::npos)
+    throw InputError("--resolution: expected WxH, got '" + excerptForMessage(v) + "'");
   o.width = static_cast<int>(parseIntegerOption("--resolution", v.substr(0, x), 1, 8192));
   o.height = static_cast<int>(parseIntegerOption("--resolution", v.substr(x + 1), 1, 8192));
 }
@@ -149,11 +150,13 @@ Options parseOptions(const std::vector<std::string>& args) {
     } else if (a == "-q" || a == "--quiet") {
       o.quiet = true;
     } else if (!a.empty() && a[0] == '-') {
-      throw InputError("unknown option '" + a + "' (see tessera compare-filters --help)");
+      throw InputError("unknown option '" + excerptForMessage(a) +
+                       "' (see tessera compare-filters --help)");
     } else if (o.scenePath.empty()) {
       o.scenePath = a;
     } else {
-      throw InputError("more than one scene given: '" + o.scenePath + "' and '" + a + "'");
+      throw InputError("more than one scene given: '" + excerptForMessage(o.scenePath) + "' and '" +
+                       excerptForMessage(a) + "'");
     }
   }
   if (o.scenePath.empty()) throw InputError("compare-filters: expected a scene file (see --help)");

@@ -19,6 +19,7 @@
 #include "tessera/renderer/scene/gltf_scene_import.h"
 #include "tessera/renderer/scene/json_reader.h"
 #include "tessera/renderer/scene/scene.h"
+#include "tessera/renderer/scene/scene_limits.h"
 #include "tessera/renderer/scene/scene_parser.h"
 
 namespace tessera {
@@ -60,7 +61,8 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
     } else if (a == "--resolution") {
       const std::string v = value();
       const auto x = v.find('x');
-      if (x == std::string::npos) throw InputError("--resolution: expected WxH, got '" + v + "'");
+      if (x == std::string::npos)
+        throw InputError("--resolution: expected WxH, got '" + excerptForMessage(v) + "'");
       o.width = static_cast<int>(parseIntegerOption(a, v.substr(0, x), 1, 32768));
       o.height = static_cast<int>(parseIntegerOption(a, v.substr(x + 1), 1, 32768));
     } else if (a == "--stats-json") {
@@ -69,14 +71,15 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
       o.filter = value();
       tex::FilterMode m;
       if (!tex::parseFilterMode(o.filter, m))
-        throw InputError("--filter: unknown filter '" + o.filter + "'");
+        throw InputError("--filter: unknown filter '" + excerptForMessage(o.filter) + "'");
     } else if (a == "--exposure") {
       const std::string v = value();
       char* end = nullptr;
       o.exposure = std::strtof(v.c_str(), &end);
       if (end == v.c_str() || *end != '\0' || !std::isfinite(o.exposure) ||
           std::abs(o.exposure) > 30.0f) {
-        throw InputError("--exposure: expected a number of stops in -30..30, got '" + v + "'");
+        throw InputError("--exposure: expected a number of stops in -30..30, got '" +
+                         excerptForMessage(v) + "'");
       }
     } else if (a == "--camera") {
       o.camera = value();
@@ -88,11 +91,12 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
     } else if (a == "--quiet" || a == "-q") {
       o.quiet = true;
     } else if (!a.empty() && a[0] == '-') {
-      throw InputError("unknown option '" + a + "' (see tessera render --help)");
+      throw InputError("unknown option '" + excerptForMessage(a) + "' (see tessera render --help)");
     } else if (o.scenePath.empty()) {
       o.scenePath = a;
     } else {
-      throw InputError("more than one scene given: '" + o.scenePath + "' and '" + a + "'");
+      throw InputError("more than one scene given: '" + excerptForMessage(o.scenePath) + "' and '" +
+                       excerptForMessage(a) + "'");
     }
   }
   return o;
@@ -101,8 +105,13 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
 SceneDesc loadDesc(const RenderOptions& o) {
   if (o.scenePath.empty())
     return parseScene(parseJsonText(kDefaultSceneJson, "(default scene)"), "(default scene)", "");
-  if (!std::filesystem::exists(o.scenePath))
-    throw InputError(o.scenePath + ": scene file not found");
+  const std::string name = excerptForMessage(o.scenePath);
+  if (o.scenePath.size() > kMaxPathBytes)
+    throw InputError(name + ": the path is longer than " + std::to_string(kMaxPathBytes) +
+                     " bytes");
+  std::error_code ec;  // an unusable name (ENAMETOOLONG, ...) is not found: exit 2
+  if (!std::filesystem::exists(o.scenePath, ec))
+    throw InputError(name + ": scene file not found" + (ec ? " (" + ec.message() + ")" : ""));
   // A glTF file on its own: its camera and lights, or a default view and lighting around it.
   if (isGltfPath(o.scenePath)) return gltfViewerScene(o.scenePath, o.camera);
   return parseSceneFile(o.scenePath);

@@ -30,8 +30,9 @@ class PartsCache {
   const GltfSceneParts& of(const std::string& file, const std::string& key) {
     auto it = parts_.find(file);
     if (it != parts_.end()) return it->second;
-    if (!std::filesystem::exists(file))
-      throw InputError(sceneFile_ + ": " + key + ": file not found: " + file);
+    std::error_code ec;  // an unusable name is not found, not an internal error
+    if (!std::filesystem::exists(file, ec))
+      throw InputError(sceneFile_ + ": " + key + ": file not found: " + excerptForMessage(file));
     try {
       // The parser's warnings are about meshes and materials: the mesh loader reports them.
       std::vector<std::string> ignored;
@@ -70,9 +71,10 @@ const GltfCamera* selectCamera(const GltfSceneParts& parts, const CameraDesc& de
       if (c.name == desc.gltfCamera || c.nodeName == desc.gltfCamera) return &c;
       if (!c.name.empty()) names.push_back(c.name);
     }
-    std::string message = "no camera named '" + desc.gltfCamera + "' in " + desc.gltfFile;
+    std::string message =
+        "no camera named '" + excerptForMessage(desc.gltfCamera) + "' in " + desc.gltfFile;
     const std::string sug = closestMatch(desc.gltfCamera, names);
-    if (!sug.empty()) message += " (did you mean '" + sug + "'?)";
+    if (!sug.empty()) message += " (did you mean '" + excerptForMessage(sug) + "'?)";
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
     message += names.empty() ? "; it has no named cameras" : "; its cameras: " + list;

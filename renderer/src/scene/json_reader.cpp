@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "tessera/core/error.h"
+#include "tessera/renderer/scene/scene_limits.h"
 
 namespace tessera {
 
@@ -43,10 +46,17 @@ std::string typeName(const nlohmann::json& v) {
 }
 
 std::string prefix(const std::string& file, const std::string& path) {
-  return file + ": " + (path.empty() ? std::string("(root)") : path) + ": ";
+  return file + ": " + (path.empty() ? std::string("(root)") : pathForMessage(path)) + ": ";
 }
 
 }  // namespace
+
+std::string pathForMessage(const std::string& path) {
+  constexpr std::size_t kHead = 60, kTail = 100;
+  if (path.size() <= kHead + kTail + 40) return path;
+  return path.substr(0, kHead) + " ... (" + std::to_string(path.size()) + " bytes) ... " +
+         path.substr(path.size() - kTail);
+}
 
 // nlohmann reports the position after the last character read; step back to the start of
 // the offending token (a literal or a string) so the column points at what is wrong.
@@ -66,25 +76,41 @@ std::size_t tokenStart(const std::string& text, std::size_t last) {
 }
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& fileName) {
+  nlohmann::json json;
   try {
-    return nlohmann::json::parse(text);
+    json = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     // e.byte is 1-based and points just past the offending character.
     const std::size_t byte = tokenStart(text, e.byte > 0 ? e.byte - 1 : 0);
     const auto [line, column] = lineColumn(text, byte);
+    // The reason quotes the last token read, which may be a 50 MB string: an excerpt.
     throw InputError(fileName + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                     parseErrorReason(e.what()));
+                     excerptForMessage(parseErrorReason(e.what()), 200));
   } catch (const nlohmann::json::exception& e) {
     // Out-of-range numbers and similar: nlohmann gives no position, but names the literal.
-    throw InputError(fileName + ": " + parseErrorReason(e.what()));
+    throw InputError(fileName + ": " + excerptForMessage(parseErrorReason(e.what()), 200));
   }
+  rejectDuplicateKeys(text, fileName);
+  return json;
 }
 
 nlohmann::json parseJsonFile(const std::string& path) {
+  const std::string name = excerptForMessage(path);
+  if (path.size() > kMaxPathBytes) {
+    throw InputError(name + ": the path is longer than " + std::to_string(kMaxPathBytes) +
+                     " bytes");
+  }
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw InputError(name + ": cannot open scene file: " + ec.message());
+  if (std::filesystem::is_directory(status))
+    throw InputError(name + ": is a directory, expected a scene file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open scene file");
+  if (!in) throw InputError(name + ": cannot open scene file");
   std::stringstream buffer;
   buffer << in.rdbuf();
+  if (in.bad()) throw InputError(name + ": cannot read scene file");
   return parseJsonText(buffer.str(), path);
 }
 
@@ -106,6 +132,10 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
   std::string best;
   int bestDistance = std::max<int>(2, static_cast<int>(word.size()) / 3) + 1;
   for (const auto& c : candidates) {
+    // The distance is at least the difference in length: skip early (a 50 MB word is cheap).
+    const auto lengthDifference =
+        word.size() > c.size() ? word.size() - c.size() : c.size() - word.size();
+    if (lengthDifference >= static_cast<std::size_t>(bestDistance)) continue;
     const int d = editDistance(word, c);
     if (d < bestDistance) {
       bestDistance = d;
@@ -124,18 +154,26 @@ double checkedNumber(const nlohmann::json& v, const std::string& path, const std
   return d;
 }
 
-glm::vec3 checkedVec3(const nlohmann::json& v, const std::string& path, const std::string& file) {
-  if (v.is_number()) {  // a single number means a grey value / uniform vector
-    const float x = static_cast<float>(checkedNumber(v, path, file));
-    return glm::vec3(x);
+float checkedFloat(const nlohmann::json& v, const std::string& path, const std::string& file) {
+  const double d = checkedNumber(v, path, file);
+  // Checked as a double, before the conversion: 1e308 is finite, its float is not.
+  if (std::abs(d) > static_cast<double>(std::numeric_limits<float>::max())) {
+    throw InputError(prefix(file, path) + excerptForMessage(v.dump()) +
+                     " is out of range for a 32-bit float (magnitude at most 3.4e38)");
   }
+  return static_cast<float>(d);
+}
+
+glm::vec3 checkedVec3(const nlohmann::json& v, const std::string& path, const std::string& file) {
+  if (v.is_number()) return glm::vec3(checkedFloat(v, path, file));  // a grey value / uniform
+
   if (!v.is_array() || v.size() != 3) {
     throw InputError(prefix(file, path) + "expected 3 numbers, got " +
                      (v.is_array() ? std::to_string(v.size()) + " elements" : typeName(v)));
   }
   glm::vec3 r;
   for (int i = 0; i < 3; ++i) {
-    r[i] = static_cast<float>(checkedNumber(v[i], path + "[" + std::to_string(i) + "]", file));
+    r[i] = checkedFloat(v[i], path + "[" + std::to_string(i) + "]", file);
   }
   return r;
 }
@@ -193,11 +231,20 @@ double JsonObject::getNumber(const std::string& key, double fallback) {
   return v ? checkedNumber(*v, childPath(key), fileName_) : fallback;
 }
 
+float JsonObject::getFloat(const std::string& key, float fallback) {
+  const auto* v = find(key);
+  return v ? checkedFloat(*v, childPath(key), fileName_) : fallback;
+}
+
 int JsonObject::getInt(const std::string& key, int fallback) {
   const auto* v = find(key);
   if (!v) return fallback;
   const double d = checkedNumber(*v, childPath(key), fileName_);
-  if (d != std::floor(d) || std::abs(d) > 2147483647.0) fail(key, "expected an integer");
+  if (d != std::floor(d)) fail(key, "expected an integer, got " + excerptForMessage(v->dump()));
+  // Range before the conversion (a double outside int's range has no int value).
+  if (d < -2147483648.0 || d > 2147483647.0) {
+    fail(key, excerptForMessage(v->dump()) + " is out of range for a 32-bit integer");
+  }
   return static_cast<int>(d);
 }
 
@@ -238,7 +285,7 @@ std::string JsonObject::getChoice(const std::string& key, const std::string& fal
                                   const std::vector<std::string>& allowed) {
   const std::string v = getString(key, fallback);
   if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return v;
-  std::string message = "unknown value '" + v + "'";
+  std::string message = "unknown value '" + excerptForMessage(v) + "'";
   const std::string suggestion = closestMatch(v, allowed);
   if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
   std::string list;
@@ -249,7 +296,7 @@ std::string JsonObject::getChoice(const std::string& key, const std::string& fal
 void JsonObject::finish() const {
   for (auto it = value_.begin(); it != value_.end(); ++it) {
     if (std::find(known_.begin(), known_.end(), it.key()) != known_.end()) continue;
-    std::string message = "unknown key '" + it.key() + "'";
+    std::string message = "unknown key '" + excerptForMessage(it.key()) + "'";
     const std::string suggestion = closestMatch(it.key(), known_);
     if (!suggestion.empty()) message += " (did you mean '" + suggestion + "'?)";
     throw InputError(prefix(fileName_, path_) + message);

@@ -10,6 +10,7 @@
 #include "tessera/renderer/render/surface_hit.h"
 #include "tessera/renderer/scene/kind_table.h"
 #include "tessera/renderer/scene/scene.h"
+#include "tessera/renderer/scene/scene_limits.h"
 
 namespace tessera {
 
@@ -31,7 +32,7 @@ float MaskHit::interpolatedCurvature() const {
 }
 
 ConstantMask ConstantMask::parse(JsonObject& o, const MaskParseContext&) {
-  return {static_cast<float>(o.getNumber("value", 1.0))};
+  return {o.getFloat("value", 1.0)};
 }
 float ConstantMask::evaluate(const MaskHit&, MaskReadings&) const {
   return value;
@@ -68,11 +69,11 @@ AmbientOcclusionMask AmbientOcclusionMask::parse(JsonObject& o, const MaskParseC
     m.source = Source::Mesh;
   }
   if (m.source != Source::Rays) {  // the baked sources
-    m.strength = static_cast<float>(o.getNumber("strength", 1.0));
+    m.strength = o.getFloat("strength", 1.0);
     if (m.strength < 0.0f || m.strength > 1.0f) o.fail("strength", "must be in [0, 1]");
     return m;
   }
-  m.radius = static_cast<float>(o.getNumber("radius", 1.0));
+  m.radius = o.getFloat("radius", 1.0);
   m.rays = o.getInt("rays", 8);
   if (m.radius <= 0.0f) o.fail("radius", "must be > 0");
   if (m.rays < 1 || m.rays > 256) o.fail("rays", "must be in 1..256");
@@ -102,7 +103,7 @@ float AmbientOcclusionMask::evaluate(const MaskHit& hit, MaskReadings& readings)
 }
 
 CavityMask CavityMask::parse(JsonObject& o, const MaskParseContext&) {
-  return {static_cast<float>(o.getNumber("scale", 1.0))};
+  return {o.getFloat("scale", 1.0)};
 }
 float CavityMask::evaluate(const MaskHit& hit, MaskReadings& readings) const {
   const float h = hit.interpolatedCurvature() * scale;
@@ -111,7 +112,7 @@ float CavityMask::evaluate(const MaskHit& hit, MaskReadings& readings) const {
 }
 
 CurvatureMask CurvatureMask::parse(JsonObject& o, const MaskParseContext&) {
-  return {static_cast<float>(o.getNumber("scale", 1.0))};
+  return {o.getFloat("scale", 1.0)};
 }
 float CurvatureMask::evaluate(const MaskHit& hit, MaskReadings& readings) const {
   const float h = hit.interpolatedCurvature() * scale;
@@ -122,6 +123,7 @@ float CurvatureMask::evaluate(const MaskHit& hit, MaskReadings& readings) const 
 NormalDirectionMask NormalDirectionMask::parse(JsonObject& o, const MaskParseContext&) {
   NormalDirectionMask m;
   m.direction = o.getVec3("direction", glm::vec3(0, 1, 0));
+  requireWithin(o, "direction", m.direction, kMaxSceneCoordinate);
   if (glm::length(m.direction) < 1e-8f) o.fail("direction", "must be non-zero");
   m.direction = glm::normalize(m.direction);
   return m;
@@ -130,19 +132,34 @@ float NormalDirectionMask::evaluate(const MaskHit& hit, MaskReadings&) const {
   return std::max(0.0f, glm::dot(hit.normal, direction));
 }
 
-MaskInput parseMask(JsonObject o, const MaskParseContext& ctx) {
+namespace {
+
+// One mask of a "multiply" chain, `depth` the number of masks around it plus one. The depth is
+// bounded, so this recursion, the chain's copies and its evaluation at a hit (shading.cpp
+// maskValue) never go deeper than kMaxMaskDepth.
+MaskInput parseMaskAt(JsonObject o, const MaskParseContext& ctx, int depth) {
+  if (depth > kMaxMaskDepth) {
+    o.fail("", "masks nest more than " + std::to_string(kMaxMaskDepth) +
+                   " deep (\"multiply\" inside \"multiply\")");
+  }
   MaskInput m;
   m.source = KindTable<MaskSource>::parse(o, std::string(ConstantMask::kType), ctx);
   m.ops.invert = o.getBool("invert", false);
-  m.ops.bias = static_cast<float>(o.getNumber("bias", 0.5));
-  m.ops.contrast = static_cast<float>(o.getNumber("contrast", 1.0));
-  m.ops.threshold = static_cast<float>(o.getNumber("threshold", -1.0));
-  m.ops.thresholdSoftness = static_cast<float>(o.getNumber("softness", 0.0));
+  m.ops.bias = o.getFloat("bias", 0.5);
+  m.ops.contrast = o.getFloat("contrast", 1.0);
+  m.ops.threshold = o.getFloat("threshold", -1.0);
+  m.ops.thresholdSoftness = o.getFloat("softness", 0.0);
   if (m.ops.bias <= 0.0f || m.ops.bias >= 1.0f) o.fail("bias", "must be in (0, 1)");
   if (o.has("multiply"))
-    m.multiply = DeepCopied<MaskInput>(parseMask(o.getObject("multiply"), ctx));
+    m.multiply = DeepCopied<MaskInput>(parseMaskAt(o.getObject("multiply"), ctx, depth + 1));
   o.finish();
   return m;
+}
+
+}  // namespace
+
+MaskInput parseMask(JsonObject o, const MaskParseContext& ctx) {
+  return parseMaskAt(std::move(o), ctx, 1);
 }
 
 bool readsFileOcclusion(const MaskInput& mask) {

@@ -1,5 +1,6 @@
 // Parsing and validation of each light kind (light_types.h).
 #include "tessera/renderer/scene/light_types.h"
+#include "tessera/renderer/scene/scene_limits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +15,7 @@ void requireNonNegative(JsonObject& o, const glm::vec3& power) {
 
 glm::vec3 requireDirection(JsonObject& o) {
   const glm::vec3 d = o.requireVec3("direction");
+  requireWithin(o, "direction", d, kMaxSceneCoordinate);  // its length must not overflow
   if (glm::length(d) < 1e-8f) o.fail("direction", "must be non-zero");
   return glm::normalize(d);
 }
@@ -23,6 +25,7 @@ glm::vec3 requireDirection(JsonObject& o) {
 PointLight PointLight::parse(JsonObject& o, const ParseContext&) {
   PointLight l;
   l.position = o.requireVec3("position");
+  requireWithin(o, "position", l.position, kMaxSceneCoordinate);
   l.intensity = o.requireVec3("intensity");
   requireNonNegative(o, l.intensity);
   return l;
@@ -31,10 +34,11 @@ PointLight PointLight::parse(JsonObject& o, const ParseContext&) {
 SpotLight SpotLight::parse(JsonObject& o, const ParseContext&) {
   SpotLight l;
   l.position = o.requireVec3("position");
+  requireWithin(o, "position", l.position, kMaxSceneCoordinate);
   l.direction = requireDirection(o);
   l.intensity = o.requireVec3("intensity");
-  l.outerConeDegrees = static_cast<float>(o.getNumber("outer_cone_angle_deg", l.outerConeDegrees));
-  l.innerConeDegrees = static_cast<float>(o.getNumber("inner_cone_angle_deg", l.innerConeDegrees));
+  l.outerConeDegrees = o.getFloat("outer_cone_angle_deg", l.outerConeDegrees);
+  l.innerConeDegrees = o.getFloat("inner_cone_angle_deg", l.innerConeDegrees);
   if (!(l.outerConeDegrees > 0.0f && l.outerConeDegrees <= 90.0f))
     o.fail("outer_cone_angle_deg", "must be in (0, 90]");
   if (!(l.innerConeDegrees >= 0.0f && l.innerConeDegrees < l.outerConeDegrees))
@@ -57,7 +61,7 @@ DirectionalLight DirectionalLight::parse(JsonObject& o, const ParseContext&) {
   DirectionalLight l;
   l.direction = requireDirection(o);
   l.irradiance = o.requireVec3("irradiance");
-  l.angularRadiusDegrees = static_cast<float>(o.getNumber("angular_radius_deg", 0.0));
+  l.angularRadiusDegrees = o.getFloat("angular_radius_deg", 0.0);
   if (l.angularRadiusDegrees < 0 || l.angularRadiusDegrees > 90) {
     o.fail("angular_radius_deg", "must be in [0, 90]");
   }
@@ -68,12 +72,12 @@ DirectionalLight DirectionalLight::parse(JsonObject& o, const ParseContext&) {
 EnvironmentLightDesc EnvironmentLightDesc::parse(JsonObject& o, const ParseContext& context) {
   EnvironmentLightDesc l;
   if (o.has("file")) {
-    l.file = context.resolve(o.requireString("file"));
+    l.file = context.resolve(requireFileName(o, "file"));
     l.radiance = o.getVec3("radiance", glm::vec3(1.0f));
   } else {
     l.radiance = o.requireVec3("radiance");
   }
-  l.rotationDegrees = static_cast<float>(o.getNumber("rotation_deg", 0.0));
+  l.rotationDegrees = o.getFloat("rotation_deg", 0.0);
   requireNonNegative(o, l.radiance);
   return l;
 }

@@ -1,6 +1,7 @@
 #include "tessera/renderer/scene/material_parser.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "tessera/core/error.h"
 
@@ -20,10 +21,11 @@ class MaterialParser : public MaskParseContext {
     const std::string type =
         o.getChoice("type", "diffuse",
                     {"diffuse", "principled", "conductor", "dielectric", "emissive", "layered"});
-    m.emission = o.getVec3("emission", glm::vec3(0.0f)) *
-                 static_cast<float>(o.getNumber("emission_strength", 1.0));
+    m.emission = o.getVec3("emission", glm::vec3(0.0f)) * o.getFloat("emission_strength", 1.0);
     if (m.emission.x < 0 || m.emission.y < 0 || m.emission.z < 0)
       o.fail("emission", "components must be >= 0");
+    if (!std::isfinite(m.emission.x + m.emission.y + m.emission.z))
+      o.fail("emission_strength", "emission times emission_strength exceeds the float range");
     m.energyCompensation = o.getBool("energy_compensation", true);
     textureInputs(o, m);
     if (type == "emissive") {
@@ -46,9 +48,9 @@ class MaterialParser : public MaskParseContext {
  private:
   TextureRef textureName(JsonObject& o, const std::string& key, const std::string& name) const {
     if (std::find(textures_.begin(), textures_.end(), name) == textures_.end()) {
-      std::string message = "unknown texture '" + name + "'";
+      std::string message = "unknown texture '" + excerptForMessage(name) + "'";
       const std::string s = closestMatch(name, textures_);
-      if (!s.empty()) message += " (did you mean '" + s + "'?)";
+      if (!s.empty()) message += " (did you mean '" + excerptForMessage(s) + "'?)";
       o.fail(key, message);
     }
     return TextureRef{name, -1};
@@ -113,12 +115,12 @@ class MaterialParser : public MaskParseContext {
       s.texture = textureName(t, "texture", t.requireString("texture"));
       s.texture.uvSet = parseUvSet(t);
       s.channel = channel(t, "channel");
-      s.value = static_cast<float>(t.getNumber("scale", 1.0));
+      s.value = t.getFloat("scale", 1.0);
       s.invert = t.getBool("invert", false);
       t.finish();
       return s;
     }
-    s.value = static_cast<float>(checkedNumber(v, o.childPath(key), file_));
+    s.value = checkedFloat(v, o.childPath(key), file_);
     if (s.value < lo || s.value > hi)
       o.fail(key, "must be in [" + std::to_string(lo).substr(0, 4) + ", " +
                       std::to_string(hi).substr(0, 4) + "]");
@@ -136,7 +138,7 @@ class MaterialParser : public MaskParseContext {
         s.normalMap.texture.uvSet = parseUvSet(n);
         s.normalMap.directX =
             n.getChoice("convention", "opengl", {"opengl", "directx"}) == "directx";
-        s.normalMap.strength = static_cast<float>(n.getNumber("strength", 1.0));
+        s.normalMap.strength = n.getFloat("strength", 1.0);
         n.finish();
       }
     }
@@ -145,7 +147,7 @@ class MaterialParser : public MaskParseContext {
       s.bump.texture = textureName(b, "texture", b.requireString("texture"));
       s.bump.texture.uvSet = parseUvSet(b);
       s.bump.channel = channel(b, "channel");
-      s.bump.strength = static_cast<float>(b.getNumber("strength", 0.01));
+      s.bump.strength = b.getFloat("strength", 0.01);
       b.finish();
     }
   }
@@ -172,9 +174,8 @@ class MaterialParser : public MaskParseContext {
     s.roughness = scalar(o, "roughness", type == "dielectric" ? 0.0f : 0.5f, 0.0f, 1.0f);
     s.metallic = type == "conductor" ? ScalarInput{1.0f} : scalar(o, "metallic", 0.0f, 0.0f, 1.0f);
     s.specular = scalar(o, "specular", 0.04f, 0.0f, 1.0f);
-    s.transmission =
-        type == "dielectric" ? 1.0f : static_cast<float>(o.getNumber("transmission", 0.0));
-    s.ior = static_cast<float>(o.getNumber("ior", 1.5));
+    s.transmission = type == "dielectric" ? 1.0f : o.getFloat("transmission", 0.0);
+    s.ior = o.getFloat("ior", 1.5);
     if (s.transmission < 0.0f || s.transmission > 1.0f) o.fail("transmission", "must be in [0, 1]");
     if (s.ior < 1.0f || s.ior > 4.0f) o.fail("ior", "must be in [1, 4]");
     dielectricExtras(o, s);
@@ -191,7 +192,7 @@ class MaterialParser : public MaskParseContext {
     a.mode = mode == "mask"    ? AlphaMode::Mask
              : mode == "blend" ? AlphaMode::Blend
                                : AlphaMode::Opaque;
-    a.cutoff = static_cast<float>(o.getNumber("alpha_cutoff", 0.5));
+    a.cutoff = o.getFloat("alpha_cutoff", 0.5);
     if (!(a.cutoff >= 0.0f && a.cutoff <= 1.0f)) o.fail("alpha_cutoff", "must be in [0, 1]");
     a.alpha = scalar(o, "alpha", 1.0f, 0.0f, 1.0f);
     const TextureRef& base = m.layers.front().baseColor.texture;
@@ -206,9 +207,9 @@ class MaterialParser : public MaskParseContext {
     const auto& arr = o.raw("layers");
     if (!arr.is_array() || arr.empty()) o.fail("layers", "expected an array of 1 to 5 layers");
     if (arr.size() > static_cast<std::size_t>(mat::kMaxLayers)) {
-      o.fail("layers", "material '" + m.name + "' has " + std::to_string(arr.size()) +
-                           " layers; at most " + std::to_string(mat::kMaxLayers) +
-                           " are supported");
+      o.fail("layers", "material '" + excerptForMessage(m.name) + "' has " +
+                           std::to_string(arr.size()) + " layers; at most " +
+                           std::to_string(mat::kMaxLayers) + " are supported");
     }
     for (std::size_t i = 0; i < arr.size(); ++i) {
       JsonObject layer(arr[i], o.childPath("layers") + "[" + std::to_string(i) + "]", file_);
@@ -241,7 +242,7 @@ class MaterialParser : public MaskParseContext {
     if (o.has("occlusion")) {
       m.occlusion.texture = textureInput(o, "occlusion", [&](JsonObject& t) {
         m.occlusion.channel = channel(t, "channel");
-        m.occlusion.strength = static_cast<float>(t.getNumber("strength", 1.0));
+        m.occlusion.strength = t.getFloat("strength", 1.0);
         if (m.occlusion.strength < 0.0f || m.occlusion.strength > 1.0f)
           t.fail("strength", "must be in [0, 1]");
       });

@@ -1,6 +1,7 @@
 // Builds the renderable Scene from a SceneDesc: loads and tessellates shapes, loads or
 // rasterises textures, resolves names, and maps emissive triangles to area-light indices.
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -26,6 +27,35 @@
 namespace tessera {
 
 namespace {
+
+// Whether a file exists; an unusable name (ENAMETOOLONG, ...) is a file that does not, where
+// the throwing std::filesystem::exists would end the program with an internal error.
+bool fileExists(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec);
+}
+
+// An environment map whose negative colour texels (HDR files may hold some, e.g. from
+// ringing of a resampling filter) are clamped to 0, with a one-line warning: negative radiance
+// has no meaning and would subtract light. The texture is rebuilt from the clamped level 0 only
+// when there are such texels, so every other map is used exactly as loaded.
+std::shared_ptr<const tex::Texture> withoutNegativeRadiance(std::shared_ptr<const tex::Texture> map,
+                                                            const std::string& file) {
+  const tex::MipLevel& base = map->level(0);
+  std::size_t clamped = 0;
+  for (std::size_t i = 0; i < base.texels.size(); i += 4)
+    clamped += base.texels[i] < 0.0f || base.texels[i + 1] < 0.0f || base.texels[i + 2] < 0.0f;
+  if (clamped == 0) return map;
+  std::fprintf(stderr, "warning: %s: %zu environment texels with negative values clamped to 0\n",
+               excerptForMessage(file).c_str(), clamped);
+  std::vector<float> texels = base.texels;
+  for (std::size_t i = 0; i < texels.size(); ++i) {
+    if (i % 4 != 3) texels[i] = std::max(texels[i], 0.0f);
+  }
+  tex::TextureDesc desc = map->desc();
+  desc.colorSpace = tex::ColorSpace::Linear;  // level 0 holds linear values already
+  return tex::Texture::fromPixels(base.width, base.height, 4, texels.data(), desc);
+}
 
 // Rasterises a procedural checkerboard into a texture (type "checker").
 std::shared_ptr<const tex::Texture> makeChecker(const CheckerTexture& t, tex::TextureDesc desc) {
@@ -75,7 +105,7 @@ class Builder {
 
  private:
   [[noreturn]] void fail(const std::string& path, const std::string& message) const {
-    throw InputError(desc_.fileName + ": " + path + ": " + message);
+    throw InputError(desc_.fileName + ": " + pathForMessage(path) + ": " + message);
   }
 
   tex::FilterOptions filterFor(const std::string& name) const {
@@ -140,12 +170,12 @@ class Builder {
   }
 
   TriangleMesh loadMeshFile(const ShapeDecl& s, const std::string& file) const {
-    if (!std::filesystem::exists(file)) fail(s.jsonPath + ".file", "file not found: " + file);
+    if (!fileExists(file)) fail(s.jsonPath + ".file", "file not found: " + excerptForMessage(file));
     const std::string ext = std::filesystem::path(file).extension().string();
     if (ext == ".obj" || ext == ".OBJ") return loadObj(file);
     if (ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB") return loadGltf(file);
     fail(s.jsonPath + ".file",
-         "unsupported mesh format '" + ext + "' (expected .obj, .gltf or .glb)");
+         "unsupported mesh format '" + excerptForMessage(ext) + "' (expected .obj, .gltf or .glb)");
   }
 
   // The triangles of a shape that is not subdivided, in object space.
@@ -180,8 +210,8 @@ class Builder {
         std::vector<std::string> names;
         for (const auto& [name, index] : textureIndex_) names.push_back(name);
         const std::string sug = closestMatch(d.texture, names);
-        fail(key, "unknown texture '" + d.texture + "'" +
-                      (sug.empty() ? "" : " (did you mean '" + sug + "'?)"));
+        fail(key, "unknown texture '" + excerptForMessage(d.texture) + "'" +
+                      (sug.empty() ? "" : " (did you mean '" + excerptForMessage(sug) + "'?)"));
       }
       const SceneTexture& t = scene_.textures[it->second];
       layers.push_back(DisplacementLayer{t.image, d.channel, d.scale, d.midlevel, t.filter});
@@ -205,8 +235,8 @@ class Builder {
                    [](const SubdivSphere& k) { return makeControlCubeSphere(k.controlResolution); },
                    [](const SubdivPlane& k) { return makeControlPlane(k.controlResolution); },
                    [&](const MeshFile& m) {
-                     if (!std::filesystem::exists(m.file))
-                       fail(s.jsonPath + ".file", "file not found: " + m.file);
+                     if (!fileExists(m.file))
+                       fail(s.jsonPath + ".file", "file not found: " + excerptForMessage(m.file));
                      const std::string ext = std::filesystem::path(m.file).extension().string();
                      if (ext != ".obj" && ext != ".OBJ")
                        fail(s.jsonPath + ".file", "subdivision needs an .obj control mesh");
@@ -243,7 +273,7 @@ class Builder {
   }
 
   InstancedGltf loadGltfFile(const ShapeDecl& s, const std::string& file) const {
-    if (!std::filesystem::exists(file)) fail(s.jsonPath + ".file", "file not found: " + file);
+    if (!fileExists(file)) fail(s.jsonPath + ".file", "file not found: " + excerptForMessage(file));
     try {
       return loadGltfInstanced(file);
     } catch (const InputError& e) {
@@ -386,9 +416,9 @@ class Builder {
         found = true;
       }
       if (found) continue;
-      std::string message = "the mesh file has no material '" + fileName + "'";
+      std::string message = "the mesh file has no material '" + excerptForMessage(fileName) + "'";
       const std::string sug = closestMatch(fileName, names);
-      if (!sug.empty()) message += " (did you mean '" + sug + "'?)";
+      if (!sug.empty()) message += " (did you mean '" + excerptForMessage(sug) + "'?)";
       std::string list;
       for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
       message += names.empty() ? "; it has none" : "; its materials: " + list;
@@ -405,7 +435,8 @@ class Builder {
         d.colorSpace = tex::ColorSpace::Linear;
         d.wrapU = tex::WrapMode::Repeat;
         d.wrapV = tex::WrapMode::Clamp;
-        scene_.environmentMap = tex::loadTexture(environment->file, d);
+        scene_.environmentMap =
+            withoutNegativeRadiance(tex::loadTexture(environment->file, d), environment->file);
       } catch (const tex::TextureError& e) {
         fail(l.jsonPath + ".file", e.what());
       }

@@ -1,6 +1,7 @@
 #include "tessera/renderer/scene/scene_parser.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "tessera/core/error.h"
@@ -8,6 +9,7 @@
 #include "tessera/renderer/scene/json_reader.h"
 #include "tessera/renderer/scene/kind_table.h"
 #include "tessera/renderer/scene/material_parser.h"
+#include "tessera/renderer/scene/scene_limits.h"
 #include "tessera/renderer/scene/transform_parser.h"
 
 namespace tessera {
@@ -25,7 +27,7 @@ struct Parser {
 
   template <typename T>
   [[noreturn]] void failAt(const std::string& path, const T& message) const {
-    throw InputError(file + ": " + path + ": " + message);
+    throw InputError(file + ": " + pathForMessage(path) + ": " + message);
   }
 
   CameraDesc camera(JsonObject o) const {
@@ -37,7 +39,14 @@ struct Parser {
       c.position = o.getVec3("position", c.position);
       c.lookAt = o.getVec3("look_at", c.lookAt);
       c.up = o.getVec3("up", c.up);
-      c.fovYDegrees = static_cast<float>(o.getNumber("fov_y", c.fovYDegrees));
+      for (const char* key : {"position", "look_at", "up"}) {
+        requireWithin(o, key,
+                      key[0] == 'p'   ? c.position
+                      : key[0] == 'l' ? c.lookAt
+                                      : c.up,
+                      kMaxSceneCoordinate);
+      }
+      c.fovYDegrees = o.getFloat("fov_y", c.fovYDegrees);
       if (c.fovYDegrees <= 0.0f || c.fovYDegrees >= 180.0f) o.fail("fov_y", "must be in (0, 180)");
       if (glm::length(c.lookAt - c.position) < 1e-8f) o.fail("look_at", "equals 'position'");
       if (glm::length(glm::cross(c.lookAt - c.position, c.up)) < 1e-8f) {
@@ -47,7 +56,8 @@ struct Parser {
     if (o.has("resolution")) {
       const auto r = o.getNumbers("resolution", 2);
       for (int i = 0; i < 2; ++i) {
-        if (r[i] != static_cast<int>(r[i]) || r[i] <= 0 || r[i] > kMaxResolution) {
+        // The range first: a double outside int's range has no int to compare with.
+        if (!(r[i] >= 1 && r[i] <= kMaxResolution) || r[i] != std::floor(r[i])) {
           o.fail("resolution",
                  "each side must be an integer in 1.." + std::to_string(kMaxResolution));
         }
@@ -55,10 +65,12 @@ struct Parser {
       c.width = static_cast<int>(r[0]);
       c.height = static_cast<int>(r[1]);
     }
-    c.aperture = static_cast<float>(o.getNumber("aperture", 0.0));
-    c.focusDistance = static_cast<float>(o.getNumber("focus_distance", 0.0));
-    if (c.aperture < 0.0f) o.fail("aperture", "must be >= 0");
-    if (c.focusDistance < 0.0f) o.fail("focus_distance", "must be >= 0");
+    c.aperture = o.getFloat("aperture", 0.0f);
+    c.focusDistance = o.getFloat("focus_distance", 0.0f);
+    if (c.aperture < 0.0f || c.aperture > kMaxCameraLength)
+      o.fail("aperture", "must be in 0.." + boundText(kMaxCameraLength));
+    if (c.focusDistance < 0.0f || c.focusDistance > kMaxCameraLength)
+      o.fail("focus_distance", "must be in 0.." + boundText(kMaxCameraLength));
     o.finish();
     return c;
   }
@@ -69,7 +81,7 @@ struct Parser {
     for (const char* key : {"position", "look_at", "up", "fov_y"}) {
       if (o.has(key)) o.fail(key, "not allowed with \"gltf\" (the file's camera places the view)");
     }
-    c.gltfFile = resolve(o.requireString("gltf"));
+    c.gltfFile = resolve(requireFileName(o, "gltf"));
     if (!o.has("camera")) return;
     const nlohmann::json& v = o.raw("camera");
     if (v.is_string() && !v.get<std::string>().empty()) {
@@ -85,23 +97,31 @@ struct Parser {
     RenderSettings r;
     r.spp = o.getInt("spp", r.spp);
     r.maxDepth = o.getInt("max_depth", r.maxDepth);
-    const double seed = o.getNumber("seed", 0.0);
+    if (o.has("seed")) r.seed = seed(o);
     r.threads = o.getInt("threads", r.threads);
     r.shadows = o.getBool("shadows", r.shadows);
     if (r.spp < 1 || r.spp > 1 << 20) o.fail("spp", "must be in 1..1048576");
     if (r.maxDepth < 1 || r.maxDepth > 1024) o.fail("max_depth", "must be in 1..1024");
-    if (seed < 0 || seed != static_cast<double>(static_cast<uint64_t>(seed))) {
-      o.fail("seed", "must be a non-negative integer");
-    }
-    r.seed = static_cast<uint64_t>(seed);
-    if (r.threads < 0) o.fail("threads", "must be >= 0 (0 = all cores)");
+    if (r.threads < 0 || r.threads > kMaxThreads)
+      o.fail("threads", "must be in 0.." + std::to_string(kMaxThreads) + " (0 = all cores)");
     o.finish();
     return r;
   }
 
+  // "seed": an integer in 0..2^64-1. An unsigned literal is taken exactly; any other number
+  // is range-checked as a double before the conversion.
+  static uint64_t seed(JsonObject& o) {
+    const nlohmann::json& v = o.raw("seed");
+    if (v.is_number_unsigned()) return v.get<uint64_t>();
+    const double d = o.getNumber("seed", 0.0);
+    if (!(d >= 0 && d < 18446744073709551616.0) || d != std::floor(d))
+      o.fail("seed", "must be an integer in 0..18446744073709551615");
+    return static_cast<uint64_t>(d);
+  }
+
   OutputSettings output(JsonObject o) const {
     OutputSettings out;
-    if (o.has("path")) out.path = resolve(o.requireString("path"));
+    if (o.has("path")) out.path = resolve(requireFileName(o, "path"));
     if (o.has("aovs")) {
       const auto& a = o.raw("aovs");
       if (!a.is_array() || a.empty()) o.fail("aovs", "expected a non-empty array of layer names");
@@ -114,7 +134,7 @@ struct Parser {
         if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
           std::string list;
           for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-          failAt(p, "unknown AOV '" + name + "'; expected one of: " + list);
+          failAt(p, "unknown AOV '" + excerptForMessage(name) + "'; expected one of: " + list);
         }
         if (std::find(out.aovs.begin(), out.aovs.end(), name) == out.aovs.end()) {
           out.aovs.push_back(name);
@@ -144,7 +164,7 @@ struct Parser {
       t.filter = o.requireString("filter");
       tex::FilterMode mode;
       if (!tex::parseFilterMode(t.filter, mode))
-        o.fail("filter", "unknown filter '" + t.filter + "'");
+        o.fail("filter", "unknown filter '" + excerptForMessage(t.filter) + "'");
     }
     o.finish();
     return t;
@@ -175,9 +195,9 @@ struct Parser {
     std::vector<std::string> names;
     for (const auto& m : materials) names.push_back(m.name);
     if (std::find(names.begin(), names.end(), name) != names.end()) return;
-    std::string message = "unknown material '" + name + "'";
+    std::string message = "unknown material '" + excerptForMessage(name) + "'";
     const std::string sug = closestMatch(name, names);
-    if (!sug.empty()) message += " (did you mean '" + sug + "'?)";
+    if (!sug.empty()) message += " (did you mean '" + excerptForMessage(sug) + "'?)";
     o.fail(key, message);
   }
 
@@ -219,7 +239,7 @@ struct Parser {
       s.subdivision.level = d.getInt("level", s.subdivision.level);
       if (d.has("max_edge_pixels")) {
         s.subdivision.adaptive = true;
-        s.subdivision.maxEdgePixels = static_cast<float>(d.getNumber("max_edge_pixels", 1.0));
+        s.subdivision.maxEdgePixels = d.getFloat("max_edge_pixels", 1.0);
         if (!(s.subdivision.maxEdgePixels > 0.0f)) d.fail("max_edge_pixels", "must be > 0");
       }
       s.subdivision.maxLevel = d.getInt("max_level", s.subdivision.maxLevel);
@@ -247,8 +267,8 @@ struct Parser {
       if (channel.size() != 1 || names.find(channel[0]) == std::string::npos)
         l.fail("channel", "expected r, g, b or a");
       d.channel = static_cast<int>(names.find(channel[0]));
-      d.scale = static_cast<float>(l.getNumber("scale", 1.0));
-      d.midlevel = static_cast<float>(l.getNumber("midlevel", 0.5));
+      d.scale = l.getFloat("scale", 1.0);
+      d.midlevel = l.getFloat("midlevel", 0.5);
       l.finish();
       s.displacement.push_back(d);
     }

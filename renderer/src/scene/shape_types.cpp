@@ -1,5 +1,6 @@
 // Parsing and validation of each shape source (shape_types.h).
 #include "tessera/renderer/scene/shape_types.h"
+#include "tessera/renderer/scene/scene_limits.h"
 
 namespace tessera {
 
@@ -20,7 +21,7 @@ int controlResolutionOf(JsonObject& o, int fallback) {
 }  // namespace
 
 MeshFile MeshFile::parse(JsonObject& o, const ParseContext& context) {
-  return MeshFile{context.resolve(o.requireString("file"))};
+  return MeshFile{context.resolve(requireFileName(o, "file"))};
 }
 
 SphereShape SphereShape::parse(JsonObject& o, const ParseContext&) {

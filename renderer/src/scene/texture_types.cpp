@@ -1,5 +1,6 @@
 // Parsing and validation of each texture source (texture_types.h).
 #include "tessera/renderer/scene/texture_types.h"
+#include "tessera/renderer/scene/scene_limits.h"
 
 #include <filesystem>
 
@@ -7,7 +8,7 @@ namespace tessera {
 
 ImageTexture ImageTexture::parse(JsonObject& o, const ParseContext& context) {
   ImageTexture t;
-  t.file = context.resolve(o.requireString("file"));
+  t.file = context.resolve(requireFileName(o, "file"));
   const std::string ext = std::filesystem::path(t.file).extension().string();
   const bool floatFormat = ext == ".exr" || ext == ".hdr" || ext == ".EXR" || ext == ".HDR";
   const std::string cs =

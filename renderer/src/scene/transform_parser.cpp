@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "tessera/renderer/scene/scene_limits.h"
+
 namespace tessera {
 
 namespace {
@@ -38,6 +40,10 @@ glm::mat4 parseTransform(JsonObject& t) {
       if (t.has(other)) t.fail(other, "cannot be combined with 'matrix'");
     }
     const auto m = t.getNumbers("matrix", 16);
+    for (const double entry : m) {
+      if (std::abs(entry) > kMaxTransformScale)
+        t.fail("matrix", "entries must be within +-" + boundText(kMaxTransformScale));
+    }
     glm::mat4 out;
     for (int row = 0; row < 4; ++row) {
       for (int col = 0; col < 4; ++col) out[col][row] = static_cast<float>(m[row * 4 + col]);
@@ -47,10 +53,12 @@ glm::mat4 parseTransform(JsonObject& t) {
     return out;
   }
   const glm::vec3 position = t.getVec3("position", glm::vec3(0.0f));
+  requireWithin(t, "position", position, kMaxSceneCoordinate);
   glm::mat4 rotation(1.0f);
   if (t.has("look_at")) {
     if (t.has("rotation_deg")) t.fail("look_at", "cannot be combined with 'rotation_deg'");
     const glm::vec3 target = t.requireVec3("look_at");
+    requireWithin(t, "look_at", target, kMaxSceneCoordinate);
     if (glm::length(target - position) < 1e-8f) t.fail("look_at", "equals 'position'");
     rotation = aimYAxis(target - position);
   } else {
@@ -59,6 +67,7 @@ glm::mat4 parseTransform(JsonObject& t) {
   const glm::vec3 scale = t.getVec3("scale", glm::vec3(1.0f));
   if (scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f)
     t.fail("scale", "scale must be non-zero");
+  requireWithin(t, "scale", scale, kMaxTransformScale);
   t.finish();
   return glm::translate(glm::mat4(1.0f), position) * rotation * glm::scale(glm::mat4(1.0f), scale);
 }

@@ -14,8 +14,16 @@ namespace tessera {
 
 // Parses JSON text; on a syntax error throws InputError "<file>:<line>:<column>: <message>".
 nlohmann::json parseJsonText(const std::string& text, const std::string& fileName);
-// Reads and parses a file; a missing file is an InputError naming it.
+// Throws InputError "<file>:<line>:<column>: duplicate key 'k' (first at <line>:<column>)" for
+// an object key given twice in `text`, which must be valid JSON (parseJsonText checks it).
+void rejectDuplicateKeys(const std::string& text, const std::string& fileName);
+// Reads and parses a file; a missing file, a directory or an over-long path is an InputError
+// naming it.
 nlohmann::json parseJsonFile(const std::string& path);
+
+// A JSON path as messages show it: whole up to 200 bytes, else its start and its end around
+// the length ("materials.m.layers[0].mask.multiply ... (120015 bytes) ... multiply.bias").
+std::string pathForMessage(const std::string& path);
 
 // Levenshtein distance, for "did you mean" suggestions.
 int editDistance(const std::string& a, const std::string& b);
@@ -36,6 +44,8 @@ class JsonObject {
   std::string getString(const std::string& key, const std::string& fallback);
   std::string requireString(const std::string& key);
   double getNumber(const std::string& key, double fallback);
+  // A number stored as a float: out of float range is an error (never an infinity).
+  float getFloat(const std::string& key, float fallback);
   int getInt(const std::string& key, int fallback);
   bool getBool(const std::string& key, bool fallback);
   glm::vec3 getVec3(const std::string& key, const glm::vec3& fallback);
@@ -61,8 +71,10 @@ class JsonObject {
   std::vector<std::string> known_;
 };
 
-// Validators shared by the scene parser: a finite number and a vector of finite numbers.
+// Validators shared by the scene parser: a finite number, a number that is finite as a float
+// (|x| <= 3.4e38, checked before the conversion) and a vector of such floats.
 double checkedNumber(const nlohmann::json& v, const std::string& path, const std::string& file);
+float checkedFloat(const nlohmann::json& v, const std::string& path, const std::string& file);
 glm::vec3 checkedVec3(const nlohmann::json& v, const std::string& path, const std::string& file);
 
 }  // namespace tessera
