@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "gltf_scene_files.h"
 #include "tessera/renderer/render/aov.h"
 #include "test_support.h"
 
@@ -306,6 +307,20 @@ TEST(HardeningParser, EnvironmentAndTextureNamesTooLongForTheFileSystem) {
   expectInputError(renderScene(dir, R"({"textures": {"t": {"file": ")" + kLongName +
                                         R"(.png"}}, "materials": {"m": {"base_color": "t"}}})"),
                    {"textures.t.file"});
+}
+
+// The camera as finally placed is checked too: a glTF camera whose node sits at 1e30 (finite
+// as a float) passes every scene-file bound but would abort inside Embree.
+TEST(HardeningParser, GltfCameraBeyondWhatTheRayTracerRepresents) {
+  TempDir dir;
+  GltfSceneFile gltf;
+  gltf.nodes = R"({"camera": 0, "translation": [0, 1e30, 0]})";
+  gltf.roots = {1};
+  gltf.cameras = R"({"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1}})";
+  gltf.write(dir.file("far.gltf"));
+  expectInputError(
+      renderScene(dir, R"({"camera": {"gltf": "far.gltf"}, "shapes": [{"type": "sphere"}]})"),
+      {"camera: the camera cannot be rendered", "position is not within +-1e15"});
 }
 
 // A float PFM (OpenImageIO reads it; bottom row first) of w x h grey texels.

@@ -21,6 +21,7 @@
 #include "tessera/renderer/scene/json_reader.h"
 #include "tessera/renderer/scene/kind_table.h"
 #include "tessera/renderer/scene/scene.h"
+#include "tessera/renderer/scene/scene_limits.h"
 
 #include "material_import.h"
 
@@ -99,6 +100,8 @@ class Builder {
     for (const auto& l : desc_.lights) addLight(l);
     computeBounds();
     frameSceneCamera(scene_);
+    if (const std::string problem = cameraProblem(scene_.camera); !problem.empty())
+      fail("camera", "the camera cannot be rendered: " + problem);
     assignEmitters(scene_);
     return std::move(scene_);
   }

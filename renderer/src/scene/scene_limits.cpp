@@ -6,6 +6,7 @@
 
 #include "tessera/core/error.h"
 #include "tessera/renderer/scene/json_reader.h"
+#include "tessera/renderer/scene/scene_desc.h"
 
 namespace tessera {
 
@@ -41,6 +42,28 @@ std::string requireFileName(JsonObject& o, const std::string& key) {
     o.fail(key, "file name '" + excerptForMessage(name) + "' contains a NUL character");
   if (name.empty()) o.fail(key, "file name is empty");
   return name;
+}
+
+std::string cameraProblem(const CameraDesc& c) {
+  const auto within = [](const glm::vec3& v) {
+    for (int i = 0; i < 3; ++i)
+      if (!(std::abs(v[i]) <= kMaxCameraCoordinate)) return false;  // NaN fails too
+    return true;
+  };
+  const std::string bound = "within +-" + boundText(kMaxCameraCoordinate);
+  if (!within(c.position)) return "its position is not " + bound;
+  if (!within(c.lookAt)) return "its look_at point is not " + bound;
+  if (!(c.fovYDegrees > 0.0f && c.fovYDegrees < 180.0f))
+    return "its vertical field of view is not in (0, 180) degrees";
+  // The camera's own basis (render/camera.cpp), which must be finite.
+  const glm::vec3 forward = glm::normalize(c.lookAt - c.position);
+  const glm::vec3 right = glm::normalize(glm::cross(forward, c.up));
+  const auto finite = [](const glm::vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  };
+  if (!finite(forward) || !finite(right))
+    return "its view direction is zero or parallel to its up vector";
+  return {};
 }
 
 }  // namespace tessera

@@ -13,6 +13,7 @@
 namespace tessera {
 
 class JsonObject;
+struct CameraDesc;
 
 // |component| of a camera position / look_at / up, a transform's position / look_at, a light's
 // position or direction, in scene units.
@@ -25,6 +26,10 @@ inline constexpr double kMaxCameraLength = 1e7;
 inline constexpr int kMaxThreads = 4096;
 // Nesting depth of a layer mask's "multiply" chain (the outermost mask is depth 1).
 inline constexpr int kMaxMaskDepth = 64;
+// |component| of the camera as finally placed (by the scene file, a glTF camera and its node
+// transforms, or framing the scene's bounds): Embree refuses ray origins beyond about 1.8e18;
+// this leaves room for the lens offset and the distance to the plane of focus.
+inline constexpr double kMaxCameraCoordinate = 1e15;
 // A file name in a scene (and the scene file's own path): Linux's PATH_MAX.
 inline constexpr std::size_t kMaxPathBytes = 4096;
 
@@ -40,5 +45,10 @@ void requireWithin(JsonObject& o, const std::string& key, double v, double bound
 // A file name read from the required string `key`: at most kMaxPathBytes bytes and no NUL
 // byte (an error at `key` otherwise, with an excerpt of the name).
 std::string requireFileName(JsonObject& o, const std::string& key);
+
+// Why the camera as finally placed cannot be rendered (empty: it can): a position or look_at
+// beyond +-kMaxCameraCoordinate or not finite, a field of view outside (0, 180), or a view
+// direction and up vector that give no image plane.
+std::string cameraProblem(const CameraDesc& camera);
 
 }  // namespace tessera
