@@ -187,7 +187,9 @@ void progressLine(const Context& ctx, const char* format, auto... args) {
 }
 
 Context makeContext(const Options& o) {
-  if (!fs::exists(o.scenePath)) throw InputError(o.scenePath + ": scene file not found");
+  std::error_code missing;  // an unusable name (ENAMETOOLONG, ...) is not found: exit 2
+  if (!fs::exists(o.scenePath, missing))
+    throw InputError(excerptForMessage(o.scenePath) + ": scene file not found");
   Context ctx;
   ctx.options = o;
   ctx.sceneText = readFile(o.scenePath);

@@ -39,13 +39,9 @@ struct Parser {
       c.position = o.getVec3("position", c.position);
       c.lookAt = o.getVec3("look_at", c.lookAt);
       c.up = o.getVec3("up", c.up);
-      for (const char* key : {"position", "look_at", "up"}) {
-        requireWithin(o, key,
-                      key[0] == 'p'   ? c.position
-                      : key[0] == 'l' ? c.lookAt
-                                      : c.up,
-                      kMaxSceneCoordinate);
-      }
+      requireWithin(o, "position", c.position, kMaxSceneCoordinate);
+      requireWithin(o, "look_at", c.lookAt, kMaxSceneCoordinate);
+      requireWithin(o, "up", c.up, kMaxSceneCoordinate);
       c.fovYDegrees = o.getFloat("fov_y", c.fovYDegrees);
       if (c.fovYDegrees <= 0.0f || c.fovYDegrees >= 180.0f) o.fail("fov_y", "must be in (0, 180)");
       if (glm::length(c.lookAt - c.position) < 1e-8f) o.fail("look_at", "equals 'position'");
