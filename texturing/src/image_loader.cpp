@@ -28,23 +28,26 @@ MipLevel readLevel(OIIO::ImageInput& in, const OIIO::ImageSpec& spec, int miplev
 std::shared_ptr<const Texture> readOpened(OIIO::ImageInput& in, const std::string& path,
                                           const TextureDesc& desc) {
   OIIO::ImageSpec spec = in.spec();
-  if (spec.width < 1 || spec.height < 1 || spec.depth > 1)
-    throw TextureError(path + ": not a 2D image");
-  if (static_cast<long long>(spec.width) * spec.height > (1LL << 28))
-    throw TextureError(path + ": image too large");
+  if (spec.depth > 1) throw TextureError(path + ": not a 2D image");
   const int channels = std::min(spec.nchannels, 4);
   if (channels < 1) throw TextureError(path + ": image has no channels");
+  // The size from the header, before any pixel is allocated: the limits and desc.maxBytes.
+  checkImageSize(spec.width, spec.height, channels, static_cast<int>(spec.pixel_bytes()),
+                         desc, path);
 
-  // Level 0, then every stored MIP level that keeps shrinking (a maketx pyramid).
+  // Level 0, then every stored MIP level that halves the one before (a maketx pyramid): at most
+  // half its size, rounded up, on each side, and smaller on one. These fit in the third of the
+  // pyramid's memory that checkImageSize() counted.
   std::vector<MipLevel> levels;
   levels.push_back(readLevel(in, spec, 0, channels, path));
   for (int m = 1; in.seek_subimage(0, m); ++m) {
     spec = in.spec();
     const MipLevel& previous = levels.back();
-    const bool shrinks = spec.width <= previous.width && spec.height <= previous.height &&
-                         (spec.width < previous.width || spec.height < previous.height) &&
-                         spec.width >= 1 && spec.height >= 1;
-    if (!shrinks || std::min(spec.nchannels, 4) != channels) break;
+    const bool halves = spec.width <= std::max(1, (previous.width + 1) / 2) &&
+                        spec.height <= std::max(1, (previous.height + 1) / 2) &&
+                        (spec.width < previous.width || spec.height < previous.height) &&
+                        spec.width >= 1 && spec.height >= 1;
+    if (!halves || std::min(spec.nchannels, 4) != channels) break;
     levels.push_back(readLevel(in, spec, m, channels, path));
   }
   in.close();

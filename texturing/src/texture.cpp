@@ -1,4 +1,8 @@
+// Texture construction: size and memory checks, RGBA expansion, the pyramid, and accessors.
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <limits>
 
 #include "color_space.h"
@@ -7,6 +11,78 @@
 #include "texture_impl.h"
 
 namespace tessera::tex {
+namespace {
+
+constexpr std::uint64_t kSaturated = std::numeric_limits<std::uint64_t>::max();
+
+// a * b and a + b, saturating at kSaturated instead of wrapping.
+std::uint64_t times(std::uint64_t a, std::uint64_t b) {
+  return a != 0 && b > kSaturated / a ? kSaturated : a * b;
+}
+std::uint64_t plus(std::uint64_t a, std::uint64_t b) {
+  return b > kSaturated - a ? kSaturated : a + b;
+}
+
+// "1.5 GiB", "640 MiB", "100 bytes" (binary units).
+std::string bytesText(std::uint64_t bytes) {
+  if (bytes == kSaturated) return "more than 16 EiB";
+  const char* units[] = {"bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"};
+  double value = static_cast<double>(bytes);
+  int unit = 0;
+  for (; value >= 1024.0 && unit < 6; ++unit) value /= 1024.0;
+  char text[48];
+  if (unit == 0) {
+    std::snprintf(text, sizeof text, "%llu bytes", static_cast<unsigned long long>(bytes));
+  } else {
+    std::snprintf(text, sizeof text, value < 10.0 ? "%.1f %s" : "%.0f %s", value, units[unit]);
+  }
+  return text;
+}
+
+}  // namespace
+
+std::uint64_t textureLoadBytes(long long width, long long height, int channels,
+                               int fileBytesPerPixel) {
+  if (width <= 0 || height <= 0) return 0;
+  const auto w = static_cast<std::uint64_t>(width), h = static_cast<std::uint64_t>(height);
+  const std::uint64_t texels = times(w, h);
+  // While reading level 0: the decoder's copy, the float copy and the RGBA level.
+  const std::uint64_t perTexel = 16 + 4 * static_cast<std::uint64_t>(std::max(channels, 0)) +
+                                 static_cast<std::uint64_t>(std::max(fileBytesPerPixel, 0));
+  const std::uint64_t reading = times(texels, perTexel);
+  // While building the pyramid: every level (each side halved, rounded up, down to 1 x 1) and
+  // the double-precision rows of the first downsampling pass (next width x height x 4 x 8).
+  std::uint64_t pyramid = 0;
+  for (std::uint64_t lw = w, lh = h;; lw = std::max<std::uint64_t>(1, (lw + 1) / 2),
+                     lh = std::max<std::uint64_t>(1, (lh + 1) / 2)) {
+    pyramid = plus(pyramid, times(times(lw, lh), 16));
+    if (lw == 1 && lh == 1) break;
+  }
+  const std::uint64_t rows = times(times(std::max<std::uint64_t>(1, (w + 1) / 2), h), 32);
+  return std::max(reading, plus(pyramid, rows));
+}
+
+void checkImageSize(long long width, long long height, int channels, int fileBytesPerPixel,
+                    const TextureDesc& desc, const std::string& what) {
+  const std::string size = std::to_string(width) + " x " + std::to_string(height);
+  if (width < 1 || height < 1) throw TextureError(what + ": not a 2D image (" + size + ")");
+  if (width > kMaxTextureSide || height > kMaxTextureSide) {
+    throw TextureError(what + ": the image (" + size + ") is larger than " +
+                       std::to_string(kMaxTextureSide) + " texels a side");
+  }
+  if (width * height > kMaxTexturePixels) {
+    throw TextureError(what + ": the image (" + size + ") has more than " +
+                       std::to_string(kMaxTexturePixels) + " texels");
+  }
+  const std::uint64_t needed = textureLoadBytes(width, height, channels, fileBytesPerPixel);
+  if (desc.maxBytes != 0 && needed > desc.maxBytes) {
+    throw TextureMemoryError(what + ": the image (" + size + ", " + std::to_string(channels) +
+                             (channels == 1 ? " channel" : " channels") + ") needs " +
+                             bytesText(needed) + ", more than the memory budget of " +
+                             bytesText(desc.maxBytes));
+  }
+}
+
 namespace detail {
 
 MipLevel expandToRgba(int width, int height, int channels, const float* pixels,
@@ -68,8 +144,7 @@ std::shared_ptr<const Texture> Texture::fromPixels(int width, int height, int ch
     throw TextureError("Texture::fromPixels: 1 to 4 channels supported, got " +
                        std::to_string(channels));
   if (pixels == nullptr) throw TextureError("Texture::fromPixels: null pixel pointer");
-  if (static_cast<long long>(width) * height > (1LL << 28))
-    throw TextureError("Texture::fromPixels: image too large");
+  checkImageSize(width, height, channels, 0, desc, "Texture::fromPixels");
   std::vector<MipLevel> levels;
   levels.push_back(detail::expandToRgba(width, height, channels, pixels, "Texture::fromPixels"));
   return detail::buildTexture(std::move(levels), channels, desc);

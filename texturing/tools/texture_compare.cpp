@@ -9,6 +9,7 @@
 #include <functional>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -32,7 +33,9 @@ constexpr const char* kUsage =
     "  --aspect A           fixed anisotropy >= 1 (default: log-uniform mix 1..32)\n"
     "  --json               JSON array instead of a table\n"
     "  --repeats R          timing repetitions, the median is reported (default 5)\n"
-    "  --reference-count K  footprints checked against the brute-force reference (2000)\n";
+    "  --reference-count K  footprints checked against the brute-force reference (2000)\n"
+    "  --max-memory SIZE    (tessera texture compare) memory limit of loading the texture:\n"
+    "                       bytes, K/M/G/T or a % of physical memory (tessera render --help)\n";
 
 struct CompareArgs {
   std::string texture;
@@ -141,7 +144,14 @@ struct CompareInputs {
   std::string name;
 };
 
-CompareInputs prepareInputs(const CompareArgs& args) {
+// A texture the tool cannot use (unreadable, too large for the limits or the memory budget).
+struct BadTexture : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+CompareInputs prepareInputs(const CompareArgs& args, std::uint64_t maxTextureBytes) {
+  TextureDesc desc;
+  desc.maxBytes = static_cast<std::size_t>(maxTextureBytes);
   CompareInputs in;
   const auto tmp = std::filesystem::temp_directory_path() /
                    ("tessera-compare-" + std::to_string(::getpid()) + ".tx");
@@ -149,11 +159,19 @@ CompareInputs prepareInputs(const CompareArgs& args) {
   if (args.texture.empty()) {
     const int size = 2048;
     const std::vector<float> pixels = highFrequencyPixels(size);
-    in.texture = Texture::fromPixels(size, size, 3, pixels.data(), TextureDesc{});
+    try {
+      in.texture = Texture::fromPixels(size, size, 3, pixels.data(), desc);
+    } catch (const TextureMemoryError& e) {
+      throw BadTexture(std::string("the generated test texture: ") + e.what());
+    }
     writeTxFile(in.txPath, size, size, 3, pixels.data());
     in.name = "generated-2048";
   } else {
-    in.texture = loadTexture(args.texture, TextureDesc{});
+    try {
+      in.texture = loadTexture(args.texture, desc);
+    } catch (const TextureError& e) {
+      throw BadTexture(std::string("--texture: ") + e.what());
+    }
     // The .tx is made from our own level 0 (RGB, 8-bit) so both filters see the same texels.
     const MipLevel& base = in.texture->level(0);
     std::vector<float> rgb(static_cast<std::size_t>(base.width) * base.height * 3);
@@ -202,7 +220,7 @@ std::vector<CompareRow> runFilters(const CompareArgs& args, const CompareInputs&
 
 }  // namespace
 
-int runTextureCompare(int argc, char** argv) {
+int runTextureCompare(int argc, char** argv, std::uint64_t maxTextureBytes) {
   CompareArgs args;
   std::string error;
   bool help = false;
@@ -215,7 +233,7 @@ int runTextureCompare(int argc, char** argv) {
     return 0;
   }
   try {
-    const CompareInputs in = prepareInputs(args);
+    const CompareInputs in = prepareInputs(args, maxTextureBytes);
     FootprintSetOptions set;
     set.count = static_cast<int>(args.lookups);
     set.seed = args.seed;
@@ -244,6 +262,9 @@ int runTextureCompare(int argc, char** argv) {
     else
       printCompareTable(std::cout, setup, rows);
     return 0;
+  } catch (const BadTexture& e) {
+    std::cerr << "texture compare: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "texture compare: " << e.what() << "\n";
     return 1;

@@ -3,6 +3,13 @@
 // without allocation, through sample() with a footprint and filter options.
 // Texture coordinates: u to the right, v downwards (v = 0 is the first row of the image file),
 // the OpenImageIO (s, t) convention. A renderer flips v for OBJ-style bottom-left UVs.
+//
+// Allocation: only loading allocates (the RGBA float pyramid, 16 bytes a texel and a third more
+// for the smaller levels, plus the decoder's buffers while reading). Before any pixel is read,
+// the image's size from its header is checked: each side at most kMaxTextureSide texels, at most
+// kMaxTexturePixels texels in all, and, when TextureDesc::maxBytes is set, the memory the load
+// needs (textureLoadBytes()) within that budget; otherwise TextureError (TextureMemoryError for
+// the budget), naming the file and the size. sample() and footprintLod() never allocate.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +27,16 @@ namespace tessera::tex {
 struct TextureError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// Raised, before any pixel is read, when loading an image would need more memory than
+// TextureDesc::maxBytes allows.
+struct TextureMemoryError : TextureError {
+  using TextureError::TextureError;
+};
+
+// The largest image a texture loads: each side at most 65536 texels, and at most 2^28 texels
+// (a 16384 x 16384 image; 4 GiB of level 0 as RGBA float) in all.
+inline constexpr int kMaxTextureSide = 65536;
+inline constexpr long long kMaxTexturePixels = 1LL << 28;
 
 enum class ColorSpace { Srgb, Linear };
 enum class WrapMode { Repeat, Clamp, Mirror, Black };
@@ -50,7 +67,25 @@ struct TextureDesc {
   ColorSpace colorSpace = ColorSpace::Linear;
   WrapMode wrapU = WrapMode::Repeat;
   WrapMode wrapV = WrapMode::Repeat;
+  // Memory budget of loading this texture in bytes (textureLoadBytes() of the image must not
+  // exceed it, else TextureMemoryError before any pixel is read); 0 = no budget.
+  std::size_t maxBytes = 0;
 };
+
+// The memory, in bytes, that loading a width x height image needs at most: the RGBA float
+// pyramid (16 bytes a texel, 4/3 of level 0 with the smaller levels), the float copy of the
+// `channels` channels read (1..4; 4 bytes each) and the decoder's copy of the file's pixels
+// (`fileBytesPerPixel`: all its channels at their stored size; 0 for pixels already in memory).
+// Saturates at the largest std::uint64_t instead of wrapping.
+std::uint64_t textureLoadBytes(long long width, long long height, int channels,
+                               int fileBytesPerPixel);
+
+// The check the loaders make from an image's header, for callers that make pixels themselves
+// (before allocating them): throws TextureError "<what>: the image (W x H) ..." outside
+// kMaxTextureSide / kMaxTexturePixels, and TextureMemoryError when textureLoadBytes() exceeds
+// desc.maxBytes.
+void checkImageSize(long long width, long long height, int channels, int fileBytesPerPixel,
+                    const TextureDesc& desc, const std::string& what);
 
 struct MipLevel {
   int width = 0, height = 0;
@@ -61,7 +96,8 @@ struct MipLevel {
 class Texture {
  public:
   // Builds a texture from interleaved float pixels (channels 1..4; 1 = grey, 2 = grey+alpha),
-  // already in `desc.colorSpace` (sRGB data is decoded to linear here). Throws TextureError.
+  // already in `desc.colorSpace` (sRGB data is decoded to linear here). Throws TextureError
+  // (TextureMemoryError: the pyramid would exceed desc.maxBytes).
   static std::shared_ptr<const Texture> fromPixels(int width, int height, int channels,
                                                    const float* pixels, const TextureDesc& desc);
   int width() const;
@@ -85,7 +121,9 @@ class Texture {
 };
 
 // Loads any image OpenImageIO reads (8/16-bit, half, float; 1-4 channels; tiled .tx with stored
-// MIP levels). Throws TextureError naming the file on failure.
+// MIP levels, each at most half the size of the one before, rounded up). Throws TextureError
+// naming the file on failure; the size limits and desc.maxBytes are checked from the file's
+// header before any pixel is read.
 std::shared_ptr<const Texture> loadTexture(const std::string& path, const TextureDesc& desc);
 
 // Decodes an encoded image held in memory (PNG, JPEG, EXR, ... — whatever OpenImageIO reads

@@ -1,0 +1,155 @@
+// The size limits and the memory budget of texture loading (TextureDesc::maxBytes): checked
+// from the image's header, before any pixel is allocated, with the file and the size named.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <chrono>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "tessera/texturing/texture.h"
+#include "test_support.h"
+
+namespace tessera::tex {
+namespace {
+
+using testing::TempDir;
+
+// CRC-32 (ISO-HDLC, as PNG chunks use), bit by bit: test inputs are a few bytes.
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char b : bytes) {
+    crc ^= b;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+std::string bigEndian(std::uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+          static_cast<char>(v)};
+}
+
+std::string pngChunk(const std::string& type, const std::string& data) {
+  return bigEndian(static_cast<std::uint32_t>(data.size())) + type + data +
+         bigEndian(crc32(type + data));
+}
+
+// The first bytes of a PNG claiming width x height RGBA 8-bit pixels: the signature, the
+// header and an image-data chunk holding a few bytes of the first row; nothing more.
+std::string truncatedPng(std::uint32_t width, std::uint32_t height) {
+  const std::string header = bigEndian(width) + bigEndian(height) + std::string("\x08\x06\0\0\0", 5);
+  // zlib stream of a stored (uncompressed) block of 8 zero bytes, cut before its checksum.
+  const std::string data("\x78\x01\x01\x08\x00\xF7\xFF\0\0\0\0\0\0\0\0", 15);
+  return std::string("\x89PNG\r\n\x1a\n", 8) + pngChunk("IHDR", header) + pngChunk("IDAT", data);
+}
+
+TEST(TextureLoadBytes, CountsThePyramidAndTheReadBuffers) {
+  // 1024 x 1024 RGBA 8-bit: reading holds 16 + 16 + 4 bytes a texel; building, the pyramid
+  // (16 x 4/3, about) and the first pass' rows (512 x 1024 x 32): the larger is the estimate.
+  const std::uint64_t bytes = textureLoadBytes(1024, 1024, 4, 4);
+  const std::uint64_t texels = 1024 * 1024;
+  EXPECT_GE(bytes, texels * 37);
+  EXPECT_LE(bytes, texels * 40);
+  EXPECT_GT(textureLoadBytes(2048, 2048, 4, 4), 3 * bytes);
+  EXPECT_GE(textureLoadBytes(1, 1, 1, 1), 16u);
+  EXPECT_EQ(textureLoadBytes(0, 10, 3, 3), 0u);
+  // A thin image's pyramid is nearly twice its first level; the estimate covers it.
+  EXPECT_GE(textureLoadBytes(1, 65536, 1, 1), std::uint64_t{65536} * 16 * 2);
+}
+
+TEST(TextureLoadBytes, SaturatesInsteadOfWrapping) {
+  const auto huge = std::numeric_limits<long long>::max();
+  EXPECT_EQ(textureLoadBytes(huge, huge, 4, 16), std::numeric_limits<std::uint64_t>::max());
+}
+
+TEST(CheckImageSize, RejectsAbsurdSizesBeforeTheBudget) {
+  const TextureDesc desc;
+  EXPECT_NO_THROW(checkImageSize(16384, 16384, 4, 4, desc, "ok.png"));
+  auto message = [&](long long w, long long h) {
+    try {
+      checkImageSize(w, h, 4, 4, desc, "big.png");
+    } catch (const TextureError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(0, 5).find("big.png: not a 2D image (0 x 5)"), std::string::npos);
+  EXPECT_NE(message(-3, 5).find("not a 2D image"), std::string::npos);
+  EXPECT_NE(message(kMaxTextureSide + 1, 1).find("larger than 65536 texels a side"),
+            std::string::npos);
+  EXPECT_NE(message(60000, 60000).find("(60000 x 60000) has more than 268435456 texels"),
+            std::string::npos);
+}
+
+TEST(CheckImageSize, BudgetThrowsTextureMemoryErrorWithTheSizes) {
+  TextureDesc desc;
+  desc.maxBytes = 1 << 20;
+  try {
+    checkImageSize(1024, 512, 3, 3, desc, "wood.png");
+    FAIL() << "no error";
+  } catch (const TextureMemoryError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("wood.png: the image (1024 x 512, 3 channels) needs "), std::string::npos)
+        << m;
+    EXPECT_NE(m.find("more than the memory budget of 1.0 MiB"), std::string::npos) << m;
+  }
+  desc.maxBytes = textureLoadBytes(1024, 512, 3, 3);
+  EXPECT_NO_THROW(checkImageSize(1024, 512, 3, 3, desc, "wood.png"));
+  desc.maxBytes = 0;  // no budget
+  EXPECT_NO_THROW(checkImageSize(16384, 16384, 4, 16, desc, "wood.png"));
+}
+
+TEST(TextureBudget, FromPixelsChecksTheBudget) {
+  const std::vector<float> pixels(64 * 64, 0.5f);
+  TextureDesc desc;
+  desc.maxBytes = 1000;
+  EXPECT_THROW(Texture::fromPixels(64, 64, 1, pixels.data(), desc), TextureMemoryError);
+  desc.maxBytes = textureLoadBytes(64, 64, 1, 0);
+  const auto texture = Texture::fromPixels(64, 64, 1, pixels.data(), desc);
+  EXPECT_LE(texture->memoryBytes(), desc.maxBytes);
+  EXPECT_EQ(texture->desc().maxBytes, desc.maxBytes);
+}
+
+TEST(TextureBudget, LoadTextureChecksTheHeaderBeforeReading) {
+  TempDir dir("tessera-texture-memory");
+  const std::string path = dir.file("small.png");
+  {
+    const std::string png = truncatedPng(300, 200);
+    std::ofstream(path, std::ios::binary) << png;
+  }
+  TextureDesc desc;
+  desc.maxBytes = 64 * 1024;  // less than 300 x 200 needs
+  try {
+    loadTexture(path, desc);
+    FAIL() << "no error";
+  } catch (const TextureMemoryError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": the image (300 x 200, 4 channels) needs"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(TextureBudget, HugeHeaderFailsAtOnceWithoutAllocating) {
+  // 60000 x 60000 RGBA would be 54 GiB as float texels: refused from the header, in no time.
+  const std::string png = truncatedPng(60000, 60000);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    loadTextureFromMemory(png.data(), png.size(), "model.glb#image0", TextureDesc{});
+    FAIL() << "no error";
+  } catch (const TextureError& e) {
+    EXPECT_NE(std::string(e.what()).find("model.glb#image0: the image (60000 x 60000)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
+  const std::string wide = truncatedPng(70000, 4);
+  EXPECT_THROW(loadTextureFromMemory(wide.data(), wide.size(), "wide.png", TextureDesc{}),
+               TextureError);
+}
+
+}  // namespace
+}  // namespace tessera::tex
