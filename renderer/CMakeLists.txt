@@ -14,6 +14,7 @@ add_library(tessera_renderer STATIC
   src/render/image_metrics.cpp
   src/render/light_sampler.cpp
   src/render/lights.cpp
+  src/render/memory_estimate.cpp
   src/render/path_integrator.cpp
   src/render/render_job.cpp
   src/render/shading.cpp

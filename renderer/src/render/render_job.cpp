@@ -16,9 +16,11 @@
 #include <ctime>
 #include <mutex>
 
+#include "tessera/core/memory_budget.h"
 #include "tessera/renderer/render/camera.h"
 #include "tessera/renderer/render/embree_scene.h"
 #include "tessera/renderer/render/light_sampler.h"
+#include "tessera/renderer/render/memory_estimate.h"
 #include "tessera/renderer/render/path_integrator.h"
 
 namespace tessera {
@@ -137,6 +139,13 @@ struct TileRenderer {
 }  // namespace
 
 Film renderScene(const Scene& scene, RenderStats& stats, const ProgressCallback& progress) {
+  // The film against the memory limit before the BVH is built (the command line checks the
+  // film and its output images earlier, right after parsing; this covers library callers).
+  requireMemory(filmBytes(scene.camera.width, scene.camera.height),
+                scene.fileName + ": camera.resolution: the film (" +
+                    std::to_string(scene.camera.width) + " x " +
+                    std::to_string(scene.camera.height) + ", the beauty and " +
+                    std::to_string(kAovs.size()) + " AOVs)");
   const int threads = scene.render.threads > 0
                           ? scene.render.threads
                           : static_cast<int>(tbb::this_task_arena::max_concurrency());

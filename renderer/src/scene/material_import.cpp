@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "tessera/core/error.h"
+#include "tessera/core/memory_budget.h"
 
 namespace tessera::scene_detail {
 
@@ -16,6 +17,18 @@ Material diffuseMaterial(const std::string& name, const glm::vec3& color) {
   m.layers[0].baseColor.value = color;
   m.layers[0].specular.value = 0.0f;
   return m;
+}
+
+std::size_t TextureMemory::budget() const {
+  const std::uint64_t limit = memoryLimit(), used = addBytes(film, loaded);
+  const std::uint64_t left = used >= limit ? 1 : limit - used;
+  return static_cast<std::size_t>(std::min<std::uint64_t>(left, SIZE_MAX));
+}
+
+std::string TextureMemory::explanation() const {
+  return ": what the memory limit of " + formatBytes(memoryLimit()) +
+         " (set with --max-memory) leaves after " + formatBytes(film) + " for the film and " +
+         formatBytes(loaded) + " of images loaded before";
 }
 
 void MaterialImporter::fail(const std::string& path, const std::string& message) const {
@@ -57,12 +70,17 @@ TextureRef MaterialImporter::imageTexture(const ImportedTexture& t, tex::ColorSp
     textures_.addDeclared(decl);
     return TextureRef{key, textures_.index.at(key)};
   }
+  desc.maxBytes = textures_.memory.budget();
+  std::shared_ptr<const tex::Texture> image;
   try {
-    return addLoadedTexture(
-        key, tex::loadTextureFromMemory(t.bytes->data(), t.bytes->size(), t.name, desc));
+    image = tex::loadTextureFromMemory(t.bytes->data(), t.bytes->size(), t.name, desc);
+  } catch (const tex::TextureMemoryError& e) {
+    fail(jsonPath, e.what() + textures_.memory.explanation());
   } catch (const tex::TextureError& e) {
     fail(jsonPath, e.what());
   }
+  textures_.memory.add(*image);
+  return addLoadedTexture(key, std::move(image));
 }
 
 TextureRef MaterialImporter::importTexture(const ImportedTexture& t, tex::ColorSpace colorSpace,

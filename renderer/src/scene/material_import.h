@@ -2,6 +2,7 @@
 // .mtl, glTF) become scene materials, their images scene textures (each loaded once).
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -15,11 +16,26 @@ namespace tessera::scene_detail {
 // A diffuse material of the given base colour (no specular).
 Material diffuseMaterial(const std::string& name, const glm::vec3& color);
 
-// The scene textures being built: the Scene, its name -> index map, and how to load a declared
-// texture (the builder's own path, with its error messages).
+// The memory budget of the scene's images: the memory limit (`--max-memory`) less the film and
+// the images loaded so far, so that many textures fail with their total as early as one huge
+// one does.
+struct TextureMemory {
+  std::uint64_t film = 0;    // reserved for the film (filmBytes of the camera's resolution)
+  std::uint64_t loaded = 0;  // memoryBytes() of every image loaded so far
+
+  // tex::TextureDesc::maxBytes for the next image: what is left (at least 1: 0 = no budget).
+  std::size_t budget() const;
+  void add(const tex::Texture& texture) { loaded += texture.memoryBytes(); }
+  // Appended to a tex::TextureMemoryError's message: where the budget came from.
+  std::string explanation() const;
+};
+
+// The scene textures being built: the Scene, its name -> index map, how to load a declared
+// texture (the builder's own path, with its error messages) and the images' memory budget.
 struct TextureRegistry {
   Scene& scene;
   std::map<std::string, int>& index;
+  TextureMemory& memory;
   std::function<int(const TextureDecl&)> addDeclared;  // loads, registers, returns the index
   tex::FilterOptions defaultFilter;                    // prepared (weight maps built)
 };

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "tessera/core/error.h"
+#include "tessera/core/memory_budget.h"
 #include "tessera/geometry/control_mesh.h"
 #include "tessera/geometry/gltf_loader.h"
 #include "tessera/geometry/mesh_curvature.h"
@@ -16,6 +17,7 @@
 #include "tessera/geometry/shapes.h"
 #include "tessera/geometry/subdivision.h"
 #include "tessera/materials/bsdf.h"
+#include "tessera/renderer/render/memory_estimate.h"
 #include "tessera/renderer/scene/gltf_scene_import.h"
 #include "tessera/renderer/scene/json_reader.h"
 #include "tessera/renderer/scene/kind_table.h"
@@ -30,6 +32,7 @@ namespace {
 // Rasterises a procedural checkerboard into a texture (type "checker").
 std::shared_ptr<const tex::Texture> makeChecker(const CheckerTexture& t, tex::TextureDesc desc) {
   const int n = t.resolution;
+  tex::checkImageSize(n, n, 3, 0, desc, "the checker");  // before its pixels are allocated
   std::vector<float> pixels(static_cast<std::size_t>(n) * n * 3);
   for (int y = 0; y < n; ++y) {
     for (int x = 0; x < n; ++x) {
@@ -59,6 +62,7 @@ class Builder {
       : desc_(desc), defaultFilter_(defaultFilter) {}
 
   Scene build() {
+    textureMemory_.film = filmBytes(desc_.camera.width, desc_.camera.height);
     scene_.fileName = desc_.fileName;
     scene_.camera = desc_.camera;
     scene_.render = desc_.render;
@@ -89,18 +93,24 @@ class Builder {
     st.name = t.name;
     st.filter = filterFor(t.filter);
     tex::prepareFilter(st.filter);  // weight maps are built now, never while rendering
+    tex::TextureDesc desc = t.desc;
+    desc.maxBytes = textureMemory_.budget();
+    const bool checker = std::holds_alternative<CheckerTexture>(t.source);
     try {
       st.image = std::visit(
           Overloaded{[&](const ImageTexture& image) {
-                       tex::TextureDesc desc = t.desc;
                        desc.colorSpace = image.colorSpace;
                        return tex::loadTexture(image.file, desc);
                      },
-                     [&](const CheckerTexture& checker) { return makeChecker(checker, t.desc); }},
+                     [&](const CheckerTexture& c) { return makeChecker(c, desc); }},
           t.source);
+    } catch (const tex::TextureMemoryError& e) {
+      fail(t.jsonPath + (checker ? ".resolution" : ".file"),
+           e.what() + textureMemory_.explanation());
     } catch (const tex::TextureError& e) {
       fail(t.jsonPath + ".file", e.what());
     }
+    textureMemory_.add(*st.image);
     textureIndex_[t.name] = static_cast<int>(scene_.textures.size());
     scene_.textures.push_back(std::move(st));
     return textureIndex_[t.name];
@@ -123,7 +133,7 @@ class Builder {
       tex::FilterOptions filter = filterFor("");
       tex::prepareFilter(filter);
       importer_.emplace(
-          scene_detail::TextureRegistry{scene_, textureIndex_,
+          scene_detail::TextureRegistry{scene_, textureIndex_, textureMemory_,
                                         [this](const TextureDecl& t) { return addTexture(t); },
                                         filter},
           desc_.fileName);
@@ -405,10 +415,14 @@ class Builder {
         d.colorSpace = tex::ColorSpace::Linear;
         d.wrapU = tex::WrapMode::Repeat;
         d.wrapV = tex::WrapMode::Clamp;
+        d.maxBytes = textureMemory_.budget();
         scene_.environmentMap = tex::loadTexture(environment->file, d);
+      } catch (const tex::TextureMemoryError& e) {
+        fail(l.jsonPath + ".file", e.what() + textureMemory_.explanation());
       } catch (const tex::TextureError& e) {
         fail(l.jsonPath + ".file", e.what());
       }
+      textureMemory_.add(*scene_.environmentMap);
     }
     scene_.lights.push_back(l);
   }
@@ -452,6 +466,7 @@ class Builder {
   tex::FilterOptions defaultFilter_;
   Scene scene_;
   std::map<std::string, int> textureIndex_;
+  scene_detail::TextureMemory textureMemory_;  // the images' share of the memory limit
   std::map<std::string, int> materialIndex_;
   int defaultMaterial_ = -1;
   std::optional<scene_detail::MaterialImporter> importer_;
