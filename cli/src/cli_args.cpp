@@ -1,10 +1,42 @@
+// Option parsing shared by the commands: bounded integers and memory sizes.
 #include "tessera/cli/cli_args.h"
 
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "tessera/core/error.h"
+#include "tessera/core/memory_budget.h"
 
 namespace tessera {
+
+namespace {
+
+// 1, 2^10, 2^20, 2^30 or 2^40 for "", "B", "K", "KB", "KiB", ... "TiB" (any case); 0 otherwise.
+std::uint64_t suffixMultiplier(std::string suffix) {
+  for (char& c : suffix) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (suffix.empty() || suffix == "b") return 1;
+  const std::string units = "kmgt";
+  const std::size_t unit = units.find(suffix[0]);
+  if (unit == std::string::npos) return 0;
+  const std::string rest = suffix.substr(1);
+  if (!rest.empty() && rest != "b" && rest != "ib") return 0;
+  return std::uint64_t{1} << (10 * (unit + 1));
+}
+
+[[noreturn]] void badSize(const std::string& source, const std::string& value,
+                          const std::string& why = "") {
+  throw InputError(source + ": expected a memory size: bytes, or a number with a K, M, G or T " +
+                   "suffix (1K = 1024 bytes), or a percentage of physical memory such as 50%" +
+                   (why.empty() ? "" : " (" + why + ")") + ", got '" +
+                   excerptForMessage(value) + "'");
+}
+
+}  // namespace
 
 long long parseIntegerOption(const std::string& flag, const std::string& value, long long lo,
                              long long hi) {
@@ -20,6 +52,71 @@ long long parseIntegerOption(const std::string& flag, const std::string& value, 
                      std::to_string(hi) + ", got '" + value + "'");
   }
   return v;
+}
+
+std::uint64_t parseMemorySize(const std::string& source, const std::string& value) {
+  // The number: digits, optionally a fraction (no sign, exponent, spaces or hex).
+  std::size_t end = 0;
+  while (end < value.size() && std::isdigit(static_cast<unsigned char>(value[end]))) ++end;
+  const std::size_t digits = end;
+  if (end < value.size() && value[end] == '.') {
+    ++end;
+    while (end < value.size() && std::isdigit(static_cast<unsigned char>(value[end]))) ++end;
+  }
+  if (digits == 0 || end == digits + 1) badSize(source, value);
+  const std::string number = value.substr(0, end), suffix = value.substr(end);
+  const double amount = std::strtod(number.c_str(), nullptr);
+  double bytes = 0.0;
+  if (suffix == "%") {
+    if (!(amount > 0.0 && amount <= 100.0)) badSize(source, value, "a percentage in (0, 100]");
+    const std::uint64_t physical = physicalMemoryBytes();
+    if (physical == 0) badSize(source, value, "this system does not report its physical memory");
+    bytes = static_cast<double>(physical) * (amount / 100.0);
+  } else {
+    const std::uint64_t multiplier = suffixMultiplier(suffix);
+    if (multiplier == 0) badSize(source, value);
+    if (digits == number.size()) {  // a whole number: exact, in integers
+      errno = 0;
+      const unsigned long long whole = std::strtoull(number.c_str(), nullptr, 10);
+      const std::uint64_t result = multiplyBytes(whole, multiplier);
+      if (errno == ERANGE || result == kBytesOverflow) badSize(source, value, "less than 16 EiB");
+      if (result == 0) badSize(source, value, "more than 0 bytes");
+      return result;
+    }
+    if (multiplier == 1) badSize(source, value, "whole bytes");
+    bytes = amount * static_cast<double>(multiplier);
+  }
+  // 2^64 is exactly representable: anything at or above it does not fit.
+  if (!(bytes < 18446744073709551616.0)) badSize(source, value, "less than 16 EiB");
+  const auto result = static_cast<std::uint64_t>(bytes);
+  if (result == 0) badSize(source, value, "more than 0 bytes");
+  return result;
+}
+
+std::uint64_t defaultProcessMemoryLimit() {
+  std::uint64_t limit = defaultMemoryLimit();
+  rlimit addressSpace{};
+  if (getrlimit(RLIMIT_AS, &addressSpace) == 0 && addressSpace.rlim_cur != RLIM_INFINITY)
+    limit = std::min<std::uint64_t>(limit, addressSpace.rlim_cur / 4 * 3);
+  return limit;
+}
+
+std::uint64_t applyMemoryLimit(const std::optional<std::string>& maxMemoryOption) {
+  std::uint64_t limit = defaultProcessMemoryLimit();
+  if (maxMemoryOption) {
+    limit = parseMemorySize("--max-memory", *maxMemoryOption);
+  } else if (const char* env = std::getenv(kMaxMemoryVariable); env && *env) {
+    limit = parseMemorySize(kMaxMemoryVariable, env);
+  }
+  setMemoryLimit(limit);
+  return limit;
+}
+
+std::string maxMemoryHelp() {
+  return "  --max-memory SIZE      memory limit, checked before large allocations: bytes, K/M/G/T\n"
+         "                         (1K = 1024) or a % of physical memory; default: $" +
+         std::string(kMaxMemoryVariable) + ",\n"
+         "                         else 75% of physical memory (or of ulimit -v if lower)\n";
 }
 
 }  // namespace tessera

@@ -16,9 +16,11 @@
 #include "tessera/cli/progress_reporter.h"
 #include "tessera/cli/reference_cache.h"
 #include "tessera/core/error.h"
+#include "tessera/core/memory_budget.h"
 #include "tessera/renderer/io/atomic_output.h"
 #include "tessera/renderer/io/image_output.h"
 #include "tessera/renderer/render/image_metrics.h"
+#include "tessera/renderer/render/memory_estimate.h"
 #include "tessera/renderer/render/render_job.h"
 #include "tessera/renderer/scene/gltf_scene_import.h"
 #include "tessera/renderer/scene/scene.h"
@@ -54,6 +56,7 @@ struct Options {
   std::vector<tex::FilterMode> filters = allFilters();
   std::optional<int> threads, maxDepth, width, height;
   std::optional<uint64_t> seed;
+  std::optional<std::string> maxMemory;  // --max-memory, as given
 };
 
 void printUsage(std::FILE* out) {
@@ -78,9 +81,12 @@ void printUsage(std::FILE* out) {
       "  --seed S             random seed (the reference uses S + %llu)\n"
       "  --max-depth N        maximum bounces per path\n"
       "  --threads N          worker threads (0 = all cores; never changes the images)\n"
+      "  --max-memory SIZE    memory limit: bytes, K/M/G/T (1K = 1024) or a %% of physical\n"
+      "                       memory; default: $%s, else 75%% of physical memory (or of\n"
+      "                       ulimit -v if lower)\n"
       "  -q, --quiet          no progress lines on stderr\n",
       tex::filterModeHelp("    ", false).c_str(),
-      static_cast<unsigned long long>(kReferenceSeedOffset));
+      static_cast<unsigned long long>(kReferenceSeedOffset), kMaxMemoryVariable);
 }
 
 std::vector<tex::FilterMode> parseFilterList(const std::string& list) {
@@ -146,6 +152,8 @@ Options parseOptions(const std::vector<std::string>& args) {
       o.maxDepth = static_cast<int>(parseIntegerOption(a, value(), 1, 1024));
     } else if (a == "--threads") {
       o.threads = static_cast<int>(parseIntegerOption(a, value(), 0, 4096));
+    } else if (a == "--max-memory") {
+      o.maxMemory = value();
     } else if (a == "-q" || a == "--quiet") {
       o.quiet = true;
     } else if (!a.empty() && a[0] == '-') {
@@ -183,6 +191,23 @@ void progressLine(const Context& ctx, const char* format, auto... args) {
   std::fprintf(stderr, "\n");
 }
 
+// The films the comparison holds at once against the memory limit, before anything is built:
+// the reference, one per filter (with its error plane), the one being rendered and, for the
+// equal-error sweep, point sampling at 64 spp; plus the contact sheet's two score planes.
+void requireComparisonMemory(const Options& o, const SceneDesc& desc) {
+  const int w = desc.camera.width, h = desc.camera.height;
+  const uint64_t filters = o.filters.size();
+  const uint64_t films = 2 + filters + (o.equalError ? 1 : 0);
+  const uint64_t planes = multiplyBytes(multiplyBytes(static_cast<uint64_t>(w), h),
+                                        multiplyBytes(sizeof(float), filters + 2));
+  requireMemory(addBytes(multiplyBytes(filmBytes(w, h), films), planes),
+                desc.fileName + ": " + (o.width ? "--resolution" : "camera.resolution") +
+                    ": comparing " + std::to_string(filters) + " filters at " +
+                    std::to_string(w) + " x " + std::to_string(h) + " pixels (" +
+                    std::to_string(films) + " films of the beauty and " +
+                    std::to_string(kAovs.size()) + " AOVs at once)");
+}
+
 Context makeContext(const Options& o) {
   if (!fs::exists(o.scenePath)) throw InputError(o.scenePath + ": scene file not found");
   Context ctx;
@@ -195,6 +220,7 @@ Context makeContext(const Options& o) {
     ctx.desc.camera.width = *o.width;
     ctx.desc.camera.height = *o.height;
   }
+  requireComparisonMemory(o, ctx.desc);
   ctx.seed = o.seed ? *o.seed : ctx.desc.render.seed;
   ctx.outDir =
       o.outDir.empty() ? "compare-filters-" + fs::path(o.scenePath).stem().string() : o.outDir;
@@ -452,7 +478,9 @@ int runCompareFiltersCommand(const std::vector<std::string>& args) {
       return 0;
     }
   }
-  const Context ctx = makeContext(parseOptions(args));
+  const Options options = parseOptions(args);
+  applyMemoryLimit(options.maxMemory);
+  const Context ctx = makeContext(options);
   const Reference ref = loadOrRenderReference(ctx);
   const std::vector<FilterRow> rows = renderFilters(ctx, ref.film);
   std::optional<EqualError> eq;

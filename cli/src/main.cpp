@@ -1,9 +1,13 @@
 // tessera: command-line entry point. Exit codes: 0 ok, 2 bad input or usage, 1 internal error.
+#include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <new>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "tessera/cli/cli_args.h"
 #include "tessera/cli/compare_filters_command.h"
 #include "tessera/cli/render_command.h"
 #include "tessera/cli/version.h"
@@ -24,6 +28,24 @@ void printUsage(std::FILE* out) {
       "  --help, --version\n");
 }
 
+// `texture compare` with the memory limit: `--max-memory SIZE` is taken out of its options
+// here (the texturing tool does not depend on Tessera's core) and the limit passed on as the
+// budget of the texture it loads.
+int textureCompare(int argc, char** argv) {
+  std::vector<char*> rest;
+  std::optional<std::string> maxMemory;
+  for (int i = 0; i < argc; ++i) {
+    if (i > 0 && std::string(argv[i]) == "--max-memory") {
+      if (i + 1 >= argc) throw tessera::InputError("--max-memory: missing value");
+      maxMemory = argv[++i];
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  const std::uint64_t limit = tessera::applyMemoryLimit(maxMemory);
+  return tessera::tex::runTextureCompare(static_cast<int>(rest.size()), rest.data(), limit);
+}
+
 int dispatch(const std::vector<std::string>& args, int argc, char** argv) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     printUsage(args.empty() ? stderr : stdout);
@@ -37,8 +59,7 @@ int dispatch(const std::vector<std::string>& args, int argc, char** argv) {
   if (args[0] == "compare-filters")
     return tessera::runCompareFiltersCommand({args.begin() + 1, args.end()});
   if (args[0] == "texture") {
-    if (args.size() >= 2 && args[1] == "compare")
-      return tessera::tex::runTextureCompare(argc - 2, argv + 2);
+    if (args.size() >= 2 && args[1] == "compare") return textureCompare(argc - 2, argv + 2);
     std::fprintf(stderr, "tessera texture: expected 'compare'\n");
     return 2;
   }
@@ -56,6 +77,13 @@ int main(int argc, char** argv) {
   } catch (const tessera::InputError& e) {
     std::fprintf(stderr, "tessera: error: %s\n", e.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    // Inputs too large for the memory limit are refused before allocation (InputError); this
+    // is an allocation those estimates did not foresee, or a machine with less memory free.
+    std::fprintf(stderr,
+                 "tessera: out of memory: an allocation failed that the checks against the "
+                 "memory limit (--max-memory) did not foresee; please report the input\n");
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tessera: internal error: %s\n", e.what());
     return 1;

@@ -1,5 +1,6 @@
 #include "tessera/cli/render_command.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -15,6 +16,7 @@
 #include "tessera/core/error.h"
 #include "tessera/renderer/io/atomic_output.h"
 #include "tessera/renderer/io/image_output.h"
+#include "tessera/renderer/render/memory_estimate.h"
 #include "tessera/renderer/render/render_job.h"
 #include "tessera/renderer/scene/gltf_scene_import.h"
 #include "tessera/renderer/scene/json_reader.h"
@@ -34,6 +36,7 @@ struct RenderOptions {
   std::string filter;
   std::string lodPng;
   std::string camera;  // --camera: a glTF camera's name or index; empty = the scene's camera
+  std::optional<std::string> maxMemory;  // --max-memory, as given
   bool preview = false;
   bool quiet = false;
   float exposure = 0.0f;
@@ -83,6 +86,8 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
       if (o.camera.empty()) throw InputError("--camera: expected a camera name or index");
     } else if (a == "--lod-png") {
       o.lodPng = value();
+    } else if (a == "--max-memory") {
+      o.maxMemory = value();
     } else if (a == "--preview") {
       o.preview = true;
     } else if (a == "--quiet" || a == "-q") {
@@ -128,7 +133,14 @@ std::string outputPath(const RenderOptions& o, const SceneDesc& d) {
   return std::filesystem::path(o.scenePath).stem().string() + ".exr";
 }
 
-void writeStats(const std::string& path, const RenderStats& s) {
+// The most memory the process has held so far (resident set), in bytes; 0 if unknown.
+uint64_t peakResidentBytes() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0 || usage.ru_maxrss < 0) return 0;
+  return static_cast<uint64_t>(usage.ru_maxrss) * 1024;  // Linux reports KiB
+}
+
+void writeStats(const std::string& path, const RenderStats& s, uint64_t memoryLimitBytes) {
   nlohmann::json j = {{"seconds", s.seconds},
                       {"build_seconds", s.buildSeconds},
                       {"cpu_seconds", s.cpuSeconds},
@@ -143,7 +155,9 @@ void writeStats(const std::string& path, const RenderStats& s) {
                       {"triangles", s.triangles},
                       {"unique_triangles", s.uniqueTriangles},
                       {"instances", s.instances},
-                      {"instanced_triangles", s.instancedTriangles}};
+                      {"instanced_triangles", s.instancedTriangles},
+                      {"memory_limit_bytes", memoryLimitBytes},
+                      {"peak_rss_bytes", peakResidentBytes()}};
   writeAtomically(path, [&](const std::string& temp) {
     std::ofstream out(temp);
     out << j.dump(2) << "\n";
@@ -182,8 +196,9 @@ void printRenderUsage(std::FILE* out) {
       "  --lod-png FILE         write a false-colour PNG of the texture MIP level (left) and\n"
       "                         footprint anisotropy (right) at each pixel's first hit\n"
       "  --exposure E           preview exposure in stops\n"
+      "%s"
       "  -q, --quiet            no progress output\n",
-      tex::filterModeHelp("    ", true).c_str());
+      tex::filterModeHelp("    ", true).c_str(), maxMemoryHelp().c_str());
 }
 
 int runRenderCommand(const std::vector<std::string>& args) {
@@ -194,6 +209,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
     }
   }
   const RenderOptions options = parseOptions(args);
+  const uint64_t memoryLimitBytes = applyMemoryLimit(options.maxMemory);
   SceneDesc desc = loadDesc(options);
   applyOverrides(options, desc);
   const std::string out = outputPath(options, desc);
@@ -203,6 +219,15 @@ int runRenderCommand(const std::vector<std::string>& args) {
   if (!outDir.empty() && !std::filesystem::is_directory(outDir)) {
     throw InputError(out + ": output directory does not exist");
   }
+  // The film and output images against the memory limit, before the scene is built.
+  OutputImages images;
+  if (ext == ".exr") {
+    images.exrLayers = desc.output.aovs;
+    images.half = desc.output.half;
+  }
+  images.previewPng = ext == ".png" || options.preview;
+  images.lodPng = !options.lodPng.empty();
+  requireRenderMemory(desc, images, options.width ? "--resolution" : "camera.resolution");
 
   tex::FilterOptions filter;
   if (!options.filter.empty()) tex::parseFilterMode(options.filter, filter.mode);
@@ -222,7 +247,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
                       options.exposure);
     }
   }
-  if (!options.statsJson.empty()) writeStats(options.statsJson, stats);
+  if (!options.statsJson.empty()) writeStats(options.statsJson, stats, memoryLimitBytes);
   if (!options.lodPng.empty()) {
     // Colour scale: MIP levels 0 .. the highest level any pixel uses (at least 1).
     float maxLevel = 1.0f;

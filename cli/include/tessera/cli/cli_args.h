@@ -1,6 +1,8 @@
 // Small helpers shared by the command-line commands.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
 namespace tessera {
@@ -9,5 +11,27 @@ namespace tessera {
 // lo..hi, got '<value>'" otherwise.
 long long parseIntegerOption(const std::string& flag, const std::string& value, long long lo,
                              long long hi);
+
+// The environment variable that sets the memory limit when `--max-memory` is not given.
+inline constexpr const char* kMaxMemoryVariable = "TESSERA_MAX_MEMORY";
+
+// Parses a memory size: a whole number of bytes; a number (fractions allowed) with a binary
+// suffix K, M, G or T (also KB/KiB ...; 1K = 1024, case-insensitive); or a percentage of
+// physical memory in (0, 100], e.g. "50%". More than 0 bytes and less than 16 EiB. Throws
+// InputError "<source>: expected a memory size ..., got '<value>'" otherwise.
+std::uint64_t parseMemorySize(const std::string& source, const std::string& value);
+
+// The default memory limit of this process: core's defaultMemoryLimit() (three quarters of
+// physical memory), or three quarters of the address-space limit (RLIMIT_AS, `ulimit -v`,
+// `prlimit --as`) when that is lower, since no allocation beyond it can succeed.
+std::uint64_t defaultProcessMemoryLimit();
+
+// Sets the process's memory limit (tessera/core/memory_budget.h) from, in this order: the
+// `--max-memory` value if given, else $TESSERA_MAX_MEMORY if set and not empty, else
+// defaultProcessMemoryLimit(). Returns the limit in bytes.
+std::uint64_t applyMemoryLimit(const std::optional<std::string>& maxMemoryOption);
+
+// The help lines of `--max-memory` (two-space indent, option column 23 wide).
+std::string maxMemoryHelp();
 
 }  // namespace tessera
