@@ -7,6 +7,9 @@ tessera_add_test(determinism_test LABELS determinism SOURCES determinism_test.cp
   LIBS tessera_test_support tessera::cli)
 tessera_add_test(scene_errors_test LABELS scene-errors SOURCES scene_errors_test.cpp
   LIBS tessera_test_support)
+tessera_add_test(hardening_memory_test LABELS scene-errors hardening
+  SOURCES hardening_memory_test.cpp LIBS tessera_test_support tessera::cli
+  OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 tessera_add_test(emitter_shadow_test LABELS convergence SOURCES emitter_shadow_test.cpp
   LIBS tessera_test_support)
 tessera_add_test(peer_cornell_test LABELS convergence SOURCES peer_cornell_test.cpp

@@ -41,7 +41,8 @@ std::string pngChunk(const std::string& type, const std::string& data) {
 // The first bytes of a PNG claiming width x height RGBA 8-bit pixels: the signature, the
 // header and an image-data chunk holding a few bytes of the first row; nothing more.
 std::string truncatedPng(std::uint32_t width, std::uint32_t height) {
-  const std::string header = bigEndian(width) + bigEndian(height) + std::string("\x08\x06\0\0\0", 5);
+  const std::string header =
+      bigEndian(width) + bigEndian(height) + std::string("\x08\x06\0\0\0", 5);
   // zlib stream of a stored (uncompressed) block of 8 zero bytes, cut before its checksum.
   const std::string data("\x78\x01\x01\x08\x00\xF7\xFF\0\0\0\0\0\0\0\0", 15);
   return std::string("\x89PNG\r\n\x1a\n", 8) + pngChunk("IHDR", header) + pngChunk("IDAT", data);

@@ -1,0 +1,355 @@
+// The memory limit (label: hardening): `--max-memory` / TESSERA_MAX_MEMORY, the film and its
+// output images estimated right after parsing, and images checked from their headers against
+// the limit and against what the film and the images before them left of it. Each input that
+// needs too much fails with exit 2 within seconds and under an address-space limit, naming the
+// input and the memory it needs; inputs that fit render.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "gltf_files.h"
+#include "tessera/cli/cli_args.h"
+#include "tessera/core/error.h"
+#include "tessera/core/memory_budget.h"
+#include "test_images.h"
+#include "test_support.h"
+
+namespace tessera::test {
+namespace {
+
+constexpr RunLimits kLimits{20, 4096};  // seconds, MiB of address space
+
+// CRC-32 (ISO-HDLC, as PNG chunks use), bit by bit: the inputs are a few bytes.
+std::uint32_t crc32(const std::string& bytes) {
+  std::uint32_t crc = 0xFFFFFFFFu;
+  for (unsigned char b : bytes) {
+    crc ^= b;
+    for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+  }
+  return ~crc;
+}
+
+std::string bigEndian(std::uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
+          static_cast<char>(v)};
+}
+
+std::string pngChunk(const std::string& type, const std::string& data) {
+  return bigEndian(static_cast<std::uint32_t>(data.size())) + type + data +
+         bigEndian(crc32(type + data));
+}
+
+// The first 60 bytes of a PNG claiming width x height RGBA 8-bit pixels: the header and an
+// image-data chunk with a few bytes of the first row, cut there (a truncated download).
+std::string truncatedPng(std::uint32_t width, std::uint32_t height) {
+  const std::string header =
+      bigEndian(width) + bigEndian(height) + std::string("\x08\x06\0\0\0", 5);
+  const std::string data("\x78\x01\x01\x08\x00\xF7\xFF\0\0\0\0\0\0\0\0", 15);
+  return std::string("\x89PNG\r\n\x1a\n", 8) + pngChunk("IHDR", header) + pngChunk("IDAT", data);
+}
+
+std::string bytesOf(const std::vector<unsigned char>& v) {
+  return {v.begin(), v.end()};
+}
+
+// A real n x n grey PNG.
+std::string greyPng(const TempDir& dir, int n) {
+  return bytesOf(makePng(dir, n, [](int x, int y) -> std::array<unsigned char, 3> {
+    const auto v = static_cast<unsigned char>((x ^ y) & 0xFF);
+    return {v, v, v};
+  }));
+}
+
+// A small scene with a quad in view; `extra` adds top-level members (with a leading comma).
+std::string sceneJson(int width, int height, const std::string& material = "",
+                      const std::string& extra = "") {
+  return R"({"camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "resolution": [)" +
+         std::to_string(width) + ", " + std::to_string(height) +
+         R"(]}, "render": {"spp": 1, "max_depth": 1},
+    "shapes": [{"type": "quad")" +
+         (material.empty() ? "" : R"(, "material": ")" + material + "\"") + "}]" + extra + "}";
+}
+
+// A scene whose quad uses image texture `file` (scene texture `name`).
+std::string texturedScene(const std::vector<std::string>& names, const std::string& file) {
+  std::string textures, materials;
+  for (const std::string& n : names) {
+    textures += (textures.empty() ? "" : ", ") +
+                ("\"" + n + R"(": {"type": "image", "file": ")" + file + "\"}");
+    materials += (materials.empty() ? "" : ", ") +
+                 ("\"m_" + n + R"(": {"type": "diffuse", "base_color": ")" + n + "\"}");
+  }
+  return sceneJson(16, 16, "m_" + names.front(),
+                   R"(, "textures": {)" + textures + R"(}, "materials": {)" + materials + "}");
+}
+
+void expectContains(const std::string& output, const std::vector<std::string>& parts) {
+  for (const std::string& p : parts) EXPECT_NE(output.find(p), std::string::npos) << output;
+}
+
+TEST(MemoryLimit, FilmOfTheLargestResolutionIsRefusedAtOnce) {
+  // 32768 x 32768 is inside the documented range but needs 80 GiB of film.
+  TempDir dir;
+  const std::string scene = dir.write("big.json", sceneJson(32768, 32768));
+  const LimitedResult r =
+      runTesseraLimited({"render", scene, "-q", "-o", dir.file("o.exr")}, kLimits);
+  ASSERT_FALSE(r.timedOut);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(r.output, {"big.json: camera.resolution: rendering 32768 x 32768 pixels",
+                            "needs 80 GiB", "more than the memory limit"});
+  EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
+}
+
+TEST(MemoryLimit, ResolutionFromTheCommandLineIsNamed) {
+  TempDir dir;
+  const std::string scene = dir.write("s.json", sceneJson(8, 8));
+  const LimitedResult r = runTesseraLimited(
+      {"render", scene, "--resolution", "32768x32768", "-q", "-o", dir.file("o.exr")}, kLimits);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(r.output, {"s.json: --resolution: rendering 32768 x 32768", "needs"});
+}
+
+TEST(MemoryLimit, FilmWithAovsAgainstAnExplicitLimit) {
+  TempDir dir;
+  const std::string aovs =
+      R"(, "output": {"aovs": ["beauty", "albedo", "normal", "depth", "mask"]})";
+  const std::string big = dir.write("aovs.json", sceneJson(2048, 2048, "", aovs));
+  LimitedResult r = runTesseraLimited(
+      {"render", big, "--max-memory", "64M", "-q", "-o", dir.file("o.exr")}, kLimits);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(r.output, {"aovs.json: camera.resolution: rendering 2048 x 2048 pixels",
+                            "5 EXR layers written", "needs 320 MiB",
+                            "memory limit of 64 MiB (set with --max-memory)"});
+  // 512 x 512 needs 20 MiB of film: refused under 16 MiB, rendered under 24 MiB.
+  const std::string small = dir.write("small.json", sceneJson(512, 512, "", aovs));
+  r = runTesseraLimited({"render", small, "--max-memory", "16M", "-q", "-o", dir.file("o.exr")},
+                        kLimits);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  const std::string stats = dir.file("stats.json");
+  r = runTesseraLimited({"render", small, "--max-memory", "24M", "--stats-json", stats, "-q", "-o",
+                         dir.file("o.exr")},
+                        kLimits);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  std::ifstream in(stats);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j.at("memory_limit_bytes").get<std::uint64_t>(), std::uint64_t{24} << 20);
+  EXPECT_GT(j.at("peak_rss_bytes").get<std::uint64_t>(), std::uint64_t{20} << 20);
+}
+
+TEST(MemoryLimit, PreviewAndLodPngAreCounted) {
+  TempDir dir;
+  const std::string scene = dir.write("s.json", sceneJson(512, 512));
+  // 20 MiB of film and a 1.5 MiB level-of-detail PNG: 21.5 MiB, more than 21 MiB.
+  const LimitedResult r = runTesseraLimited({"render", scene, "--max-memory", "21M", "--lod-png",
+                                             dir.file("lod.png"), "-q", "-o", dir.file("o.exr")},
+                                            kLimits);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(r.output, {"a level-of-detail PNG written", "needs 22 MiB"});
+}
+
+TEST(MemoryLimit, SizesParse) {
+  EXPECT_EQ(parseMemorySize("--max-memory", "1048576"), 1048576u);
+  EXPECT_EQ(parseMemorySize("--max-memory", "64M"), std::uint64_t{64} << 20);
+  EXPECT_EQ(parseMemorySize("--max-memory", "64m"), std::uint64_t{64} << 20);
+  EXPECT_EQ(parseMemorySize("--max-memory", "8G"), std::uint64_t{8} << 30);
+  EXPECT_EQ(parseMemorySize("--max-memory", "0.5GiB"), std::uint64_t{512} << 20);
+  EXPECT_EQ(parseMemorySize("--max-memory", "2gb"), std::uint64_t{2} << 30);
+  EXPECT_EQ(parseMemorySize("--max-memory", "1T"), std::uint64_t{1} << 40);
+  EXPECT_EQ(parseMemorySize("--max-memory", "3KB"), 3072u);
+  EXPECT_EQ(parseMemorySize("--max-memory", "7B"), 7u);
+  const std::uint64_t half = parseMemorySize("--max-memory", "50%");
+  EXPECT_NEAR(static_cast<double>(half), physicalMemoryBytes() / 2.0, 1.0);
+  for (const std::string v :
+       {"0", "-1", "abc", "1.5", "12Q", "8GB!", "1.G", ".5G", "200%", "0%", "", " 8G", "1e9",
+        "0x10", "99999999999T", "18446744073709551616", "16384P"}) {
+    try {
+      parseMemorySize("--max-memory", v);
+      ADD_FAILURE() << "accepted '" << v << "'";
+    } catch (const InputError& e) {
+      expectContains(e.what(), {"--max-memory: expected a memory size", "'" + v + "'"});
+    }
+  }
+  // A long value is echoed as an excerpt.
+  try {
+    parseMemorySize("--max-memory", std::string(5000, '7') + "X");
+    ADD_FAILURE() << "accepted a 5000-digit value";
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 400u);
+  }
+}
+
+TEST(MemoryLimit, BadValuesAreUsageErrors) {
+  TempDir dir;
+  const std::string scene = dir.write("s.json", sceneJson(8, 8));
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"render", scene, "--max-memory", "12Q"},
+        {"render", scene, "--max-memory"},
+        {"compare-filters", scene, "--max-memory", "0"},
+        {"texture", "compare", "--max-memory", "-3"}}) {
+    const CommandResult r = runTessera(args);
+    EXPECT_EQ(r.exitCode, 2) << args[0] << ": " << r.output;
+    expectContains(r.output, {"--max-memory: "});
+  }
+  const CommandResult good =
+      runTessera({"render", scene, "--max-memory", "0.5G", "-q", "-o", dir.file("o.exr")});
+  EXPECT_EQ(good.exitCode, 0) << good.output;
+}
+
+// Sets an environment variable for the runs of one test (children inherit it).
+class ScopedEnvironment {
+ public:
+  ScopedEnvironment(const char* name, const char* value) : name_(name) { ::setenv(name, value, 1); }
+  ~ScopedEnvironment() { ::unsetenv(name_); }
+
+ private:
+  const char* name_;
+};
+
+TEST(MemoryLimit, EnvironmentVariableIsTheDefaultAndTheOptionWins) {
+  TempDir dir;
+  const std::string scene = dir.write("s.json", sceneJson(8, 8));  // 5 KiB of film
+  {
+    const ScopedEnvironment env("TESSERA_MAX_MEMORY", "1K");
+    CommandResult r = runTessera({"render", scene, "-q", "-o", dir.file("o.exr")});
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    expectContains(r.output, {"camera.resolution", "memory limit of 1.0 KiB"});
+    r = runTessera({"render", scene, "--max-memory", "1G", "-q", "-o", dir.file("o.exr")});
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+  }
+  {
+    const ScopedEnvironment env("TESSERA_MAX_MEMORY", "plenty");
+    const CommandResult r = runTessera({"render", scene, "-q", "-o", dir.file("o.exr")});
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    expectContains(r.output, {"TESSERA_MAX_MEMORY: expected a memory size", "'plenty'"});
+  }
+}
+
+TEST(ImageLimits, TruncatedPngClaimingAHugeImageFailsFromItsHeader) {
+  // 60000 x 60000 RGBA would be 54 GiB of float texels; the file is 60 bytes.
+  TempDir dir;
+  std::ofstream(dir.file("huge.png"), std::ios::binary) << truncatedPng(60000, 60000);
+  std::ofstream(dir.file("wide.png"), std::ios::binary) << truncatedPng(70000, 8);
+  for (const std::string file : {"huge.png", "wide.png"}) {
+    const std::string scene = dir.write("s.json", texturedScene({"t"}, file));
+    const LimitedResult r =
+        runTesseraLimited({"render", scene, "-q", "-o", dir.file("o.exr")}, kLimits);
+    ASSERT_FALSE(r.timedOut) << file;
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    expectContains(r.output, {"s.json: textures.t.file: ", file + ": the image ("});
+  }
+}
+
+TEST(ImageLimits, HugeHeaderWithinTheTexelLimitMeetsTheMemoryLimit) {
+  // 16000 x 16000 passes the size limits but needs about 9 GiB to load: the default limit
+  // under a 4 GiB address space (3/4 of it) refuses it before a pixel is read.
+  TempDir dir;
+  std::ofstream(dir.file("big.png"), std::ios::binary) << truncatedPng(16000, 16000);
+  const std::string scene = dir.write("s.json", texturedScene({"t"}, "big.png"));
+  const LimitedResult r =
+      runTesseraLimited({"render", scene, "-q", "-o", dir.file("o.exr")}, kLimits);
+  ASSERT_FALSE(r.timedOut);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(
+      r.output,
+      {"textures.t.file", "big.png: the image (16000 x 16000, 4 channels) needs", "memory budget"});
+}
+
+TEST(ImageLimits, TextureThatFitsButNotTheLimit) {
+  TempDir dir;
+  std::ofstream(dir.file("grey.png"), std::ios::binary) << greyPng(dir, 256);
+  const std::string scene = dir.write("s.json", texturedScene({"wood"}, "grey.png"));
+  LimitedResult r = runTesseraLimited(
+      {"render", scene, "--max-memory", "1M", "-q", "-o", dir.file("o.exr")}, kLimits);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(r.output, {"s.json: textures.wood.file: ",
+                            "grey.png: the image (256 x 256, 3 channels) needs",
+                            "the memory limit of 1.0 MiB (set with --max-memory)"});
+  r = runTesseraLimited({"render", scene, "--max-memory", "8M", "-q", "-o", dir.file("o.exr")},
+                        kLimits);
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+}
+
+TEST(ImageLimits, ManyTexturesFailWithTheirTotal) {
+  // Each 256 x 256 image needs about 2.4 MiB to load and keeps 1.4 MiB: six of them do not fit
+  // in 6 MiB, though each one alone does.
+  TempDir dir;
+  std::ofstream(dir.file("grey.png"), std::ios::binary) << greyPng(dir, 256);
+  const std::string scene =
+      dir.write("s.json", texturedScene({"t0", "t1", "t2", "t3", "t4", "t5"}, "grey.png"));
+  const LimitedResult r = runTesseraLimited(
+      {"render", scene, "--max-memory", "6M", "-q", "-o", dir.file("o.exr")}, kLimits);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(r.output, {"s.json: textures.t", "of images loaded before", "for the film"});
+  EXPECT_EQ(r.output.find("textures.t0.file"), std::string::npos) << r.output;
+}
+
+TEST(ImageLimits, EnvironmentMapWithinTheLimit) {
+  TempDir dir;
+  std::ofstream(dir.file("sky.png"), std::ios::binary) << greyPng(dir, 256);
+  const std::string scene = dir.write(
+      "s.json",
+      sceneJson(16, 16, "", R"(, "lights": [{"type": "environment", "file": "sky.png"}])"));
+  const LimitedResult r = runTesseraLimited(
+      {"render", scene, "--max-memory", "1M", "-q", "-o", dir.file("o.exr")}, kLimits);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(r.output, {"s.json: lights[0].file: ", "sky.png: the image (256 x 256"});
+}
+
+TEST(ImageLimits, EmbeddedGltfImages) {
+  TempDir dir;
+  TexturedQuad quad;
+  quad.textures = {R"({"source": 0})"};
+  quad.materials = {
+      R"({"name": "m0", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}})"};
+  const std::string truncated = truncatedPng(60000, 60000);
+  quad.images = {std::vector<unsigned char>(truncated.begin(), truncated.end())};
+  quad.write(dir.path(), "huge", ImageSource::BufferView);
+  const std::string grey = greyPng(dir, 256);
+  quad.images = {std::vector<unsigned char>(grey.begin(), grey.end())};
+  quad.write(dir.path(), "grey", ImageSource::BufferView);
+  const std::string mesh =
+      R"({"camera": {"resolution": [16, 16]}, "shapes": [{"type": "mesh", "file": ")";
+  LimitedResult r = runTesseraLimited(
+      {"render", dir.write("a.json", mesh + "huge.glb\"}]}"), "-q", "-o", dir.file("o.exr")},
+      kLimits);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(r.output, {"a.json: shapes[0]", "the image (60000 x 60000)"});
+  r = runTesseraLimited({"render", dir.write("b.json", mesh + "grey.glb\"}]}"), "--max-memory",
+                         "1M", "-q", "-o", dir.file("o.exr")},
+                        kLimits);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(r.output, {"b.json: shapes[0]", "the image (256 x 256", "memory budget"});
+}
+
+TEST(MemoryLimit, CompareFiltersCountsItsFilms) {
+  TempDir dir;
+  const std::string scene = dir.write("s.json", sceneJson(8, 8));
+  const LimitedResult r = runTesseraLimited(
+      {"compare-filters", scene, "--resolution", "4096x4096", "--out", dir.file("out"), "-q"},
+      kLimits);
+  ASSERT_FALSE(r.timedOut);
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(r.output,
+                 {"s.json: --resolution: comparing 7 filters at 4096 x 4096 pixels", "needs"});
+}
+
+TEST(MemoryLimit, TextureCompareLoadsWithinTheLimit) {
+  TempDir dir;
+  std::ofstream(dir.file("grey.png"), std::ios::binary) << greyPng(dir, 256);
+  CommandResult r = runTessera({"texture", "compare", "--texture", dir.file("grey.png"),
+                                "--max-memory", "1M", "--lookups", "100"});
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(r.output, {"grey.png: the image (256 x 256", "memory budget of 1.0 MiB"});
+  std::ofstream(dir.file("huge.png"), std::ios::binary) << truncatedPng(60000, 60000);
+  r = runTessera({"texture", "compare", "--texture", dir.file("huge.png"), "--lookups", "100"});
+  EXPECT_EQ(r.exitCode, 2) << r.output;
+  expectContains(r.output, {"huge.png: the image (60000 x 60000)"});
+}
+
+}  // namespace
+}  // namespace tessera::test
