@@ -32,8 +32,8 @@ std::uint64_t suffixMultiplier(std::string suffix) {
                           const std::string& why = "") {
   throw InputError(source + ": expected a memory size: bytes, or a number with a K, M, G or T " +
                    "suffix (1K = 1024 bytes), or a percentage of physical memory such as 50%" +
-                   (why.empty() ? "" : " (" + why + ")") + ", got '" +
-                   excerptForMessage(value) + "'");
+                   (why.empty() ? "" : " (" + why + ")") + ", got '" + excerptForMessage(value) +
+                   "'");
 }
 
 }  // namespace
@@ -115,7 +115,8 @@ std::uint64_t applyMemoryLimit(const std::optional<std::string>& maxMemoryOption
 std::string maxMemoryHelp() {
   return "  --max-memory SIZE      memory limit, checked before large allocations: bytes, K/M/G/T\n"
          "                         (1K = 1024) or a % of physical memory; default: $" +
-         std::string(kMaxMemoryVariable) + ",\n"
+         std::string(kMaxMemoryVariable) +
+         ",\n"
          "                         else 75% of physical memory (or of ulimit -v if lower)\n";
 }
 

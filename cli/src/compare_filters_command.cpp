@@ -202,10 +202,9 @@ void requireComparisonMemory(const Options& o, const SceneDesc& desc) {
                                         multiplyBytes(sizeof(float), filters + 2));
   requireMemory(addBytes(multiplyBytes(filmBytes(w, h), films), planes),
                 desc.fileName + ": " + (o.width ? "--resolution" : "camera.resolution") +
-                    ": comparing " + std::to_string(filters) + " filters at " +
-                    std::to_string(w) + " x " + std::to_string(h) + " pixels (" +
-                    std::to_string(films) + " films of the beauty and " +
-                    std::to_string(kAovs.size()) + " AOVs at once)");
+                    ": comparing " + std::to_string(filters) + " filters at " + std::to_string(w) +
+                    " x " + std::to_string(h) + " pixels (" + std::to_string(films) +
+                    " films of the beauty and " + std::to_string(kAovs.size()) + " AOVs at once)");
 }
 
 Context makeContext(const Options& o) {

@@ -32,8 +32,8 @@ std::shared_ptr<const Texture> readOpened(OIIO::ImageInput& in, const std::strin
   const int channels = std::min(spec.nchannels, 4);
   if (channels < 1) throw TextureError(path + ": image has no channels");
   // The size from the header, before any pixel is allocated: the limits and desc.maxBytes.
-  checkImageSize(spec.width, spec.height, channels, static_cast<int>(spec.pixel_bytes()),
-                         desc, path);
+  checkImageSize(spec.width, spec.height, channels, static_cast<int>(spec.pixel_bytes()), desc,
+                 path);
 
   // Level 0, then every stored MIP level that halves the one before (a maketx pyramid): at most
   // half its size, rounded up, on each side, and smaller on one. These fit in the third of the

@@ -97,13 +97,13 @@ class Builder {
     desc.maxBytes = textureMemory_.budget();
     const bool checker = std::holds_alternative<CheckerTexture>(t.source);
     try {
-      st.image = std::visit(
-          Overloaded{[&](const ImageTexture& image) {
-                       desc.colorSpace = image.colorSpace;
-                       return tex::loadTexture(image.file, desc);
-                     },
-                     [&](const CheckerTexture& c) { return makeChecker(c, desc); }},
-          t.source);
+      st.image =
+          std::visit(Overloaded{[&](const ImageTexture& image) {
+                                  desc.colorSpace = image.colorSpace;
+                                  return tex::loadTexture(image.file, desc);
+                                },
+                                [&](const CheckerTexture& c) { return makeChecker(c, desc); }},
+                     t.source);
     } catch (const tex::TextureMemoryError& e) {
       fail(t.jsonPath + (checker ? ".resolution" : ".file"),
            e.what() + textureMemory_.explanation());
