@@ -27,6 +27,7 @@ add_library(tessera_renderer STATIC
   src/scene/scene_builder.cpp
   src/scene/scene_emitters.cpp
   src/scene/scene_limits.cpp
+  src/scene/environment_map.cpp
   src/scene/json_duplicate_keys.cpp
   src/scene/scene_parser.cpp
   src/scene/shape_types.cpp

@@ -1,7 +1,6 @@
 // Builds the renderable Scene from a SceneDesc: loads and tessellates shapes, loads or
 // rasterises textures, resolves names, and maps emissive triangles to area-light indices.
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -23,6 +22,7 @@
 #include "tessera/renderer/scene/scene.h"
 #include "tessera/renderer/scene/scene_limits.h"
 
+#include "environment_map.h"
 #include "material_import.h"
 
 namespace tessera {
@@ -34,28 +34,6 @@ namespace {
 bool fileExists(const std::string& path) {
   std::error_code ec;
   return std::filesystem::exists(path, ec);
-}
-
-// An environment map whose negative colour texels (HDR files may hold some, e.g. from
-// ringing of a resampling filter) are clamped to 0, with a one-line warning: negative radiance
-// has no meaning and would subtract light. The texture is rebuilt from the clamped level 0 only
-// when there are such texels, so every other map is used exactly as loaded.
-std::shared_ptr<const tex::Texture> withoutNegativeRadiance(std::shared_ptr<const tex::Texture> map,
-                                                            const std::string& file) {
-  const tex::MipLevel& base = map->level(0);
-  std::size_t clamped = 0;
-  for (std::size_t i = 0; i < base.texels.size(); i += 4)
-    clamped += base.texels[i] < 0.0f || base.texels[i + 1] < 0.0f || base.texels[i + 2] < 0.0f;
-  if (clamped == 0) return map;
-  std::fprintf(stderr, "warning: %s: %zu environment texels with negative values clamped to 0\n",
-               excerptForMessage(file).c_str(), clamped);
-  std::vector<float> texels = base.texels;
-  for (std::size_t i = 0; i < texels.size(); ++i) {
-    if (i % 4 != 3) texels[i] = std::max(texels[i], 0.0f);
-  }
-  tex::TextureDesc desc = map->desc();
-  desc.colorSpace = tex::ColorSpace::Linear;  // level 0 holds linear values already
-  return tex::Texture::fromPixels(base.width, base.height, 4, texels.data(), desc);
 }
 
 // Rasterises a procedural checkerboard into a texture (type "checker").
