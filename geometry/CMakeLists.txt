@@ -19,6 +19,7 @@ add_library(tessera_geometry STATIC
   src/mesh_validate.cpp
   src/obj_loader.cpp
   src/obj_numbers.cpp
+  src/polygon_triangulation.cpp
   src/shapes.cpp
   src/subdivision.cpp
   src/subdivision_topology.cpp

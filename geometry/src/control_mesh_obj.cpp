@@ -36,9 +36,10 @@ void readTags(const std::string& path, const std::vector<tinyobj::tag_t>& tags, 
 }  // namespace
 
 ControlMesh loadControlMeshObj(const std::string& path) {
-  tinyobj::ObjReader reader;
-  geometry_detail::parseObjFile(path, false, reader, nullptr);  // step 1: polygons kept
-  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  // Step 1: polygons kept; materials are not used by control meshes.
+  geometry_detail::ObjData data;
+  geometry_detail::parseObjFile(path, false, data, nullptr);
+  const tinyobj::attrib_t& attrib = data.attrib;
   ControlMesh m;
   // Step 2: vertices, optional colours (tinyobjloader keeps them only if all vertices have one).
   const size_t nv = attrib.vertices.size() / 3;
@@ -58,10 +59,11 @@ ControlMesh loadControlMeshObj(const std::string& path) {
   }
   // Step 3: faces of every OBJ shape, with face-varying UV indices when all corners have one.
   size_t withUv = 0, corners = 0;
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+  for (size_t s = 0; s < data.shapes.size(); ++s) {
+    const tinyobj::shape_t& shape = data.shapes[s];
     size_t offset = 0;
-    for (auto count : shape.mesh.num_face_vertices) {
-      m.faceVertexCounts.push_back(uint32_t(count));
+    for (const uint32_t count : data.faceCorners[s]) {
+      m.faceVertexCounts.push_back(count);
       for (size_t k = 0; k < size_t(count); ++k) {
         const tinyobj::index_t& idx = shape.mesh.indices[offset + k];
         m.faceVertexIndices.push_back(uint32_t(idx.vertex_index));

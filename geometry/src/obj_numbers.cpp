@@ -1,7 +1,8 @@
 // Checks the numbers of an OBJ file's vertex data before tinyobjloader reads it: its parser
 // turns what it cannot read ("nan", "inf", "1.0.0", "x") into 0 without a word, which would put
 // a vertex silently at the origin. Here every coordinate of a `v`, `vn`, `vt` or `vp` line must
-// be a finite decimal number, or the file is refused at that line.
+// be a finite decimal number, or the file is refused at that line. The same pass notes what the
+// loader needs later: the `mtllib` lines and the faces of 256 corners or more.
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -54,24 +55,66 @@ bool finiteNumber(std::string_view token) {
          std::abs(value) <= double(std::numeric_limits<float>::max());
 }
 
+// The file names of an `mtllib` line as tinyobjloader reads them: split at spaces (a backslash
+// escapes the next character), empty names skipped except the last.
+std::vector<std::string> materialLibraryNames(std::string_view rest) {
+  std::vector<std::string> names;
+  std::string name;
+  bool escaped = false;
+  for (const char c : rest) {
+    if (!escaped && c == '\\') {
+      escaped = true;
+      continue;
+    }
+    if (!escaped && c == ' ') {
+      if (!name.empty()) names.push_back(name);
+      name.clear();
+    } else {
+      name += c;
+    }
+    escaped = false;
+  }
+  names.push_back(name);
+  return names;
+}
+
+// Checks the numbers of one `v`, `vn`, `vt` or `vp` line (after its keyword, at `pos`).
+void checkNumbers(const std::string& path, size_t lineNumber, std::string_view text, size_t pos,
+                  const char* name) {
+  for (std::string_view token = nextToken(text, pos); !token.empty();
+       token = nextToken(text, pos)) {
+    if (!finiteNumber(token)) {
+      throw InputError(path + ":" + std::to_string(lineNumber) + ": non-finite or malformed " +
+                       name + " '" + excerptForMessage(token) + "'");
+    }
+  }
+}
+
 }  // namespace
 
-void checkObjNumbers(const std::string& path) {
+ObjLineFacts scanObjLines(const std::string& path) {
+  ObjLineFacts facts;
+  size_t faces = 0;
   std::ifstream in(path, std::ios::binary);
   std::string line;
   for (size_t lineNumber = 1; std::getline(in, line); ++lineNumber) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     size_t pos = 0;
     const std::string_view text(line);
-    const char* name = attributeName(nextToken(text, pos));
-    if (!name) continue;
-    for (std::string_view token = nextToken(text, pos); !token.empty();
-         token = nextToken(text, pos)) {
-      if (!finiteNumber(token)) {
-        throw InputError(path + ":" + std::to_string(lineNumber) + ": non-finite or malformed " +
-                         name + " '" + std::string(token) + "'");
-      }
+    const std::string_view keyword = nextToken(text, pos);
+    if (const char* name = attributeName(keyword)) {
+      checkNumbers(path, lineNumber, text, pos, name);
+    } else if (keyword == "mtllib" && pos < text.size() && isSpace(text[pos])) {
+      // tinyobjloader takes the rest of the line after one separator, comments included.
+      facts.materialLibraries.push_back({lineNumber, materialLibraryNames(text.substr(pos + 1))});
+    } else if (keyword == "f" && pos < text.size() && isSpace(text[pos])) {
+      size_t corners = 0;
+      while (!nextToken(text, pos).empty()) ++corners;
+      if (corners >= 256) facts.largeFaces.push_back({faces, corners, lineNumber});
+      faces += corners >= 3;  // tinyobjloader drops faces of fewer corners
     }
   }
+  return facts;
 }
 
 }  // namespace tessera::geometry_detail

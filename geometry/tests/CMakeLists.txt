@@ -6,6 +6,7 @@ tessera_add_test(geometry_test
     mesh_ops_test.cpp
     mesh_tangents_test.cpp
     obj_loader_test.cpp
+    polygon_triangulation_test.cpp
     shapes_test.cpp
     validate_test.cpp
   LIBS tessera::geometry TinyGLTF::TinyGLTF)

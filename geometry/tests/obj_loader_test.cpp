@@ -123,16 +123,26 @@ TEST(LoadObj, PartialColoursAndNormalsAreDropped) {
   EXPECT_EQ(warnings[0].rfind(path, 0), 0u) << warnings[0];
 }
 
-TEST(LoadObj, MissingMtlWarnsAndUsesDefaultMaterial) {
+// A missing material library is an error naming the file, line and path looked for, unless the
+// scene overrides the file's materials: then it is a warning and the default material stays.
+TEST(LoadObj, MissingMtlIsAnErrorUnlessMaterialsAreOverridden) {
   ScratchDir dir;
-  std::vector<std::string> warnings;
   const std::string path =
-      dir.write("nomtl.obj", "mtllib absent.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl x\nf 1 2 3\n");
-  const TriangleMesh m = loadObj(path, &warnings);
+      dir.write("nomtl.obj",
+                "# no library\nmtllib absent.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl x\nf 1 2 3\n");
+  expectInputError([&] { loadObj(path); }, {path + ":2:", "material library 'absent.mtl' not found",
+                                            dir.file("absent.mtl")});
+  std::vector<std::string> warnings;
+  const TriangleMesh m = loadObj(path, &warnings, ObjMaterialUse::Overridden);
   EXPECT_EQ(m.triangles.size(), 1u);
   EXPECT_TRUE(m.importedMaterials.empty());
   EXPECT_EQ(m.triangleMaterial, (std::vector<int32_t>{-1}));
   EXPECT_FALSE(warnings.empty());
+  // The names of one line are alternatives (as tinyobjloader reads them): one found is enough.
+  dir.write("found.mtl", "newmtl x\nKd 1 0 0\n");
+  const std::string either =
+      dir.write("either.obj", "mtllib absent.mtl found.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(loadObj(either, &warnings).importedMaterials.size(), 1u);
 }
 
 TEST(LoadObj, Errors) {

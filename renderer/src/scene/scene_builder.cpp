@@ -142,7 +142,11 @@ class Builder {
   TriangleMesh loadMeshFile(const ShapeDecl& s, const std::string& file) const {
     if (!std::filesystem::exists(file)) fail(s.jsonPath + ".file", "file not found: " + file);
     const std::string ext = std::filesystem::path(file).extension().string();
-    if (ext == ".obj" || ext == ".OBJ") return loadObj(file);
+    if (ext == ".obj" || ext == ".OBJ") {
+      // A missing MTL library is an error only when the file's materials are rendered.
+      return loadObj(file, nullptr,
+                     s.material.empty() ? ObjMaterialUse::FromFile : ObjMaterialUse::Overridden);
+    }
     if (ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB") return loadGltf(file);
     fail(s.jsonPath + ".file",
          "unsupported mesh format '" + ext + "' (expected .obj, .gltf or .glb)");
