@@ -1,10 +1,12 @@
-// Internal: decoding glTF accessors (dense, strided, sparse) into doubles with bounds checks.
+// Internal: decoding glTF accessors (dense, strided, sparse) into doubles with bounds checks,
+// and the memory estimate of a primitive made of them.
 // Not part of the public geometry interface.
 #pragma once
 
 #include <tiny_gltf.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -22,8 +24,28 @@ struct AccessorData {
   }
 };
 
-// Reads accessor `index` (SCALAR or VEC2..VEC4). Throws InputError prefixed with `context` for
-// a missing accessor, matrix types, unknown component types or data outside its buffers.
+// Reads accessor `index` (SCALAR or VEC2..VEC4). Throws InputError prefixed with `context` and
+// naming "accessors[i]" for a missing accessor, matrix types, unknown component types, more than
+// 2^28 elements, data outside its buffer view or the view outside its buffer (dense and sparse
+// parts), all checked before anything is allocated, and when the decoded doubles would exceed
+// the memory limit (requireMemory; an accessor without a buffer view is zeros, but costs as much).
 AccessorData readAccessor(const tinygltf::Model& model, int index, const std::string& context);
+
+// The bytes readAccessor will allocate for accessor `index`'s decoded elements (0 if it does
+// not exist); for estimates before a primitive is read.
+uint64_t accessorBytes(const tinygltf::Model& model, int index);
+
+// What converting a primitive costs, estimated from its accessors' counts before any is read:
+// the decoded accessors (doubles) while it is converted, and the triangle mesh kept afterwards.
+// The primitive must have a POSITION attribute.
+struct PrimitiveCost {
+  uint64_t transient = 0;
+  uint64_t kept = 0;
+};
+PrimitiveCost primitiveCost(const tinygltf::Model& model, const tinygltf::Primitive& prim);
+
+// True if the primitive's POSITION accessor has neither a buffer view nor sparse values: every
+// vertex would be at the origin (the spec's zeros), so nothing could be rendered.
+bool positionsAllZero(const tinygltf::Model& model, const tinygltf::Primitive& prim);
 
 }  // namespace tessera::geometry_detail

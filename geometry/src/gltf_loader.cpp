@@ -7,6 +7,7 @@
 #include "gltf_materials.h"
 #include "gltf_model.h"
 #include "tessera/core/error.h"
+#include "tessera/core/memory_budget.h"
 #include "tessera/geometry/load_util.h"
 #include "tessera/geometry/mesh_merge.h"
 #include "tessera/geometry/mesh_tangents.h"
@@ -27,6 +28,9 @@ namespace {
 
 using geometry_detail::AccessorData;
 using geometry_detail::localTransform;
+using geometry_detail::positionsAllZero;
+using geometry_detail::PrimitiveCost;
+using geometry_detail::primitiveCost;
 using geometry_detail::readAccessor;
 using geometry_detail::reportWarnings;
 
@@ -227,6 +231,11 @@ std::optional<TriangleMesh> convertPrimitive(const tinygltf::Model& model,
   if (prim.material < -1 || prim.material >= static_cast<int>(model.materials.size())) {
     throw InputError(context + ": material " + std::to_string(prim.material) + " does not exist");
   }
+  if (positionsAllZero(model, prim)) {
+    throw InputError(context + ": POSITION (accessors[" +
+                     std::to_string(prim.attributes.at("POSITION")) +
+                     "]) has no buffer view and no sparse values: every vertex is at the origin");
+  }
   // Vertices, then triangles, all tagged with the primitive's material.
   TriangleMesh mesh;
   readVertices(model, prim, context, mesh);
@@ -255,30 +264,18 @@ class SceneCollector {
 
   SceneCollector(const tinygltf::Model& model, const std::string& path,
                  std::vector<std::string>* warnings)
-      : model_(model),
-        path_(path),
-        warnings_(warnings),
-        onPath_(model.nodes.size(), 0),
-        meshCache_(model.meshes.size()) {}
+      : model_(model), path_(path), warnings_(warnings), meshCache_(model.meshes.size()) {}
 
-  // Visits node `index` under the accumulated `parent` transform.
-  void visit(int index, const glm::dmat4& parent) {
-    if (index < 0 || static_cast<size_t>(index) >= model_.nodes.size()) {
-      throw InputError(path_ + ": node " + std::to_string(index) + " does not exist");
-    }
-    const auto i = static_cast<size_t>(index);
-    if (onPath_[i])
-      throw InputError(path_ + ": node hierarchy has a cycle through node " +
-                       std::to_string(index));
-    const tinygltf::Node& node = model_.nodes[i];
-    const std::string context = path_ + ": node " + std::to_string(index) +
-                                (node.name.empty() ? "" : " '" + node.name + "'");
-    const glm::dmat4 world = parent * localTransform(node, context);
-    if (node.mesh >= 0) addMeshInstance(node.mesh, world, context);
-    // Children inherit this node's transform.
-    onPath_[i] = 1;
-    for (int child : node.children) visit(child, world);
-    onPath_[i] = 0;
+  // Visits every node under `roots`, in order (gltf_model.h walkNodeTrees).
+  void visitTrees(const std::vector<int>& roots) {
+    geometry_detail::walkNodeTrees(model_, roots, path_, [&](size_t i, const glm::dmat4& parent) {
+      const tinygltf::Node& node = model_.nodes[i];
+      const std::string context =
+          path_ + ": node " + std::to_string(i) + (node.name.empty() ? "" : " '" + node.name + "'");
+      const glm::dmat4 world = parent * localTransform(node, context);
+      if (node.mesh >= 0) addMeshInstance(node.mesh, world, context);
+      return world;  // children inherit this node's transform
+    });
   }
 
   // Every placement of the meshes `flatten` selects (all when empty), primitive by primitive,
@@ -335,7 +332,16 @@ class SceneCollector {
         const std::string context = path_ + ": mesh " + std::to_string(index) +
                                     (mesh.name.empty() ? "" : " '" + mesh.name + "'") +
                                     " primitive " + std::to_string(p);
-        auto prim = convertPrimitive(model_, mesh.primitives[p], context, warnings_);
+        // What it will take, counting what the converted primitives already hold.
+        const tinygltf::Primitive& source = mesh.primitives[p];
+        PrimitiveCost cost;
+        if (source.attributes.count("POSITION") != 0) {
+          cost = primitiveCost(model_, source);
+          requireMemory(addBytes(held_, addBytes(cost.transient, cost.kept)),
+                        context + " (with the primitives before it)");
+        }
+        auto prim = convertPrimitive(model_, source, context, warnings_);
+        held_ = addBytes(held_, cost.kept);
         if (prim) prims.push_back(std::move(*prim));
       }
       meshCache_[index] = std::move(prims);
@@ -346,9 +352,9 @@ class SceneCollector {
   const tinygltf::Model& model_;
   const std::string& path_;
   std::vector<std::string>* warnings_;
-  std::vector<char> onPath_;  // nodes on the current root-to-node path (cycle detection)
   std::vector<std::optional<std::vector<TriangleMesh>>> meshCache_;
   std::vector<PlacedMesh> placed_;  // in node order
+  uint64_t held_ = 0;               // estimated bytes of the primitives converted so far
 };
 
 // Root nodes to render: the default scene's, else scene 0's, else every parentless node.
@@ -380,7 +386,7 @@ TriangleMesh loadGltf(const std::string& path, std::vector<std::string>* warning
 
   // Collect every reachable triangle primitive in scene space.
   SceneCollector collector(model, path, warnings);
-  for (int root : rootNodes(model, path)) collector.visit(root, glm::dmat4(1.0));
+  collector.visitTrees(rootNodes(model, path));
   TriangleMesh mesh = collector.flatten();
   if (mesh.triangles.empty()) {
     throw InputError(path + ": the scene contains no triangle primitives");
@@ -409,7 +415,7 @@ std::vector<int> gltfRootNodes(const tinygltf::Model& model, const std::string& 
 InstancedGltf loadGltfInstanced(const std::string& path, std::vector<std::string>* warnings) {
   const tinygltf::Model model = parseGltf(path, warnings);
   SceneCollector collector(model, path, warnings);
-  for (int root : rootNodes(model, path)) collector.visit(root, glm::dmat4(1.0));
+  collector.visitTrees(rootNodes(model, path));
 
   // Meshes placed by two nodes or more become prototypes (glTF mesh order), the rest is flat.
   const std::vector<size_t> counts = collector.placementCounts();

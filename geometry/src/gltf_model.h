@@ -23,6 +23,54 @@ tinygltf::Model parseGltfModel(const std::string& path, std::vector<std::string>
 // Root nodes to render: the default scene's, else scene 0's, else every parentless node.
 std::vector<int> gltfRootNodes(const tinygltf::Model& model, const std::string& path);
 
+// Walks the node trees under `roots` depth first, in the order of each node's `children`,
+// without recursion (a chain may be any number of nodes deep): `visit(index, parentWorld)` is
+// called for every node before its children and returns the node's world transform, which its
+// children receive. Throws InputError naming the node for a child that does not exist, a cycle,
+// or a node reached twice (glTF nodes form disjoint trees; allowing shared children would also
+// let a few nodes stand for exponentially many paths).
+template <typename Visit>
+void walkNodeTrees(const tinygltf::Model& model, const std::vector<int>& roots,
+                   const std::string& path, Visit&& visit) {
+  struct Frame {
+    size_t node;
+    glm::dmat4 world;
+    size_t nextChild = 0;
+  };
+  std::vector<char> onPath(model.nodes.size(), 0), visited(model.nodes.size(), 0);
+  std::vector<Frame> stack;
+  const auto enter = [&](int index, const glm::dmat4& parent) {
+    if (index < 0 || static_cast<size_t>(index) >= model.nodes.size()) {
+      throw InputError(path + ": node " + std::to_string(index) + " does not exist");
+    }
+    const auto i = static_cast<size_t>(index);
+    if (onPath[i]) {
+      throw InputError(path + ": node hierarchy has a cycle through node " + std::to_string(index));
+    }
+    if (visited[i]) {
+      throw InputError(path + ": node " + std::to_string(index) +
+                       " is reached twice (a child of two nodes, or a root listed twice)");
+    }
+    visited[i] = onPath[i] = 1;
+    stack.push_back(Frame{i, visit(i, parent)});
+  };
+  for (const int root : roots) {
+    enter(root, glm::dmat4(1.0));
+    while (!stack.empty()) {
+      Frame& top = stack.back();
+      const std::vector<int>& children = model.nodes[top.node].children;
+      if (top.nextChild == children.size()) {
+        onPath[top.node] = 0;
+        stack.pop_back();
+        continue;
+      }
+      const int child = children[top.nextChild++];
+      const glm::dmat4 world = top.world;  // `top` moves when the stack grows
+      enter(child, world);
+    }
+  }
+}
+
 // Node's local transform: its matrix (column-major) or translation * rotation * scale.
 inline glm::dmat4 localTransform(const tinygltf::Node& node, const std::string& context) {
   if (!node.matrix.empty()) {

@@ -107,26 +107,19 @@ int nodeLight(const tinygltf::Node& node, const std::string& context, size_t lig
 class PartsCollector {
  public:
   PartsCollector(const tinygltf::Model& model, const std::string& path)
-      : model_(model), path_(path), onPath_(model.nodes.size(), 0) {}
+      : model_(model), path_(path) {}
 
-  void visit(int index, const glm::dmat4& parent) {
-    if (index < 0 || static_cast<size_t>(index) >= model_.nodes.size()) {
-      throw InputError(path_ + ": node " + std::to_string(index) + " does not exist");
-    }
-    const auto i = static_cast<size_t>(index);
-    if (onPath_[i]) {
-      throw InputError(path_ + ": node hierarchy has a cycle through node " +
-                       std::to_string(index));
-    }
-    const tinygltf::Node& node = model_.nodes[i];
-    const std::string context = path_ + ": nodes[" + std::to_string(index) + "]";
-    const glm::dmat4 world = parent * localTransform(node, context);
-    if (node.camera >= 0) addCamera(node, world, context);
-    if (const int light = nodeLight(node, context, model_.lights.size()); light >= 0)
-      addLight(light, world);
-    onPath_[i] = 1;
-    for (int child : node.children) visit(child, world);
-    onPath_[i] = 0;
+  // Visits every node under `roots`, in order (gltf_model.h walkNodeTrees).
+  void visitTrees(const std::vector<int>& roots) {
+    geometry_detail::walkNodeTrees(model_, roots, path_, [&](size_t i, const glm::dmat4& parent) {
+      const tinygltf::Node& node = model_.nodes[i];
+      const std::string context = path_ + ": nodes[" + std::to_string(i) + "]";
+      const glm::dmat4 world = parent * localTransform(node, context);
+      if (node.camera >= 0) addCamera(node, world, context);
+      if (const int light = nodeLight(node, context, model_.lights.size()); light >= 0)
+        addLight(light, world);
+      return world;
+    });
   }
 
   GltfSceneParts& result() { return result_; }
@@ -157,7 +150,6 @@ class PartsCollector {
 
   const tinygltf::Model& model_;
   const std::string& path_;
-  std::vector<char> onPath_;  // nodes on the current root-to-node path (cycle detection)
   GltfSceneParts result_;
 };
 
@@ -166,8 +158,7 @@ class PartsCollector {
 GltfSceneParts loadGltfSceneParts(const std::string& path, std::vector<std::string>* warnings) {
   const tinygltf::Model model = geometry_detail::parseGltfModel(path, warnings);
   PartsCollector collector(model, path);
-  for (int root : geometry_detail::gltfRootNodes(model, path))
-    collector.visit(root, glm::dmat4(1.0));
+  collector.visitTrees(geometry_detail::gltfRootNodes(model, path));
   return std::move(collector.result());
 }
 
