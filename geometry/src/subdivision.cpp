@@ -20,6 +20,7 @@
 
 #include "subdivision_detail.h"
 #include "tessera/core/error.h"
+#include "tessera/core/memory_budget.h"
 
 namespace tessera {
 namespace {
@@ -116,6 +117,16 @@ Inventory applyBudget(const Bfr::SurfaceFactory& factory, const Far::TopologyLev
     inv = countPatterns(factory, level, edgeRates);
   }
   return inv;
+}
+
+// Step 2: the memory the output and its construction take, known exactly before any of it is
+// allocated: per vertex position, normal, UV and colour, and as much again while normals are
+// rebuilt and boundary points shared; per triangle its indices and material.
+uint64_t tessellationBytes(size_t vertices, size_t triangles) {
+  constexpr uint64_t kBytesPerVertex = 2 * (12 + 12 + 8 + 12);
+  constexpr uint64_t kBytesPerTriangle = 12 + 4;
+  return addBytes(multiplyBytes(vertices, kBytesPerVertex),
+                  multiplyBytes(triangles, kBytesPerTriangle));
 }
 
 // Step 2: extra vertices the UV seams will need (a copy per further UV value at a point), so
@@ -451,6 +462,9 @@ TriangleMesh tessellate(const ControlMesh& mesh, const glm::mat4& objectToWorld,
   size_t vertices = mesh.positions.size() + inv.interiorPoints;
   for (int r : edgeRates) vertices += size_t(r - 1);
   vertices += countSeamCopies(factory, level, edgeRates);
+  requireMemory(tessellationBytes(vertices, inv.triangles),
+                what + ".subdivision: the tessellation (" + std::to_string(inv.triangles) +
+                    " triangles, " + std::to_string(vertices) + " vertices)");
   TriangleMesh out;
   // One spare position: Embree may then share the buffer (it reads 16 bytes per vertex).
   out.positions.reserve(vertices + 1);
