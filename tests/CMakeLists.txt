@@ -7,6 +7,8 @@ tessera_add_test(determinism_test LABELS determinism SOURCES determinism_test.cp
   LIBS tessera_test_support tessera::cli)
 tessera_add_test(scene_errors_test LABELS scene-errors SOURCES scene_errors_test.cpp
   LIBS tessera_test_support)
+tessera_add_test(hardening_geometry_test LABELS scene-errors hardening
+  SOURCES hardening_geometry_test.cpp LIBS tessera_test_support)
 tessera_add_test(emitter_shadow_test LABELS convergence SOURCES emitter_shadow_test.cpp
   LIBS tessera_test_support)
 tessera_add_test(peer_cornell_test LABELS convergence SOURCES peer_cornell_test.cpp

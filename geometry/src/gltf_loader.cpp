@@ -335,7 +335,7 @@ class SceneCollector {
         // What it will take, counting what the converted primitives already hold.
         const tinygltf::Primitive& source = mesh.primitives[p];
         PrimitiveCost cost;
-        if (source.attributes.count("POSITION") != 0) {
+        if (source.attributes.count("POSITION") != 0 && !positionsAllZero(model_, source)) {
           cost = primitiveCost(model_, source);
           requireMemory(addBytes(held_, addBytes(cost.transient, cost.kept)),
                         context + " (with the primitives before it)");
