@@ -230,6 +230,23 @@ TEST(HardeningGeometry, GltfIndicesOutOfRangeAreRefused) {
               {"index.gltf", "index 2 is 7 but the primitive has 3 vertices"});
 }
 
+TEST(HardeningGeometry, GltfImageBufferViewPastItsBufferIsRefused) {
+  // tinygltf hands the loader an embedded image's bytes without checking the view's length.
+  TempDir dir;
+  ByteWriter bin;
+  bin.put(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0, 0});
+  const std::string json = R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 40}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36},
+                    {"buffer": 0, "byteOffset": 36, "byteLength": 1000000000}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"}],
+    "images": [{"bufferView": 1, "mimeType": "image/png"}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "nodes": [{"mesh": 0}], "scenes": [{"nodes": [0]}]})";
+  writeGlbFile(dir.file("image.glb"), json, bin.bytes);
+  expectError(renderScene(dir, sceneFor("image.glb")),
+              {"image.glb", "images[0]", "bufferViews[1]", "past the end of buffers[0]"});
+}
+
 TEST(HardeningGeometry, SubdivisionMemoryIsCheckedBeforeTessellation) {
   // 400 quads at level 12 with a raised triangle budget: 2e9 triangles would need far more than
   // the memory limit.

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <optional>
 
 namespace tessera {
@@ -36,9 +37,27 @@ using geometry_detail::reportWarnings;
 
 // Image callback: pixels are never decoded here (the texturing library does it). An embedded
 // image (a buffer view or a data URI: tinygltf sets `uri` only for external files) keeps its
-// encoded bytes in `image`; an external one keeps only its uri.
-bool keepImageEncoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                      const unsigned char* bytes, int size, void*) {
+// encoded bytes in `image`; an external one keeps only its uri. `model` is the model being
+// parsed: tinygltf hands over a buffer view's bytes without checking that the view lies inside
+// its buffer, so that is checked here before a byte is read.
+bool keepImageEncoded(tinygltf::Image* image, const int index, std::string* error, std::string*,
+                      int, int, const unsigned char* bytes, int size, void* model) {
+  if (image->uri.empty() && image->bufferView >= 0) {
+    const auto& m = *static_cast<const tinygltf::Model*>(model);
+    const tinygltf::BufferView& view = m.bufferViews[static_cast<size_t>(image->bufferView)];
+    const size_t available = m.buffers[static_cast<size_t>(view.buffer)].data.size();
+    if (view.byteOffset > available || view.byteLength > available - view.byteOffset ||
+        view.byteLength > static_cast<size_t>(std::numeric_limits<int>::max())) {
+      if (error) {
+        *error += "images[" + std::to_string(index) + "]: bufferViews[" +
+                  std::to_string(image->bufferView) + "] (bytes " +
+                  std::to_string(view.byteOffset) + " + " + std::to_string(view.byteLength) +
+                  ") extends past the end of buffers[" + std::to_string(view.buffer) +
+                  "], which has " + std::to_string(available) + " bytes\n";
+      }
+      return false;
+    }
+  }
   if (image->uri.empty() && bytes != nullptr && size > 0) {
     image->image.assign(bytes, bytes + size);
     image->as_is = true;
@@ -103,8 +122,8 @@ void checkExtensions(const tinygltf::Model& model, const std::string& path,
 tinygltf::Model parseGltf(const std::string& path, std::vector<std::string>* warnings) {
   geometry_detail::requireReadableFile(path, "glTF");
   tinygltf::TinyGLTF loader;
-  loader.SetImageLoader(&keepImageEncoded, nullptr);
   tinygltf::Model model;
+  loader.SetImageLoader(&keepImageEncoded, &model);
   std::string err, warn;
   const bool ok = hasBinaryMagic(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                                        : loader.LoadASCIIFromFile(&model, &err, &warn, path);
