@@ -230,6 +230,16 @@ TEST(HardeningGeometry, GltfIndicesOutOfRangeAreRefused) {
               {"index.gltf", "index 2 is 7 but the primitive has 3 vertices"});
 }
 
+TEST(HardeningGeometry, SubdividedControlFacesAreBounded) {
+  // OpenSubdiv's limit surface of one 2000-sided face would take minutes and gigabytes.
+  TempDir dir;
+  dir.write("disk.obj", circleObj(2000));
+  expectError(renderScene(dir, sceneFor("disk.obj", R"(, "subdivision": {"level": 1})")),
+              {"shapes[0].subdivision: control face 0 has 2000 vertices", "at most 256"});
+  dir.write("disk.obj", circleObj(256));
+  expectSuccess(renderScene(dir, sceneFor("disk.obj", R"(, "subdivision": {"level": 1})")));
+}
+
 TEST(HardeningGeometry, GltfImageBufferViewPastItsBufferIsRefused) {
   // tinygltf hands the loader an embedded image's bytes without checking the view's length.
   TempDir dir;

@@ -66,6 +66,17 @@ class ObjMeshBuilder {
       addShape(data_.shapes[s], data_.faceCorners[s]);
   }
 
+  // Finalises optional attributes: normals only if every corner had one, uvs if any had one.
+  TriangleMesh finish(std::vector<std::string>* warnings) {
+    if (missingNormals_ && anyNormal_) {
+      reportWarnings(path_, "some faces have no vertex normals; all normals are ignored", warnings);
+    }
+    if (missingNormals_) mesh_.normals.clear();
+    if (!anyTexcoord_) mesh_.uvs.clear();
+    if (!hasColors_) mesh_.colors.clear();
+    return std::move(mesh_);
+  }
+
  private:
   // Adds every face of a shape (`corners`: each face's corner count).
   void addShape(const tinyobj::shape_t& shape, const std::vector<uint32_t>& corners) {
@@ -116,19 +127,6 @@ class ObjMeshBuilder {
                      " vertices (convex ones any number): split it into smaller polygons");
   }
 
- public:
-  // Finalises optional attributes: normals only if every corner had one, uvs if any had one.
-  TriangleMesh finish(std::vector<std::string>* warnings) {
-    if (missingNormals_ && anyNormal_) {
-      reportWarnings(path_, "some faces have no vertex normals; all normals are ignored", warnings);
-    }
-    if (missingNormals_) mesh_.normals.clear();
-    if (!anyTexcoord_) mesh_.uvs.clear();
-    if (!hasColors_) mesh_.colors.clear();
-    return std::move(mesh_);
-  }
-
- private:
   // Returns the deduplicated vertex for one face corner, creating it on first use.
   uint32_t vertexFor(const tinyobj::index_t& idx, const std::string& shape, size_t face) {
     const CornerKey key{idx.vertex_index, idx.normal_index, idx.texcoord_index};

@@ -29,6 +29,7 @@ namespace Bfr = OpenSubdiv::Bfr;
 namespace Far = OpenSubdiv::Far;
 using Surface = Bfr::Surface<float>;
 constexpr uint32_t kNone = ~0u;
+constexpr uint32_t kMaxSubdividedFaceVertices = 256;
 
 // Step 1: option checks that do not need the topology.
 void validateOptions(const ControlMesh& mesh, const SubdivisionDesc& desc,
@@ -54,6 +55,16 @@ void validateOptions(const ControlMesh& mesh, const SubdivisionDesc& desc,
   if (desc.triangleBudget < 1) throw InputError(what + ".subdivision: triangle budget is zero");
   if (!layers.empty() && !mesh.hasUvs()) {
     throw InputError(what + ".displacement: the control mesh has no texture coordinates");
+  }
+  // OpenSubdiv's limit surface of an n-sided face costs time and memory growing faster than
+  // n^2 (a 2000-sided face takes minutes and gigabytes): control faces are bounded.
+  for (size_t f = 0; f < mesh.faceVertexCounts.size(); ++f) {
+    if (mesh.faceVertexCounts[f] > kMaxSubdividedFaceVertices) {
+      throw InputError(what + ".subdivision: control face " + std::to_string(f) + " has " +
+                       std::to_string(mesh.faceVertexCounts[f]) + " vertices; subdivided faces " +
+                       "may have at most " + std::to_string(kMaxSubdividedFaceVertices) +
+                       " (split it into smaller polygons)");
+    }
   }
   if (desc.scheme == SubdivisionDesc::Scheme::Loop) {
     for (size_t f = 0; f < mesh.faceVertexCounts.size(); ++f) {

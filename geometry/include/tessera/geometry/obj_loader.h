@@ -14,7 +14,7 @@ enum class ObjMaterialUse { FromFile, Overridden };
 
 // Loads an OBJ file with tinyobjloader, polygons kept and triangulated here: triangles as they
 // are, quads along their shorter diagonal, larger convex polygons (on their best-fit plane) as
-// a fan of any size, others by ear clipping up to kMaxEarClippedVertices (10 000) vertices —
+// a fan of any size, others by ear clipping up to 10 000 vertices —
 // above that an InputError names the file and line. Positions, normals, texture
 // coordinates (v flipped to the top-left convention: v' = 1 - v) and vertex colours
 // (the `v x y z r g b` extension; kept only when every vertex has one) are read, and vertices

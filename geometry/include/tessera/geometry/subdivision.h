@@ -69,7 +69,9 @@ struct TessellationStats {
 // their final size; positions keeps capacity for one more element, so an Embree geometry may
 // share it (rtcSetSharedGeometryBuffer reads 16 bytes at the last vertex).
 // Throws InputError prefixed with `what` (e.g. "shapes[3]") for invalid topology (see
-// validateControlMesh), invalid options, Loop on non-triangles, more than 5 layers, displacement
+// validateControlMesh), a control face of more than 256 vertices, a tessellation that would
+// exceed the memory limit (requireMemory, before it is allocated), invalid options, Loop on
+// non-triangles, more than 5 layers, displacement
 // without UVs, or an adaptive rate without a camera.
 TriangleMesh tessellate(const ControlMesh& mesh, const glm::mat4& objectToWorld,
                         const SubdivisionDesc& desc, std::span<const DisplacementLayer> layers,
