@@ -14,7 +14,9 @@
 namespace tessera::test {
 namespace {
 
-constexpr RunLimits kLimits{20, 4096};
+// Generous for a loaded 2-core CI machine (a run takes about a second alone); tinyobjloader took
+// over 60 s for the 200 000-corner face, the old glTF walk crashed at once.
+constexpr RunLimits kLimits{45, 4096};
 
 // A scene around one mesh file, seen from +z.
 std::string sceneFor(const std::string& file, const std::string& shapeExtra = "") {
