@@ -14,8 +14,8 @@
 namespace tessera::test {
 namespace {
 
-// Generous for a loaded 2-core CI machine (a run takes about a second alone); tinyobjloader took
-// over 60 s for the 200 000-corner face, the old glTF walk crashed at once.
+// Generous for a loaded 2-core CI machine (each run takes about a second alone), far below what a
+// quadratic triangulation of the 200 000-corner face would take.
 constexpr RunLimits kLimits{45, 4096};
 
 // A scene around one mesh file, seen from +z.
