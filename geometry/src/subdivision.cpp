@@ -20,6 +20,7 @@
 
 #include "subdivision_detail.h"
 #include "tessera/core/error.h"
+#include "tessera/core/memory_budget.h"
 
 namespace tessera {
 namespace {
@@ -28,6 +29,7 @@ namespace Bfr = OpenSubdiv::Bfr;
 namespace Far = OpenSubdiv::Far;
 using Surface = Bfr::Surface<float>;
 constexpr uint32_t kNone = ~0u;
+constexpr uint32_t kMaxSubdividedFaceVertices = 256;
 
 // Step 1: option checks that do not need the topology.
 void validateOptions(const ControlMesh& mesh, const SubdivisionDesc& desc,
@@ -53,6 +55,16 @@ void validateOptions(const ControlMesh& mesh, const SubdivisionDesc& desc,
   if (desc.triangleBudget < 1) throw InputError(what + ".subdivision: triangle budget is zero");
   if (!layers.empty() && !mesh.hasUvs()) {
     throw InputError(what + ".displacement: the control mesh has no texture coordinates");
+  }
+  // OpenSubdiv's limit surface of an n-sided face costs time and memory growing faster than
+  // n^2 (a 2000-sided face takes minutes and gigabytes): control faces are bounded.
+  for (size_t f = 0; f < mesh.faceVertexCounts.size(); ++f) {
+    if (mesh.faceVertexCounts[f] > kMaxSubdividedFaceVertices) {
+      throw InputError(what + ".subdivision: control face " + std::to_string(f) + " has " +
+                       std::to_string(mesh.faceVertexCounts[f]) + " vertices; subdivided faces " +
+                       "may have at most " + std::to_string(kMaxSubdividedFaceVertices) +
+                       " (split it into smaller polygons)");
+    }
   }
   if (desc.scheme == SubdivisionDesc::Scheme::Loop) {
     for (size_t f = 0; f < mesh.faceVertexCounts.size(); ++f) {
@@ -116,6 +128,16 @@ Inventory applyBudget(const Bfr::SurfaceFactory& factory, const Far::TopologyLev
     inv = countPatterns(factory, level, edgeRates);
   }
   return inv;
+}
+
+// Step 2: the memory the output and its construction take, known exactly before any of it is
+// allocated: per vertex position, normal, UV and colour, and as much again while normals are
+// rebuilt and boundary points shared; per triangle its indices and material.
+uint64_t tessellationBytes(size_t vertices, size_t triangles) {
+  constexpr uint64_t kBytesPerVertex = 2 * (12 + 12 + 8 + 12);
+  constexpr uint64_t kBytesPerTriangle = 12 + 4;
+  return addBytes(multiplyBytes(vertices, kBytesPerVertex),
+                  multiplyBytes(triangles, kBytesPerTriangle));
 }
 
 // Step 2: extra vertices the UV seams will need (a copy per further UV value at a point), so
@@ -451,6 +473,9 @@ TriangleMesh tessellate(const ControlMesh& mesh, const glm::mat4& objectToWorld,
   size_t vertices = mesh.positions.size() + inv.interiorPoints;
   for (int r : edgeRates) vertices += size_t(r - 1);
   vertices += countSeamCopies(factory, level, edgeRates);
+  requireMemory(tessellationBytes(vertices, inv.triangles),
+                what + ".subdivision: the tessellation (" + std::to_string(inv.triangles) +
+                    " triangles, " + std::to_string(vertices) + " vertices)");
   TriangleMesh out;
   // One spare position: Embree may then share the buffer (it reads 16 bytes per vertex).
   out.positions.reserve(vertices + 1);
