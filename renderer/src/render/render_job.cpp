@@ -16,6 +16,7 @@
 #include <ctime>
 #include <mutex>
 
+#include "tessera/core/memory_budget.h"
 #include "tessera/renderer/render/camera.h"
 #include "tessera/renderer/render/embree_scene.h"
 #include "tessera/renderer/render/light_sampler.h"
@@ -52,16 +53,25 @@ bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+// Samples per pixel in one pass over the image: one packet, so that a pixel's samples reach
+// the integrator in the same packets (and its sums in the same order) however many passes
+// there are, and an interrupted render still has the same number of samples in every pixel.
+constexpr int kPassSamples = PathIntegrator::kPacketSize;
+
+// Rays traced and dropped samples of some tiles, added to the render's totals at the end.
+struct SampleCounts {
+  uint64_t rays = 0, invalid = 0;
+};
+
 // Running sums of one pixel's samples (beauty and AOVs), in sample order.
 struct PixelSums {
   glm::dvec3 beauty{0.0};
   std::array<double, kAovFloats> aovs{};  // at the offsets of render/aov.h
-  uint64_t rays = 0, invalid = 0;
 
-  void add(const PathResult& r) {
-    rays += r.rays;
+  void add(const PathResult& r, SampleCounts& counts) {
+    counts.rays += r.rays;
     if (!finite(r.radiance)) {  // dropped and counted (stats.invalidSamples)
-      ++invalid;
+      ++counts.invalid;
       return;
     }
     beauty += glm::dvec3(r.radiance);
@@ -91,24 +101,23 @@ struct TileRenderer {
   const PathIntegrator& integrator;
   Film& film;
   int spp;
+  int passes;
+  std::vector<PixelSums>& sums;  // one per pixel, kept between passes; empty for one pass
   float differentialScale;
   bool needsDifferentials;  // false: no texture needs footprints, camera rays skip them
-  std::atomic<uint64_t>& rays;
-  std::atomic<uint64_t>& invalid;
 
-  void renderPixel(int x, int y) const {
-    PixelSums sums;
+  // Adds samples [first, end) of pixel (x, y) to its sums, in packets of coherent camera rays.
+  void addSamples(int x, int y, int first, int end, PixelSums& pixel, SampleCounts& counts) const {
     const uint64_t pixelIndex = static_cast<uint64_t>(y) * film.width + x;
-    // The pixel's samples go in packets of coherent camera rays, accumulated in sample order.
     constexpr int kPacket = PathIntegrator::kPacketSize;
     std::array<Ray, kPacket> cameraRays;
     std::array<RayDifferential, kPacket> rds;
     std::array<PathSampler, kPacket> samplers;
     std::array<PathResult, kPacket> results;
-    for (int first = 0; first < spp; first += kPacket) {
-      const int count = std::min(kPacket, spp - first);
+    for (int packet = first; packet < end; packet += kPacket) {
+      const int count = std::min(kPacket, end - packet);
       for (int k = 0; k < count; ++k) {
-        samplers[k] = PathSampler(scene.render.seed, pixelIndex, static_cast<uint64_t>(first + k));
+        samplers[k] = PathSampler(scene.render.seed, pixelIndex, static_cast<uint64_t>(packet + k));
         const glm::vec2 jitter = samplers[k].uniform2();
         const glm::vec2 lens = samplers[k].uniform2();
         const glm::vec2 raster = glm::vec2(x, y) + jitter;
@@ -118,25 +127,120 @@ struct TileRenderer {
                                            : camera.generateRay(raster, lens);
       }
       integrator.tracePacket(cameraRays.data(), rds.data(), samplers.data(), count, results.data());
-      for (int k = 0; k < count; ++k) sums.add(results[k]);
+      for (int k = 0; k < count; ++k) pixel.add(results[k], counts);
     }
-    sums.store(film, film.index(x, y), spp);
-    rays.fetch_add(sums.rays, std::memory_order_relaxed);
-    invalid.fetch_add(sums.invalid, std::memory_order_relaxed);
   }
 
-  void renderTile(int tile, int tilesX) const {
+  // One pass over one tile: samples [pass * kPassSamples, ...) of each of its pixels. Before
+  // a later pass adds its samples, the film gets the means of the passes before it: the film
+  // then holds whole passes in every pixel whenever the render stops between two tiles.
+  void renderTilePass(int tile, int tilesX, int pass, SampleCounts& counts) const {
+    const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
+    const int x1 = std::min(x0 + kTileSize, film.width), y1 = std::min(y0 + kTileSize, film.height);
+    const int first = pass * kPassSamples;
+    const int end = std::min(spp, first + kPassSamples);
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        const std::size_t i = film.index(x, y);
+        if (passes == 1) {
+          PixelSums pixel;
+          addSamples(x, y, 0, spp, pixel, counts);
+          pixel.store(film, i, spp);
+          continue;
+        }
+        PixelSums& pixel = sums[i];
+        if (pass > 0) pixel.store(film, i, first);
+        addSamples(x, y, first, end, pixel, counts);
+        if (end == spp) pixel.store(film, i, spp);
+      }
+    }
+  }
+
+  // The means of the first `completePasses` passes of a tile that has not started the next.
+  void storeTile(int tile, int tilesX, int completePasses) const {
     const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
     const int x1 = std::min(x0 + kTileSize, film.width), y1 = std::min(y0 + kTileSize, film.height);
     for (int y = y0; y < y1; ++y) {
-      for (int x = x0; x < x1; ++x) renderPixel(x, y);
+      for (int x = x0; x < x1; ++x) {
+        const std::size_t i = film.index(x, y);
+        sums[i].store(film, i, completePasses * kPassSamples);
+      }
     }
   }
 };
 
+// Renders the tiles pass after pass (all tiles of a pass in parallel) until every pass is done
+// or control.cancel is set; returns the number of passes complete in every pixel of the film.
+int renderPasses(tbb::task_arena& arena, const TileRenderer& tiles, const RenderControl& control,
+                 SampleCounts& totals) {
+  const Film& film = tiles.film;
+  const int tilesX = (film.width + kTileSize - 1) / kTileSize;
+  const int tilesY = (film.height + kTileSize - 1) / kTileSize;
+  const int tileCount = tilesX * tilesY;
+  const double totalTiles = static_cast<double>(tileCount) * tiles.passes;
+  auto cancelled = [&] {
+    return control.cancel && control.cancel->load(std::memory_order_relaxed);
+  };
+  std::vector<char> started(static_cast<std::size_t>(tileCount));
+  std::atomic<uint64_t> rays{0}, invalid{0};
+  std::mutex progressMutex;
+  int pass = 0;
+  for (; pass < tiles.passes; ++pass) {
+    std::fill(started.begin(), started.end(), 0);
+    std::atomic<int> done{0};
+    arena.execute([&] {
+      tbb::parallel_for(
+          tbb::blocked_range<int>(0, tileCount, 1), [&](const tbb::blocked_range<int>& r) {
+            for (int t = r.begin(); t != r.end(); ++t) {
+              if (cancelled()) return;
+              started[t] = 1;
+              SampleCounts counts;
+              tiles.renderTilePass(t, tilesX, pass, counts);
+              rays.fetch_add(counts.rays, std::memory_order_relaxed);
+              invalid.fetch_add(counts.invalid, std::memory_order_relaxed);
+              const int finished = done.fetch_add(1) + 1;
+              if (control.progress) {
+                std::lock_guard<std::mutex> lock(progressMutex);
+                control.progress((pass * static_cast<double>(tileCount) + finished) / totalTiles);
+              }
+            }
+          });
+    });
+    if (done.load() < tileCount) break;  // cancelled: this pass is incomplete
+  }
+  totals.rays = rays.load();
+  totals.invalid = invalid.load();
+  if (pass == tiles.passes) return pass;
+  // Interrupted during `pass`: tiles that started it stored the earlier passes' means in the
+  // film; the others get them now.
+  if (pass == 0) {
+    std::fill(tiles.film.beauty.begin(), tiles.film.beauty.end(), glm::vec3(0.0f));
+    std::fill(tiles.film.aovs.begin(), tiles.film.aovs.end(), 0.0f);
+    return 0;
+  }
+  for (int t = 0; t < tileCount; ++t) {
+    if (!started[t]) tiles.storeTile(t, tilesX, pass);
+  }
+  return pass;
+}
+
 }  // namespace
 
+std::uint64_t filmMemoryBytes(int width, int height, int spp) {
+  const std::uint64_t pixels =
+      multiplyBytes(static_cast<std::uint64_t>(std::max(width, 0)), std::max(height, 0));
+  std::uint64_t perPixel = sizeof(glm::vec3) + sizeof(float) * kAovFloats;
+  if (spp > kPassSamples) perPixel += sizeof(PixelSums);
+  return multiplyBytes(pixels, perPixel);
+}
+
 Film renderScene(const Scene& scene, RenderStats& stats, const ProgressCallback& progress) {
+  RenderControl control;
+  control.progress = progress;
+  return renderScene(scene, stats, control);
+}
+
+Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& control) {
   const int threads = scene.render.threads > 0
                           ? scene.render.threads
                           : static_cast<int>(tbb::this_task_arena::max_concurrency());
@@ -158,44 +262,34 @@ Film renderScene(const Scene& scene, RenderStats& stats, const ProgressCallback&
   settings.differentialScale = differentialScale(scene.render.spp);
   const PathIntegrator integrator(scene, *embree, lights, camera, settings);
   Film film(scene.camera.width, scene.camera.height);
-  std::atomic<uint64_t> rays{0}, invalid{0};
+  const int spp = scene.render.spp;
+  const int passes = (spp + kPassSamples - 1) / kPassSamples;
+  std::vector<PixelSums> sums(passes > 1 ? film.beauty.size() : 0);
   const bool needsDifferentials = std::any_of(scene.materials.begin(), scene.materials.end(),
                                               [](const Material& m) { return m.usesTextures; });
   const TileRenderer tiles{scene,
                            camera,
                            integrator,
                            film,
-                           scene.render.spp,
+                           spp,
+                           passes,
+                           sums,
                            settings.differentialScale,
-                           needsDifferentials,
-                           rays,
-                           invalid};
-  const int tilesX = (film.width + kTileSize - 1) / kTileSize;
-  const int tilesY = (film.height + kTileSize - 1) / kTileSize;
-  const int tileCount = tilesX * tilesY;
-  std::atomic<int> done{0};
-  std::mutex progressMutex;
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<int>(0, tileCount, 1),
-                      [&](const tbb::blocked_range<int>& r) {
-                        for (int t = r.begin(); t != r.end(); ++t) {
-                          tiles.renderTile(t, tilesX);
-                          const int finished = done.fetch_add(1) + 1;
-                          if (progress) {
-                            std::lock_guard<std::mutex> lock(progressMutex);
-                            progress(static_cast<double>(finished) / tileCount);
-                          }
-                        }
-                      });
-  });
+                           needsDifferentials};
+  if (control.started) control.started();
+  SampleCounts totals;
+  const int complete = renderPasses(arena, tiles, control, totals);
+  const int sppReached = complete == passes ? spp : complete * kPassSamples;
   const auto t2 = std::chrono::steady_clock::now();
   stats.cpuSeconds = processCpuSeconds() - cpu1;
   stats.buildSeconds = std::chrono::duration<double>(t1 - t0).count();
   stats.seconds = std::chrono::duration<double>(t2 - t1).count();
-  stats.paths = static_cast<uint64_t>(film.width) * film.height * scene.render.spp;
-  stats.rays = rays.load();
-  stats.invalidSamples = invalid.load();
-  stats.spp = scene.render.spp;
+  stats.paths = static_cast<uint64_t>(film.width) * film.height * sppReached;
+  stats.rays = totals.rays;
+  stats.invalidSamples = totals.invalid;
+  stats.spp = sppReached;
+  stats.sppRequested = spp;
+  stats.interrupted = sppReached < spp;
   stats.threads = threads;
   const SceneTriangleCounts counts = countTriangles(scene);
   stats.uniqueTriangles = counts.unique;

@@ -1,7 +1,10 @@
 // Renders a Scene into a Film: image tiles in parallel on oneTBB, every pixel's samples
 // accumulated in a fixed order by one task, so the result is independent of thread count.
+// The image is rendered in passes of 16 samples per pixel (one integrator packet) over all
+// tiles; a render stopped through RenderControl::cancel keeps the passes complete so far.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 
@@ -17,7 +20,9 @@ struct RenderStats {
   uint64_t paths = 0;
   uint64_t rays = 0;
   uint64_t invalidSamples = 0;  // NaN/Inf path results, dropped
-  int spp = 0;
+  int spp = 0;                  // samples per pixel in the film: sppRequested unless interrupted
+  int sppRequested = 0;         // the scene's render.spp
+  bool interrupted = false;     // cancelled before every sample was taken (spp < sppRequested)
   int threads = 0;
   // Geometry (countTriangles): triangles stored, placements of instanced meshes, triangles in
   // those instances, and triangles as rendered (world-space shapes' plus instanced).
@@ -30,6 +35,24 @@ struct RenderStats {
 // Called from worker threads, serialised, with the fraction of work done (0..1].
 using ProgressCallback = std::function<void(double fraction)>;
 
+// How a caller follows and stops a render.
+struct RenderControl {
+  ProgressCallback progress;
+  // Called once on the calling thread when the scene is prepared (BVH built), just before the
+  // first sample.
+  std::function<void()> started;
+  // Polled before each tile of each pass, from worker threads: once it is true the render
+  // stops after the tiles in progress, and the film holds the means of the passes complete in
+  // every pixel (RenderStats::spp of them, a multiple of 16; 0 and a black film if the first
+  // pass was not complete). May be set from a signal handler (it is lock-free).
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// Memory of a render's film in bytes, including the per-pixel sums in double that a render of
+// more than one pass (spp > 16) keeps between passes (saturating, see core/memory_budget.h).
+std::uint64_t filmMemoryBytes(int width, int height, int spp);
+
 Film renderScene(const Scene& scene, RenderStats& stats, const ProgressCallback& progress = {});
+Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& control);
 
 }  // namespace tessera
