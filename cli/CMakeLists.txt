@@ -8,6 +8,7 @@ add_library(tessera_cli STATIC
   src/progress_reporter.cpp
   src/reference_cache.cpp
   src/render_command.cpp
+  src/render_interrupt.cpp
   src/scene_inputs.cpp
   src/version.cpp
 )

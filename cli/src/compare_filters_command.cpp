@@ -436,11 +436,7 @@ void printTable(const json& j) {
 }
 
 void writeJsonFile(const std::string& path, const json& j) {
-  writeAtomically(path, [&](const std::string& temp) {
-    std::ofstream out(temp);
-    out << j.dump(2) << "\n";
-    if (!out) throw InputError(path + ": cannot write");
-  });
+  writeFileAtomically(path, j.dump(2) + "\n");
 }
 
 }  // namespace

@@ -1,7 +1,5 @@
 #include "tessera/cli/contact_sheet.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -9,7 +7,7 @@
 #include <stdexcept>
 
 #include "tessera/core/error.h"
-#include "tessera/renderer/io/atomic_output.h"
+#include "tessera/renderer/io/image_output.h"
 #include "tessera/texturing/color_space.h"
 
 namespace tessera {
@@ -247,15 +245,7 @@ std::vector<unsigned char> drawContactSheet(const ContactSheet& sheet, int& widt
 void writeContactSheet(const std::string& path, const ContactSheet& sheet) {
   int w = 0, h = 0;
   const std::vector<unsigned char> pixels = drawContactSheet(sheet, w, h);
-  writeAtomically(path, [&](const std::string& temp) {
-    auto out = OIIO::ImageOutput::create(temp);
-    if (!out) throw InputError(path + ": cannot create a PNG writer");
-    const OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
-    if (!out->open(temp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) ||
-        !out->close()) {
-      throw InputError(path + ": cannot write: " + out->geterror());
-    }
-  });
+  writeRgb8Png(path, w, h, pixels);
 }
 
 }  // namespace tessera

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
 
 #include "tessera/cli/cli_args.h"
 #include "tessera/cli/default_scene.h"
 #include "tessera/cli/progress_reporter.h"
+#include "tessera/cli/render_interrupt.h"
 #include "tessera/core/error.h"
 #include "tessera/renderer/io/atomic_output.h"
 #include "tessera/renderer/io/image_output.h"
@@ -138,23 +138,54 @@ void writeStats(const std::string& path, const RenderStats& s) {
                       {"paths_per_s", s.seconds > 0 ? s.paths / s.seconds : 0.0},
                       {"rays_per_s", s.seconds > 0 ? s.rays / s.seconds : 0.0},
                       {"spp", s.spp},
+                      {"spp_requested", s.sppRequested},
+                      {"interrupted", s.interrupted},
                       {"threads", s.threads},
                       {"invalid_samples", s.invalidSamples},
                       {"triangles", s.triangles},
                       {"unique_triangles", s.uniqueTriangles},
                       {"instances", s.instances},
                       {"instanced_triangles", s.instancedTriangles}};
-  writeAtomically(path, [&](const std::string& temp) {
-    std::ofstream out(temp);
-    out << j.dump(2) << "\n";
-    if (!out) throw InputError(path + ": cannot write stats");
-  });
+  writeFileAtomically(path, j.dump(2) + "\n");
 }
 
 std::string extensionOf(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
   for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return e;
+}
+
+std::string previewPath(const std::string& out) {
+  return std::filesystem::path(out).replace_extension(".png").string();
+}
+
+// Every file the command will write, checked before any work so that a bad path fails at once
+// (exit 2) rather than after the whole render.
+void checkOutputs(const RenderOptions& o, const std::string& out, const std::string& ext) {
+  checkOutputPath(out);
+  if (ext != ".exr" && ext != ".png")
+    throw InputError(excerptForMessage(out) + ": output must end in .exr or .png");
+  if (o.preview && ext == ".exr") checkOutputPath(previewPath(out));
+  if (!o.statsJson.empty()) checkOutputPath(o.statsJson);
+  if (!o.lodPng.empty()) checkImageOutputPath(o.lodPng);
+}
+
+void writeOutputs(const RenderOptions& o, const std::string& out, const Scene& scene,
+                  const Film& film, const RenderStats& stats, const tex::FilterOptions& filter) {
+  const ImageAttributes attributes{stats.interrupted, stats.spp, stats.sppRequested};
+  if (extensionOf(out) == ".png") {
+    writePreviewPng(out, film, o.exposure, attributes);
+  } else {
+    writeExr(out, film, scene.output.aovs, scene.output.half, attributes);
+    if (o.preview) writePreviewPng(previewPath(out), film, o.exposure, attributes);
+  }
+  if (!o.statsJson.empty()) writeStats(o.statsJson, stats);
+  if (!o.lodPng.empty()) {
+    // Colour scale: MIP levels 0 .. the highest level any pixel uses (at least 1).
+    float maxLevel = 1.0f;
+    for (float l : film.plane(Aov::MipLevel)) maxLevel = std::max(maxLevel, l);
+    writeLodPng(o.lodPng, film, maxLevel, filter.maxAnisotropy, attributes);
+  }
 }
 
 }  // namespace
@@ -182,7 +213,12 @@ void printRenderUsage(std::FILE* out) {
       "  --lod-png FILE         write a false-colour PNG of the texture MIP level (left) and\n"
       "                         footprint anisotropy (right) at each pixel's first hit\n"
       "  --exposure E           preview exposure in stops\n"
-      "  -q, --quiet            no progress output\n",
+      "  -q, --quiet            no progress output\n"
+      "  Ctrl-C (SIGINT) or SIGTERM while rendering writes the samples so far (whole passes\n"
+      "  of 16 samples per pixel, noted in the EXR's tessera:spp_reached) and exits 130 or\n"
+      "  143; a second one exits at once without writing.\n"
+      "exit status: 0 written, 2 bad input or output path, 130/143 interrupted, 1 internal\n"
+      "  error\n",
       tex::filterModeHelp("    ", true).c_str());
 }
 
@@ -193,16 +229,12 @@ int runRenderCommand(const std::vector<std::string>& args) {
       return 0;
     }
   }
+  RenderInterrupt interrupt;  // before any work: a signal while loading exits at once
   const RenderOptions options = parseOptions(args);
   SceneDesc desc = loadDesc(options);
   applyOverrides(options, desc);
   const std::string out = outputPath(options, desc);
-  const std::string ext = extensionOf(out);
-  if (ext != ".exr" && ext != ".png") throw InputError(out + ": output must end in .exr or .png");
-  const auto outDir = std::filesystem::path(out).parent_path();
-  if (!outDir.empty() && !std::filesystem::is_directory(outDir)) {
-    throw InputError(out + ": output directory does not exist");
-  }
+  checkOutputs(options, out, extensionOf(out));
 
   tex::FilterOptions filter;
   if (!options.filter.empty()) tex::parseFilterMode(options.filter, filter.mode);
@@ -210,24 +242,34 @@ int runRenderCommand(const std::vector<std::string>& args) {
 
   ProgressReporter progress("render", !options.quiet);
   RenderStats stats;
-  const Film film = renderScene(scene, stats, [&](double f) { progress.update(f); });
-  progress.finish();
-
-  if (ext == ".png") {
-    writePreviewPng(out, film, options.exposure);
-  } else {
-    writeExr(out, film, scene.output.aovs, scene.output.half);
-    if (options.preview) {
-      writePreviewPng(std::filesystem::path(out).replace_extension(".png").string(), film,
-                      options.exposure);
+  RenderControl control;
+  control.progress = [&](double f) { progress.update(f); };
+  control.cancel = &interrupt.cancel();
+  control.started = [&] {
+    interrupt.renderingStarted();
+    if (!options.quiet) {
+      std::fprintf(stderr, "rendering %dx%d at %d samples per pixel\n", scene.camera.width,
+                   scene.camera.height, scene.render.spp);
     }
+  };
+  const Film film = renderScene(scene, stats, control);
+  interrupt.writingStarted();
+  progress.finish();
+  if (interrupt.signal() != 0 && stats.spp == 0) {
+    std::fprintf(stderr,
+                 "tessera: interrupted before the first pass of samples was complete: nothing "
+                 "written\n");
+    return RenderInterrupt::exitStatus(interrupt.signal());
   }
-  if (!options.statsJson.empty()) writeStats(options.statsJson, stats);
-  if (!options.lodPng.empty()) {
-    // Colour scale: MIP levels 0 .. the highest level any pixel uses (at least 1).
-    float maxLevel = 1.0f;
-    for (float l : film.plane(Aov::MipLevel)) maxLevel = std::max(maxLevel, l);
-    writeLodPng(options.lodPng, film, maxLevel, filter.maxAnisotropy);
+  writeOutputs(options, out, scene, film, stats, filter);
+  if (const int sig = interrupt.signal(); sig != 0) {
+    if (stats.interrupted) {
+      std::fprintf(stderr, "interrupted: wrote %d of %d samples per pixel to %s\n", stats.spp,
+                   stats.sppRequested, out.c_str());
+    } else {
+      std::fprintf(stderr, "interrupted after the render was complete: wrote %s\n", out.c_str());
+    }
+    return RenderInterrupt::exitStatus(sig);
   }
   if (!options.quiet) {
     std::fprintf(stderr, "wrote %s (%dx%d, %d spp, %.2f s, %.3g paths/s, %d threads)\n",

@@ -3,7 +3,10 @@
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfIO.h>
+#include <ImfIntAttribute.h>
 #include <ImfOutputFile.h>
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -11,6 +14,7 @@
 #include <glm/glm.hpp>
 #include <memory>
 
+#include "output_file.h"
 #include "tessera/core/error.h"
 #include "tessera/renderer/io/atomic_output.h"
 #include "tessera/texturing/color_space.h"
@@ -43,10 +47,31 @@ std::vector<Plane> planesOf(const Film& film, const std::vector<std::string>& ao
   return planes;
 }
 
-void writeExrFile(const std::string& path, const Film& film, const std::vector<Plane>& planes,
-                  bool half) {
+// OpenEXR's output stream over an OutputFile, so that a failed write says why.
+class ExrOutputStream : public Imf::OStream {
+ public:
+  ExrOutputStream(OutputFile& file, const std::string& name)
+      : Imf::OStream(name.c_str()), file_(file) {}
+  void write(const char c[], int n) override { file_.write(c, static_cast<std::size_t>(n)); }
+  uint64_t tellp() override { return file_.position(); }
+  void seekp(uint64_t pos) override { file_.seek(pos); }
+
+ private:
+  OutputFile& file_;
+};
+
+void addAttributes(Imf::Header& header, const ImageAttributes& a) {
+  if (!a.interrupted) return;
+  header.insert("tessera:interrupted", Imf::IntAttribute(1));
+  header.insert("tessera:spp_reached", Imf::IntAttribute(a.sppReached));
+  header.insert("tessera:spp_requested", Imf::IntAttribute(a.sppRequested));
+}
+
+void writeExrFile(OutputFile& out, const std::string& name, const Film& film,
+                  const std::vector<Plane>& planes, bool half, const ImageAttributes& attributes) {
   Imf::Header header(film.width, film.height);
   header.compression() = Imf::ZIP_COMPRESSION;
+  addAttributes(header, attributes);
   const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
   std::vector<std::vector<Imath::half>> halves;
   halves.reserve(planes.size());
@@ -66,7 +91,8 @@ void writeExrFile(const std::string& path, const Film& film, const std::vector<P
                            xStride, xStride * film.width));
     }
   }
-  Imf::OutputFile file(path.c_str(), header);
+  ExrOutputStream stream(out, name);
+  Imf::OutputFile file(stream, header);
   file.setFrameBuffer(fb);
   file.writePixels(film.height);
 }
@@ -83,21 +109,46 @@ glm::vec3 falseColour(float t) {
   return glm::mix(stops[i], stops[i + 1], x - static_cast<float>(i));
 }
 
-void writeRgb8Png(const std::string& path, int width, int height,
-                  const std::vector<unsigned char>& pixels) {
-  writeAtomically(path, [&](const std::string& temp) {
-    auto out = OIIO::ImageOutput::create(temp);
-    const OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-    if (!out || !out->open(temp, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) ||
-        !out->close()) {
-      throw InputError(path + ": cannot write PNG: " + (out ? out->geterror() : OIIO::geterror()));
-    }
-  });
+// The image encoded in memory in the format of `path`'s extension, so that the file itself is
+// written by writeFileAtomically (with the OS's reason for a failure).
+std::vector<unsigned char> encodeImage(const std::string& path, const OIIO::ImageSpec& spec,
+                                       const unsigned char* pixels) {
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  auto out = OIIO::ImageOutput::create(path, &memory);
+  if (!out) throw InputError(excerptForMessage(path) + ": no image writer for this file type");
+  if (!out->supports("ioproxy")) {
+    throw InputError(excerptForMessage(path) + ": this image type cannot be written here");
+  }
+  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels) || !out->close()) {
+    throw InputError(excerptForMessage(path) + ": cannot encode image: " + out->geterror());
+  }
+  return bytes;
 }
 
 }  // namespace
 
-void writeLodPng(const std::string& path, const Film& film, float maxLevel, float maxAnisotropy) {
+void writeRgb8Png(const std::string& path, int width, int height,
+                  const std::vector<unsigned char>& pixels, const ImageAttributes& attributes) {
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  if (attributes.interrupted) {  // PNG text chunks
+    spec.attribute("tessera:interrupted", "1");
+    spec.attribute("tessera:spp_reached", std::to_string(attributes.sppReached));
+    spec.attribute("tessera:spp_requested", std::to_string(attributes.sppRequested));
+  }
+  const std::vector<unsigned char> bytes = encodeImage(path, spec, pixels.data());
+  writeFileAtomically(path,
+                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+}
+
+void checkImageOutputPath(const std::string& path) {
+  checkOutputPath(path);
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw InputError(excerptForMessage(path) + ": no image writer for this file type");
+}
+
+void writeLodPng(const std::string& path, const Film& film, float maxLevel, float maxAnisotropy,
+                 const ImageAttributes& attributes) {
   const int w = film.width, h = film.height;
   const std::span<const float> mipLevel = film.plane(Aov::MipLevel);
   const std::span<const float> anisotropy = film.plane(Aov::Anisotropy);
@@ -118,22 +169,27 @@ void writeLodPng(const std::string& path, const Film& film, float maxLevel, floa
       put(w + x, y, textured ? falseColour(a) : grey);
     }
   }
-  writeRgb8Png(path, 2 * w, h, pixels);
+  writeRgb8Png(path, 2 * w, h, pixels, attributes);
 }
 
 void writeExr(const std::string& path, const Film& film, const std::vector<std::string>& aovs,
-              bool half) {
+              bool half, const ImageAttributes& attributes) {
   const std::vector<Plane> planes = planesOf(film, aovs);
   writeAtomically(path, [&](const std::string& temp) {
+    OutputFile out(temp, path);
     try {
-      writeExrFile(temp, film, planes, half);
+      writeExrFile(out, temp, film, planes, half, attributes);
+    } catch (const InputError&) {
+      throw;  // the OS's reason, from OutputFile
     } catch (const std::exception& e) {
-      throw InputError(path + ": cannot write EXR: " + e.what());
+      throw InputError(excerptForMessage(path) + ": cannot write EXR: " + e.what());
     }
+    out.close();
   });
 }
 
-void writePreviewPng(const std::string& path, const Film& film, float exposure) {
+void writePreviewPng(const std::string& path, const Film& film, float exposure,
+                     const ImageAttributes& attributes) {
   const float scale = std::exp2(exposure);
   std::vector<unsigned char> pixels(film.beauty.size() * 3);
   for (std::size_t i = 0; i < film.beauty.size(); ++i) {
@@ -142,7 +198,7 @@ void writePreviewPng(const std::string& path, const Film& film, float exposure) 
           std::lround(255.0f * tex::linearToSrgb(film.beauty[i][c] * scale)));
     }
   }
-  writeRgb8Png(path, film.width, film.height, pixels);
+  writeRgb8Png(path, film.width, film.height, pixels, attributes);
 }
 
 }  // namespace tessera
