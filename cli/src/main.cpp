@@ -1,4 +1,5 @@
-// tessera: command-line entry point. Exit codes: 0 ok, 2 bad input or usage, 1 internal error.
+// tessera: command-line entry point. Exit codes: 0 ok, 2 bad input or usage, 1 internal error,
+// 130 / 143 a render interrupted by SIGINT / SIGTERM (docs/robustness.md).
 #include <cstdio>
 #include <exception>
 #include <string>
