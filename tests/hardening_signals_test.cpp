@@ -473,6 +473,15 @@ TEST(RenderCancel, InterruptedFilmHoldsWholePassesWhereverTheRenderStopped) {
       std::any_of(a.beauty.begin(), a.beauty.end(), [](const glm::vec3& v) { return v.x > 0.0f; }));
 }
 
+TEST(RenderCancel, InterruptedInTheLastPassKeepsTheOnesBefore) {
+  RenderStats atBoundary, inLastPass;
+  const Film a = renderCancelled(64, 2, 0.75, atBoundary);
+  const Film b = renderCancelled(64, 2, 0.8, inLastPass);
+  EXPECT_EQ(atBoundary.spp, 48);
+  EXPECT_EQ(inLastPass.spp, 48);
+  EXPECT_TRUE(sameFilm(a, b));
+}
+
 TEST(RenderCancel, CancelledInTheFirstPassGivesABlackFilm) {
   RenderStats stats;
   const Film f = renderCancelled(64, 2, 0.0, stats);

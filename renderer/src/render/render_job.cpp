@@ -133,7 +133,8 @@ struct TileRenderer {
 
   // One pass over one tile: samples [pass * kPassSamples, ...) of each of its pixels. Before
   // a later pass adds its samples, the film gets the means of the passes before it: the film
-  // then holds whole passes in every pixel whenever the render stops between two tiles.
+  // then holds whole passes in every pixel whenever the render stops between two tiles. (With
+  // several passes the final means are stored once all passes are done: storeTile.)
   void renderTilePass(int tile, int tilesX, int pass, SampleCounts& counts) const {
     const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
     const int x1 = std::min(x0 + kTileSize, film.width), y1 = std::min(y0 + kTileSize, film.height);
@@ -151,19 +152,19 @@ struct TileRenderer {
         PixelSums& pixel = sums[i];
         if (pass > 0) pixel.store(film, i, first);
         addSamples(x, y, first, end, pixel, counts);
-        if (end == spp) pixel.store(film, i, spp);
       }
     }
   }
 
-  // The means of the first `completePasses` passes of a tile that has not started the next.
-  void storeTile(int tile, int tilesX, int completePasses) const {
+  // The means of the first `samples` samples of each pixel of a tile whose sums hold just
+  // those (it has not started the next pass).
+  void storeTile(int tile, int tilesX, int samples) const {
     const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
     const int x1 = std::min(x0 + kTileSize, film.width), y1 = std::min(y0 + kTileSize, film.height);
     for (int y = y0; y < y1; ++y) {
       for (int x = x0; x < x1; ++x) {
         const std::size_t i = film.index(x, y);
-        sums[i].store(film, i, completePasses * kPassSamples);
+        sums[i].store(film, i, samples);
       }
     }
   }
@@ -210,7 +211,14 @@ int renderPasses(tbb::task_arena& arena, const TileRenderer& tiles, const Render
   }
   totals.rays = rays.load();
   totals.invalid = invalid.load();
-  if (pass == tiles.passes) return pass;
+  if (pass == tiles.passes) {
+    if (tiles.passes > 1) {
+      arena.execute([&] {
+        tbb::parallel_for(0, tileCount, [&](int t) { tiles.storeTile(t, tilesX, tiles.spp); });
+      });
+    }
+    return pass;
+  }
   // Interrupted during `pass`: tiles that started it stored the earlier passes' means in the
   // film; the others get them now.
   if (pass == 0) {
@@ -219,7 +227,7 @@ int renderPasses(tbb::task_arena& arena, const TileRenderer& tiles, const Render
     return 0;
   }
   for (int t = 0; t < tileCount; ++t) {
-    if (!started[t]) tiles.storeTile(t, tilesX, pass);
+    if (!started[t]) tiles.storeTile(t, tilesX, pass * kPassSamples);
   }
   return pass;
 }
