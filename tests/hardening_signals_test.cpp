@@ -277,16 +277,17 @@ TEST(RenderInterrupt, SignalWhileLoadingExitsWithoutWriting) {
   EXPECT_TRUE(tempFilesIn(dir.path()).empty());
 }
 
-// A bad output path fails at once: exit 2 naming it with the OS's reason, long before the
-// default scene's render (15 s or more here) would have finished, and without starting it.
+// A bad output path fails at once: exit 2 naming it with the OS's reason, without starting the
+// render (of the default scene at a million samples per pixel, which would take hours). The
+// time bound leaves room for a slow start of the program on a loaded machine.
 void expectRejectedBeforeRendering(const std::vector<std::string>& extraArgs,
                                    const std::string& expected) {
-  std::vector<std::string> args{"render"};
+  std::vector<std::string> args{"render", "--spp", "1000000"};
   args.insert(args.end(), extraArgs.begin(), extraArgs.end());
   const auto start = Clock::now();
-  const LimitedResult r = runTesseraLimited(args, {20, 4096});
+  const LimitedResult r = runTesseraLimited(args, {30, 4096});
   EXPECT_EQ(r.exitCode, 2) << r.output;
-  EXPECT_LT(secondsSince(start), 5.0);
+  EXPECT_LT(secondsSince(start), 15.0);
   EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("rendering 640x400"), std::string::npos) << r.output;
 }
@@ -301,7 +302,8 @@ TEST(OutputPaths, OutputThatIsADirectory) {
 }
 
 std::string missingDirectoryReason(const TempDir& dir) {
-  return "cannot write in directory '" + dir.file("missing") + "': No such file or directory";
+  return "cannot write in output directory '" + dir.file("missing") +
+         "': No such file or directory";
 }
 
 TEST(OutputPaths, OutputIntoAMissingDirectory) {
@@ -343,7 +345,7 @@ TEST(OutputPaths, DirectoryThatIsAFile) {
 TEST(OutputPaths, UnwritableDirectory) {
   // /proc refuses new files even to root, whom permission bits do not stop.
   expectRejectedBeforeRendering({"-o", "/proc/tessera-out.exr"},
-                                "/proc/tessera-out.exr: cannot write in directory '/proc'");
+                                "/proc/tessera-out.exr: cannot write in output directory '/proc'");
 }
 
 TEST(OutputPaths, ReadOnlyDirectory) {

@@ -169,7 +169,7 @@ void checkOutputPath(const std::string& path) {
     }
   }
   if (error != 0) {
-    throw InputError(shown(path) + ": cannot write in directory '" + shown(dir.string()) +
+    throw InputError(shown(path) + ": cannot write in output directory '" + shown(dir.string()) +
                      "': " + std::strerror(error));
   }
 }
