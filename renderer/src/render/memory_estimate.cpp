@@ -5,6 +5,7 @@
 
 #include "tessera/core/memory_budget.h"
 #include "tessera/renderer/render/aov.h"
+#include "tessera/renderer/render/render_job.h"
 
 namespace tessera {
 
@@ -48,7 +49,8 @@ std::uint64_t outputImageBytes(int width, int height, const OutputImages& output
 void requireRenderMemory(const SceneDesc& desc, const OutputImages& outputs,
                          const std::string& resolutionSource) {
   const int w = desc.camera.width, h = desc.camera.height;
-  const std::uint64_t bytes = addBytes(filmBytes(w, h), outputImageBytes(w, h, outputs));
+  const std::uint64_t bytes =
+      addBytes(filmMemoryBytes(w, h, desc.render.spp), outputImageBytes(w, h, outputs));
   std::string written;
   if (!outputs.exrLayers.empty()) {
     const std::size_t n = outputs.exrLayers.size();
