@@ -16,8 +16,16 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(TESSERA_BUILD_TESTS "Build the CTest suite" ON)
 option(TESSERA_BUILD_BENCH "Build Google Benchmark targets" ON)
+option(TESSERA_BUILD_FUZZ "Build the fuzz targets (fuzz/): libFuzzer binaries with TESSERA_FUZZ, else corpus-replay tests" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer on everything (`make sanitize`, build-sanitize/):
+# undefined behaviour aborts instead of only printing, so a finding fails its test.
+option(TESSERA_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer build (`make fuzz`, build-fuzz/, clang only): the libraries get coverage
+# instrumentation and both sanitizers, the fuzz targets link libFuzzer's main.
+option(TESSERA_FUZZ "Build the fuzz targets as libFuzzer binaries (clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(TesseraSanitizers)
 include(TesseraDependencies)
 include(TesseraWarnings)
 
@@ -45,4 +53,7 @@ if(TESSERA_BUILD_TESTS)
 endif()
 if(TESSERA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(TESSERA_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

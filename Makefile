@@ -3,7 +3,7 @@ BUILD_DIR ?= build
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build demo test bench format clean
+.PHONY: all deps configure build demo test bench format clean sanitize fuzz
 
 all: build
 
@@ -30,3 +30,12 @@ format:
 
 clean:
 	rm -rf $(BUILD_DIR)
+
+# AddressSanitizer + UBSan build of everything (build-sanitize/) and the CTest suite under it
+# (docs/robustness.md, "Sanitizers and fuzzing").
+sanitize: deps
+	bash scripts/sanitize.sh
+
+# libFuzzer runs of the fuzz targets (build-fuzz/), FUZZ_SECONDS each (default 60).
+fuzz: deps
+	bash fuzz/run-fuzzers.sh

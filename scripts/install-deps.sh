@@ -15,6 +15,10 @@ PACKAGES=(
   # The peer test against Blender Cycles (tests/peer_cycles): Blender and the numpy its glTF
   # importer needs.
   blender python3-numpy
+  # clang and its runtimes (libFuzzer, the sanitizers: only a Recommends of clang, which
+  # --no-install-recommends skips) for `make fuzz` (fuzz/); `make sanitize` uses the default
+  # compiler.
+  clang libclang-rt-14-dev
 )
 
 missing=()

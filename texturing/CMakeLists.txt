@@ -12,6 +12,7 @@ add_library(tessera_texturing STATIC
   src/image_loader.cpp
   src/interpolating_filters.cpp
   src/mip_pyramid.cpp
+  src/png_chunks.cpp
   src/sample.cpp
   src/texture.cpp
   src/weight_map.cpp

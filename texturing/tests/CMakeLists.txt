@@ -7,6 +7,8 @@ tessera_add_test(texturing_texture_test LABELS filtering unit
   SOURCES texture_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_image_loading_test LABELS filtering unit
   SOURCES image_loading_test.cpp LIBS tessera::texturing OpenImageIO::OpenImageIO)
+tessera_add_test(texturing_png_chunks_test LABELS filtering unit
+  SOURCES png_chunks_test.cpp LIBS tessera::texturing OpenImageIO::OpenImageIO)
 tessera_add_test(texturing_filter_modes_test LABELS filtering unit
   SOURCES filter_modes_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_filter_behaviour_test LABELS filtering unit

@@ -185,6 +185,8 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
     // they are long). The light sample takes the vertex's first three random numbers, used or
     // not.
     for (int j = 0; j < liveCount; ++j) {
+      // An escaped path has no vertex and no light sample (scatter reads neither).
+      lightFound[j] = false;
       if (!found[j]) continue;
       surfaces[j] = makeSurfaceHit(scene_, hits[j]);
       PathSampler& sampler = samplers[live[j]];
