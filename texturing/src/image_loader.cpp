@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "exr_header.h"
 #include "png_chunks.h"
 #include "texture_builder.h"
 #include "texture_impl.h"
@@ -77,6 +78,7 @@ std::string readerName(const unsigned char* b, std::size_t size, std::string_vie
 
 std::shared_ptr<const Texture> loadTexture(const std::string& path, const TextureDesc& desc) {
   detail::checkPngFileChunks(path);
+  detail::checkExrFileHeader(path);
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw TextureError(path + ": cannot open image: " + OIIO::geterror());
   return readOpened(*in, path, desc);
@@ -89,6 +91,7 @@ std::shared_ptr<const Texture> loadTextureFromMemory(const void* bytes, std::siz
   if (bytes == nullptr || size == 0) throw TextureError(name + ": image has no bytes");
   const auto* b = static_cast<const unsigned char*>(bytes);
   detail::checkPngChunks(b, size, name);
+  detail::checkExrHeader(b, size, name);
   // The reader sees the bytes through a proxy; they are neither copied nor written to disk.
   OIIO::Filesystem::IOMemReader proxy(b, size);
   auto in = OIIO::ImageInput::open(readerName(b, size, name), nullptr, &proxy);

@@ -11,6 +11,8 @@ tessera_add_test(texturing_texture_memory_test LABELS filtering unit hardening
   SOURCES texture_memory_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_png_chunks_test LABELS filtering unit hardening
   SOURCES png_chunks_test.cpp LIBS tessera::texturing OpenImageIO::OpenImageIO)
+tessera_add_test(texturing_exr_header_test LABELS filtering unit hardening
+  SOURCES exr_header_test.cpp LIBS tessera::texturing OpenImageIO::OpenImageIO)
 tessera_add_test(texturing_filter_modes_test LABELS filtering unit
   SOURCES filter_modes_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_filter_behaviour_test LABELS filtering unit
