@@ -245,7 +245,9 @@ TEST(RenderInterrupt, SecondSignalExitsAtOnceWithoutAFile) {
   const auto signalled = Clock::now();
   const std::optional<int> status = child.waitForExit(10);
   ASSERT_TRUE(status.has_value()) << child.output();
-  EXPECT_EQ(*status, 143) << "the second signal's status: " << child.output();
+  // The two signals can be handled by two threads at once, so either may be the second: the
+  // status is that of the one handled second.
+  EXPECT_TRUE(*status == 130 || *status == 143) << *status << ": " << child.output();
   EXPECT_LT(secondsSince(signalled), 1.0);
   EXPECT_NE(child.output().find("interrupted again"), std::string::npos) << child.output();
   EXPECT_FALSE(fs::exists(out));

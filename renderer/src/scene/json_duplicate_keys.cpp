@@ -32,7 +32,9 @@ struct OpenObject {
 std::string decodedKey(const std::string& text, std::size_t begin, std::size_t end) {
   const std::string_view raw(text.data() + begin, end - begin);
   if (raw.find('\\') == std::string_view::npos) return std::string(raw.substr(1, raw.size() - 2));
-  return nlohmann::json::parse(raw).get<std::string>();
+  // The text parsed already, so this cannot fail; if it did, compare the raw spelling.
+  const nlohmann::json decoded = nlohmann::json::parse(raw, nullptr, false);
+  return decoded.is_string() ? decoded.get<std::string>() : std::string(raw);
 }
 
 }  // namespace

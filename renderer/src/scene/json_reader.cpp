@@ -76,6 +76,12 @@ std::size_t tokenStart(const std::string& text, std::size_t last) {
 }
 
 nlohmann::json parseJsonText(const std::string& text, const std::string& fileName) {
+  // nlohmann reads a NUL byte as the end of the input and would ignore whatever follows it.
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    const auto [line, column] = lineColumn(text, nul);
+    throw InputError(fileName + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                     ": a NUL byte, which JSON text cannot contain");
+  }
   nlohmann::json json;
   try {
     json = nlohmann::json::parse(text);
