@@ -18,7 +18,7 @@ set_source_files_properties(src/version.cpp PROPERTIES
 target_include_directories(tessera_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tessera_cli
   PUBLIC tessera::renderer
-  PRIVATE tessera_texture_compare OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+  PRIVATE tessera_texture_compare nlohmann_json::nlohmann_json)
 tessera_warnings(tessera_cli)
 
 add_executable(tessera src/main.cpp)

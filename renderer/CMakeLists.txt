@@ -41,5 +41,5 @@ target_include_directories(tessera_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(tessera_renderer
   PUBLIC tessera::core tessera::materials tessera::texturing tessera::geometry glm::glm
     nlohmann_json::nlohmann_json
-  PRIVATE tessera::embree TBB::tbb OpenImageIO::OpenImageIO OpenEXR::OpenEXR Threads::Threads)
+  PRIVATE tessera::embree TBB::tbb OpenEXR::OpenEXR Threads::Threads)
 tessera_warnings(tessera_renderer)

@@ -1,6 +1,8 @@
 # tessera::texturing — image textures, MIP pyramids and the texture filters (point, bilinear,
 # trilinear, EWA and the thesis' EWA with weight maps). Depends only on OpenImageIO: never on
-# Embree, glm, the renderer or the materials.
+# Embree, glm, the renderer or the materials. OpenImageIO is linked only into the module
+# libtessera_oiio.so, which the library opens with dlopen on the first image it reads or writes
+# (src/image_io_module.cpp), so that programs touching no image file never load it.
 include(GNUInstallDirs)
 
 add_library(tessera_texturing STATIC
@@ -11,6 +13,8 @@ add_library(tessera_texturing STATIC
   src/filter_mode.cpp
   src/footprint_ellipse.cpp
   src/footprint_lod.cpp
+  src/image_io.cpp
+  src/image_io_module.cpp
   src/image_loader.cpp
   src/interpolating_filters.cpp
   src/mip_pyramid.cpp
@@ -30,8 +34,21 @@ target_include_directories(tessera_texturing
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(tessera_texturing PUBLIC cxx_std_20)
-target_link_libraries(tessera_texturing PUBLIC OpenImageIO::OpenImageIO Threads::Threads)
+target_link_libraries(tessera_texturing PUBLIC Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
 tessera_warnings(tessera_texturing)
+# Where an installed module is looked for, relative to the program and absolute.
+set_source_files_properties(src/image_io_module.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TESSERA_INSTALL_LIBDIR=\"${CMAKE_INSTALL_LIBDIR}\";TESSERA_INSTALL_FULL_LIBDIR=\"${CMAKE_INSTALL_FULL_LIBDIR}\"")
+
+# The OpenImageIO module: build/lib/libtessera_oiio.so, next to the library; only its entry
+# point is exported.
+add_library(tessera_oiio MODULE src/oiio_module.cpp)
+target_include_directories(tessera_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(tessera_oiio PRIVATE OpenImageIO::OpenImageIO)
+set_target_properties(tessera_oiio PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+tessera_warnings(tessera_oiio)
+add_dependencies(tessera_texturing tessera_oiio)
 
 include(cmake/TexturingInstall.cmake)
 

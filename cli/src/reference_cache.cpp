@@ -2,8 +2,6 @@
 // file name from its hash, and reading a cached EXR back.
 #include "tessera/cli/reference_cache.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -12,6 +10,7 @@
 #include "tessera/cli/fnv1a.h"
 #include "tessera/cli/scene_inputs.h"
 #include "tessera/cli/version.h"
+#include "tessera/texturing/image_io.h"
 
 namespace tessera {
 namespace {
@@ -55,17 +54,18 @@ std::string referenceCachePath(const std::string& outDir, const std::string& key
 }
 
 std::optional<Film> readReferenceImage(const std::string& path, int width, int height) {
-  auto in = OIIO::ImageInput::open(path);
+  std::string error;
+  const std::unique_ptr<tex::ImageReader> in = tex::ImageReader::openFile(path, error);
   if (!in) return std::nullopt;
-  const OIIO::ImageSpec& spec = in->spec();
-  const int r = spec.channelindex("R"), g = spec.channelindex("G"), b = spec.channelindex("B");
-  if (spec.width != width || spec.height != height || r < 0 || g < 0 || b < 0) return std::nullopt;
-  std::vector<float> data(static_cast<std::size_t>(width) * height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, data.data()))
+  const tex::ImageInfo info = in->info();
+  const int r = in->channelIndex("R"), g = in->channelIndex("G"), b = in->channelIndex("B");
+  if (info.width != width || info.height != height || r < 0 || g < 0 || b < 0) return std::nullopt;
+  std::vector<float> data(static_cast<std::size_t>(width) * height * info.channels);
+  if (!in->readLevel(0, info.channels, tex::PixelFormat::Float, data.data(), error))
     return std::nullopt;
   Film film(width, height);
   for (std::size_t i = 0; i < film.beauty.size(); ++i) {
-    const float* p = &data[i * spec.nchannels];
+    const float* p = &data[i * info.channels];
     film.beauty[i] = glm::vec3(p[r], p[g], p[b]);
   }
   return film;

@@ -222,11 +222,15 @@ std::string previewPath(const std::string& out) {
 
 // Every file the command will write, checked before any work so that a bad path fails at once
 // (exit 2) rather than after the whole render.
+// A PNG is written through the OpenImageIO module: checking its path loads the module now.
 void checkOutputs(const RenderOptions& o, const std::string& out, const std::string& ext) {
-  checkOutputPath(out);
-  if (ext != ".exr" && ext != ".png")
+  if (ext != ".exr" && ext != ".png") {
+    checkOutputPath(out);
     throw InputError(excerptForMessage(out) + ": output must end in .exr or .png");
-  if (o.preview && ext == ".exr") checkOutputPath(previewPath(out));
+  }
+  if (ext == ".png") checkImageOutputPath(out);
+  if (ext == ".exr") checkOutputPath(out);
+  if (o.preview && ext == ".exr") checkImageOutputPath(previewPath(out));
   if (!o.statsJson.empty()) checkOutputPath(o.statsJson);
   if (!o.lodPng.empty()) checkImageOutputPath(o.lodPng);
 }

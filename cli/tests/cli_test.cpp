@@ -132,3 +132,66 @@ TEST(Cli, SelfContainedScenesRender) {
 
 }  // namespace
 }  // namespace tessera::test
+
+// The environment variable set for one runTessera() call (the child inherits it).
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) {
+    ::setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnv() { ::unsetenv(name_); }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+};
+
+// OpenImageIO is loaded only for images: not for --version nor for a render of an untextured
+// scene to EXR (written through OpenEXR), but for a PNG output and for an image texture.
+TEST(Cli, OpenImageIoIsLoadedOnlyForImages) {
+  TempDir dir;
+  const std::string cornell = std::string(TESSERA_SOURCE_DIR) + "/scenes/cornell-box.json";
+  const std::string sky = std::string(TESSERA_SOURCE_DIR) + "/scenes/sky.json";
+  const std::vector<std::string> small = {"--spp", "1", "--resolution", "16x16", "--quiet"};
+  auto loadsOiio = [&](std::vector<std::string> args) {
+    if (args[0] == "render") args.insert(args.end(), small.begin(), small.end());
+    const ScopedEnv debug("LD_DEBUG", "libs");
+    const CommandResult r = runTessera(args);
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    return r.output.find("libOpenImageIO") != std::string::npos;
+  };
+  EXPECT_FALSE(loadsOiio({"--version"}));
+  EXPECT_FALSE(loadsOiio({"render", cornell, "-o", dir.file("c.exr")}));
+  EXPECT_TRUE(loadsOiio({"render", cornell, "-o", dir.file("c.png")}));
+  EXPECT_TRUE(loadsOiio({"render", sky, "-o", dir.file("s.exr")}));
+}
+
+// Without the OpenImageIO module an untextured EXR render still works; reading an image or
+// writing a PNG is an internal error (exit 1) naming the path tried and the loader's reason,
+// and a PNG output fails before rendering.
+TEST(Cli, MissingOpenImageIoModuleIsAnInternalError) {
+  TempDir dir;
+  const std::string missing = dir.file("no-such-module.so");
+  const ScopedEnv module("TESSERA_OIIO_MODULE", missing);
+  const std::string cornell = std::string(TESSERA_SOURCE_DIR) + "/scenes/cornell-box.json";
+  const std::string sky = std::string(TESSERA_SOURCE_DIR) + "/scenes/sky.json";
+  const std::vector<std::string> small = {"--spp", "1", "--resolution", "16x16", "--quiet"};
+  auto render = [&](const std::string& scene, const std::string& out) {
+    std::vector<std::string> args = {"render", scene, "-o", out};
+    args.insert(args.end(), small.begin(), small.end());
+    return runTessera(args);
+  };
+  EXPECT_EQ(render(cornell, dir.file("c.exr")).exitCode, 0);
+  for (const auto& [scene, out] :
+       {std::pair{sky, dir.file("s.exr")}, std::pair{cornell, dir.file("c.png")}}) {
+    const CommandResult r = render(scene, out);
+    EXPECT_EQ(r.exitCode, 1) << r.output;
+    EXPECT_NE(r.output.find("internal error: cannot load the OpenImageIO module"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find(missing + ": "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("No such file"), std::string::npos) << r.output;  // dlerror()
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+}

@@ -1,93 +1,88 @@
-// loadTexture() / loadTextureFromMemory(): read any image OpenImageIO can open, from a file or
-// from encoded bytes in memory, including the stored MIP levels of tiled .tx files made by
-// maketx / ImageBufAlgo::make_texture.
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
+// loadTexture() / loadTextureFromMemory(): read any image OpenImageIO can open (through the
+// module of image_io.h), from a file or from encoded bytes in memory, including the stored MIP
+// levels of tiled .tx files made by maketx / ImageBufAlgo::make_texture.
 #include <algorithm>
 
 #include "exr_header.h"
 #include "png_chunks.h"
+#include "tessera/texturing/image_io.h"
 #include "texture_builder.h"
 #include "texture_impl.h"
 
 namespace tessera::tex {
 namespace {
 
-namespace OIIO = OIIO_NAMESPACE;
-
 // The stored type of a file's texels: its own for 8/16-bit, half and float data whose channels
 // (the first four) all share it, float for everything else (OpenImageIO converts).
-TexelType storedType(const OIIO::ImageSpec& spec, int channels) {
-  for (int c = 0; c < channels; ++c)
-    if (spec.channelformat(c) != spec.format) return TexelType::Float;
-  switch (spec.format.basetype) {
-    case OIIO::TypeDesc::UINT8:
+TexelType storedType(const ImageInfo& info) {
+  if (!info.uniformFormat) return TexelType::Float;
+  switch (info.format) {
+    case PixelFormat::Uint8:
       return TexelType::Uint8;
-    case OIIO::TypeDesc::UINT16:
+    case PixelFormat::Uint16:
       return TexelType::Uint16;
-    case OIIO::TypeDesc::HALF:
+    case PixelFormat::Half:
       return TexelType::Half;
     default:
       return TexelType::Float;
   }
 }
 
-OIIO::TypeDesc oiioType(TexelType type) {
+PixelFormat pixelFormat(TexelType type) {
   switch (type) {
     case TexelType::Uint8:
-      return OIIO::TypeDesc::UINT8;
+      return PixelFormat::Uint8;
     case TexelType::Uint16:
-      return OIIO::TypeDesc::UINT16;
+      return PixelFormat::Uint16;
     case TexelType::Half:
-      return OIIO::TypeDesc::HALF;
+      return PixelFormat::Half;
     case TexelType::Float:
       break;
   }
-  return OIIO::TypeDesc::FLOAT;
+  return PixelFormat::Float;
 }
 
 // Reads MIP level `miplevel` of subimage 0 (its first `channels` channels) as `type`.
-MipLevel readLevel(OIIO::ImageInput& in, const OIIO::ImageSpec& spec, int miplevel, int channels,
+MipLevel readLevel(ImageReader& in, const ImageInfo& info, int miplevel, int channels,
                    TexelType type, const std::string& path) {
   MipLevel level;
-  level.width = spec.width;
-  level.height = spec.height;
-  level.data.resize(static_cast<std::size_t>(spec.width) * spec.height * channels *
+  level.width = info.width;
+  level.height = info.height;
+  level.data.resize(static_cast<std::size_t>(info.width) * info.height * channels *
                         static_cast<std::size_t>(texelTypeBytes(type)) +
                     detail::kLevelPadding);
-  if (!in.read_image(0, miplevel, 0, channels, oiioType(type), level.data.data()))
-    throw TextureError(path + ": cannot read MIP level " + std::to_string(miplevel) + ": " +
-                       in.geterror());
+  std::string error;
+  if (!in.readLevel(miplevel, channels, pixelFormat(type), level.data.data(), error))
+    throw TextureError(path + ": cannot read MIP level " + std::to_string(miplevel) + ": " + error);
   return level;
 }
 
 // Reads every level of an opened image; `path` names it in messages.
-std::shared_ptr<const Texture> readOpened(OIIO::ImageInput& in, const std::string& path,
+std::shared_ptr<const Texture> readOpened(ImageReader& in, const std::string& path,
                                           const TextureDesc& desc) {
-  OIIO::ImageSpec spec = in.spec();
-  if (spec.depth > 1) throw TextureError(path + ": not a 2D image");
-  const int channels = std::min(spec.nchannels, 4);
+  ImageInfo info = in.info();
+  if (info.depth > 1) throw TextureError(path + ": not a 2D image");
+  const int channels = std::min(info.channels, 4);
   if (channels < 1) throw TextureError(path + ": image has no channels");
   // The size from the header, before any pixel is allocated: the limits and desc.maxBytes.
-  const TexelType type = storedType(spec, channels);
-  checkImageSize(spec.width, spec.height, channels, static_cast<int>(spec.pixel_bytes()), desc,
-                 path, type);
+  const TexelType type = storedType(info);
+  checkImageSize(info.width, info.height, channels, static_cast<int>(info.pixelBytes), desc, path,
+                 type);
 
   // Level 0, then every stored MIP level that halves the one before (a maketx pyramid): at most
   // half its size, rounded up, on each side, and smaller on one. These fit in the third of the
   // pyramid's memory that checkImageSize() counted.
   std::vector<MipLevel> levels;
-  levels.push_back(readLevel(in, spec, 0, channels, type, path));
-  for (int m = 1; in.seek_subimage(0, m); ++m) {
-    spec = in.spec();
+  levels.push_back(readLevel(in, info, 0, channels, type, path));
+  for (int m = 1; in.seekLevel(m); ++m) {
+    info = in.info();
     const MipLevel& previous = levels.back();
-    const bool halves = spec.width <= std::max(1, (previous.width + 1) / 2) &&
-                        spec.height <= std::max(1, (previous.height + 1) / 2) &&
-                        (spec.width < previous.width || spec.height < previous.height) &&
-                        spec.width >= 1 && spec.height >= 1;
-    if (!halves || std::min(spec.nchannels, 4) != channels) break;
-    levels.push_back(readLevel(in, spec, m, channels, type, path));
+    const bool halves = info.width <= std::max(1, (previous.width + 1) / 2) &&
+                        info.height <= std::max(1, (previous.height + 1) / 2) &&
+                        (info.width < previous.width || info.height < previous.height) &&
+                        info.width >= 1 && info.height >= 1;
+    if (!halves || std::min(info.channels, 4) != channels) break;
+    levels.push_back(readLevel(in, info, m, channels, type, path));
   }
   in.close();
   return detail::buildTexture(std::move(levels), type, channels, desc, path);
@@ -116,8 +111,9 @@ std::string readerName(const unsigned char* b, std::size_t size, std::string_vie
 std::shared_ptr<const Texture> loadTexture(const std::string& path, const TextureDesc& desc) {
   detail::checkPngFileChunks(path);
   detail::checkExrFileHeader(path);
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw TextureError(path + ": cannot open image: " + OIIO::geterror());
+  std::string error;
+  const std::unique_ptr<ImageReader> in = ImageReader::openFile(path, error);
+  if (!in) throw TextureError(path + ": cannot open image: " + error);
   return readOpened(*in, path, desc);
 }
 
@@ -130,9 +126,10 @@ std::shared_ptr<const Texture> loadTextureFromMemory(const void* bytes, std::siz
   detail::checkPngChunks(b, size, name);
   detail::checkExrHeader(b, size, name);
   // The reader sees the bytes through a proxy; they are neither copied nor written to disk.
-  OIIO::Filesystem::IOMemReader proxy(b, size);
-  auto in = OIIO::ImageInput::open(readerName(b, size, name), nullptr, &proxy);
-  if (!in) throw TextureError(name + ": cannot decode image: " + OIIO::geterror());
+  std::string error;
+  const std::unique_ptr<ImageReader> in =
+      ImageReader::openMemory(b, size, readerName(b, size, name), error);
+  if (!in) throw TextureError(name + ": cannot decode image: " + error);
   return readOpened(*in, name, desc);
 }
 

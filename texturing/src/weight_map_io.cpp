@@ -1,66 +1,72 @@
 // Weight maps on disk: float EXR, and the thesis' lossless 32-bit integers in RGBA8 PNG.
-#include <OpenImageIO/imageio.h>
-
 #include <stdexcept>
 
+#include "tessera/texturing/image_io.h"
 #include "tessera/texturing/weight_map.h"
 
 namespace tessera::tex {
 namespace {
 
-namespace OIIO = OIIO_NAMESPACE;
-
 constexpr const char* kKindAttribute = "tessera:weightmap_kind";
 constexpr const char* kResolutionAttribute = "tessera:weightmap_resolution";
 
-void describe(OIIO::ImageSpec& spec, const WeightMap& map) {
-  spec.attribute(kKindAttribute, weightMapKindName(map.kind()));
-  spec.attribute(kResolutionAttribute, map.resolution());
+void describe(ImageLayout& layout, const WeightMap& map) {
+  layout.attributes.push_back({kKindAttribute, std::string(weightMapKindName(map.kind()))});
+  layout.attributes.push_back({kResolutionAttribute, map.resolution()});
 }
 
 // Kind and resolution from the metadata, or inferred from the size (1 row: 1D, else 2D).
-void identify(const OIIO::ImageSpec& spec, WeightMapKind& kind, int& resolution) {
-  const std::string name = spec.get_string_attribute(kKindAttribute);
-  resolution = spec.get_int_attribute(kResolutionAttribute, 0);
+void identify(const ImageReader& in, const ImageInfo& info, WeightMapKind& kind, int& resolution) {
+  const std::string name = in.stringAttribute(kKindAttribute);
+  resolution = in.intAttribute(kResolutionAttribute, 0);
   if (name == "quarter") {
     kind = WeightMapKind::Quarter;
-    if (resolution == 0) resolution = spec.width * 2;
-  } else if (name == "1d" || (name.empty() && spec.height == 1)) {
+    if (resolution == 0) resolution = info.width * 2;
+  } else if (name == "1d" || (name.empty() && info.height == 1)) {
     kind = WeightMapKind::Radial1D;
-    if (resolution == 0) resolution = spec.width;
+    if (resolution == 0) resolution = info.width;
   } else {
     kind = WeightMapKind::Full2D;
-    if (resolution == 0) resolution = spec.width;
+    if (resolution == 0) resolution = info.width;
   }
 }
 
-void writeImage(const std::string& path, const OIIO::ImageSpec& spec, OIIO::TypeDesc type,
-                const void* pixels) {
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out || !out->open(path, spec) || !out->write_image(type, pixels) || !out->close())
-    throw std::runtime_error(
-        path + ": cannot write weight map: " + (out ? out->geterror() : OIIO::geterror()));
+void writeImage(const std::string& path, const ImageLayout& layout, const void* pixels) {
+  std::string error;
+  if (!writeImageFile(path, layout, pixels, error))
+    throw std::runtime_error(path + ": cannot write weight map: " + error);
+}
+
+std::unique_ptr<ImageReader> openWeightMap(const std::string& path, bool unassociatedAlpha) {
+  std::string error;
+  std::unique_ptr<ImageReader> in = ImageReader::openFile(path, error, unassociatedAlpha);
+  if (!in) throw std::runtime_error(path + ": cannot open weight map: " + error);
+  return in;
+}
+
+void readWeights(ImageReader& in, const std::string& path, int channels, PixelFormat format,
+                 void* pixels) {
+  std::string error;
+  if (!in.readLevel(0, channels, format, pixels, error))
+    throw std::runtime_error(path + ": cannot read weight map: " + error);
 }
 
 }  // namespace
 
 void WeightMap::saveExr(const std::string& path) const {
-  OIIO::ImageSpec spec(width_, height_, 1, OIIO::TypeDesc::FLOAT);
-  spec.channelnames = {"Y"};
-  describe(spec, *this);
-  writeImage(path, spec, OIIO::TypeDesc::FLOAT, weights_.data());
+  ImageLayout layout{width_, height_, 1, PixelFormat::Float, {"Y"}, {}};
+  describe(layout, *this);
+  writeImage(path, layout, weights_.data());
 }
 
 WeightMap WeightMap::loadExr(const std::string& path) {
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw std::runtime_error(path + ": cannot open weight map: " + OIIO::geterror());
-  const OIIO::ImageSpec spec = in->spec();
+  const std::unique_ptr<ImageReader> in = openWeightMap(path, false);
+  const ImageInfo info = in->info();
   WeightMapKind kind;
   int resolution = 0;
-  identify(spec, kind, resolution);
-  std::vector<float> cells(static_cast<std::size_t>(spec.width) * spec.height);
-  if (!in->read_image(0, 0, 0, 1, OIIO::TypeDesc::FLOAT, cells.data()))
-    throw std::runtime_error(path + ": cannot read weight map: " + in->geterror());
+  identify(*in, info, kind, resolution);
+  std::vector<float> cells(static_cast<std::size_t>(info.width) * info.height);
+  readWeights(*in, path, 1, PixelFormat::Float, cells.data());
   return fromCells(kind, resolution, std::move(cells));
 }
 
@@ -71,26 +77,22 @@ void WeightMap::savePng(const std::string& path) const {
     const std::uint32_t n = encodeWeight(weights_[i]);
     for (int b = 0; b < 4; ++b) bytes[i * 4 + b] = static_cast<unsigned char>(n >> (24 - 8 * b));
   }
-  OIIO::ImageSpec spec(width_, height_, 4, OIIO::TypeDesc::UINT8);
-  spec.attribute("oiio:UnassociatedAlpha", 1);  // A is data: never (un)premultiply
-  describe(spec, *this);
-  writeImage(path, spec, OIIO::TypeDesc::UINT8, bytes.data());
+  ImageLayout layout{width_, height_, 4, PixelFormat::Uint8, {}, {}};
+  layout.attributes.push_back({"oiio:UnassociatedAlpha", 1});  // A is data: never premultiply
+  describe(layout, *this);
+  writeImage(path, layout, bytes.data());
 }
 
 WeightMap WeightMap::loadPng(const std::string& path) {
-  OIIO::ImageSpec config;
-  config.attribute("oiio:UnassociatedAlpha", 1);
-  auto in = OIIO::ImageInput::open(path, &config);
-  if (!in) throw std::runtime_error(path + ": cannot open weight map: " + OIIO::geterror());
-  const OIIO::ImageSpec spec = in->spec();
-  if (spec.nchannels != 4) throw std::runtime_error(path + ": weight map PNG must be RGBA8");
+  const std::unique_ptr<ImageReader> in = openWeightMap(path, true);
+  const ImageInfo info = in->info();
+  if (info.channels != 4) throw std::runtime_error(path + ": weight map PNG must be RGBA8");
   WeightMapKind kind;
   int resolution = 0;
-  identify(spec, kind, resolution);
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(spec.width) * spec.height * 4);
-  if (!in->read_image(0, 0, 0, 4, OIIO::TypeDesc::UINT8, bytes.data()))
-    throw std::runtime_error(path + ": cannot read weight map: " + in->geterror());
-  std::vector<float> cells(static_cast<std::size_t>(spec.width) * spec.height);
+  identify(*in, info, kind, resolution);
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(info.width) * info.height * 4);
+  readWeights(*in, path, 4, PixelFormat::Uint8, bytes.data());
+  std::vector<float> cells(static_cast<std::size_t>(info.width) * info.height);
   for (std::size_t i = 0; i < cells.size(); ++i) {
     std::uint32_t n = 0;
     for (int b = 0; b < 4; ++b) n = (n << 8) | bytes[i * 4 + b];

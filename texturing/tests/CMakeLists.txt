@@ -7,6 +7,8 @@ tessera_add_test(texturing_texture_test LABELS filtering unit
   SOURCES texture_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_image_loading_test LABELS filtering unit
   SOURCES image_loading_test.cpp LIBS tessera::texturing OpenImageIO::OpenImageIO)
+tessera_add_test(texturing_image_io_test LABELS filtering unit
+  SOURCES image_io_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_texel_storage_test LABELS filtering unit
   SOURCES texel_storage_test.cpp LIBS tessera_texture_compare OpenImageIO::OpenImageIO)
 tessera_add_test(texturing_texture_memory_test LABELS filtering unit hardening
@@ -44,5 +46,7 @@ add_test(NAME texturing_package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package-work
     -DBUILD_TYPE=Release
     "-DLINKER_FLAGS=${_tessera_package_link_flags}"
+    -DIMAGE=${CMAKE_SOURCE_DIR}/scenes/assets/bricks_height.png
+    -DINSTALL_LIBDIR=${CMAKE_INSTALL_LIBDIR}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/package/package_test.cmake)
 set_tests_properties(texturing_package PROPERTIES LABELS package TIMEOUT 120)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "png_test_bytes.h"
+#include "tessera/texturing/image_io.h"
 #include "tessera/texturing/texture.h"
 #include "test_support.h"
 
@@ -117,6 +118,7 @@ TEST(TextureBudget, LoadTextureChecksTheHeaderBeforeReading) {
 TEST(TextureBudget, HugeHeaderFailsAtOnceWithoutAllocating) {
   // 60000 x 60000 RGBA would be 54 GiB as float texels: refused from the header, in no time.
   const std::string png = truncatedPng(60000, 60000);
+  imageIoLibraryVersion();  // loads the OpenImageIO module first: its loading is not the check
   const auto start = std::chrono::steady_clock::now();
   try {
     loadTextureFromMemory(png.data(), png.size(), "model.glb#image0", TextureDesc{});

@@ -9,10 +9,11 @@ add_library(tessera_texture_compare STATIC
   texture_compare.cpp
 )
 add_library(tessera::texture_compare ALIAS tessera_texture_compare)
-target_include_directories(tessera_texture_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(tessera_texture_compare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../src)  # image_io_module.h: the TextureSystem entries
 target_link_libraries(tessera_texture_compare
   PUBLIC tessera::texturing
-  PRIVATE OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json)
 tessera_warnings(tessera_texture_compare)
 
 add_executable(tessera-texture-compare main.cpp)

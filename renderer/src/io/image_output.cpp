@@ -6,8 +6,6 @@
 #include <ImfIO.h>
 #include <ImfIntAttribute.h>
 #include <ImfOutputFile.h>
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +16,7 @@
 #include "tessera/core/error.h"
 #include "tessera/renderer/io/atomic_output.h"
 #include "tessera/texturing/color_space.h"
+#include "tessera/texturing/image_io.h"
 
 namespace tessera {
 
@@ -111,17 +110,19 @@ glm::vec3 falseColour(float t) {
 
 // The image encoded in memory in the format of `path`'s extension, so that the file itself is
 // written by writeFileAtomically (with the OS's reason for a failure).
-std::vector<unsigned char> encodeImage(const std::string& path, const OIIO::ImageSpec& spec,
+std::vector<unsigned char> encodeImage(const std::string& path, const tex::ImageLayout& layout,
                                        const unsigned char* pixels) {
   std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput memory(bytes);
-  auto out = OIIO::ImageOutput::create(path, &memory);
-  if (!out) throw InputError(excerptForMessage(path) + ": no image writer for this file type");
-  if (!out->supports("ioproxy")) {
-    throw InputError(excerptForMessage(path) + ": this image type cannot be written here");
-  }
-  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels) || !out->close()) {
-    throw InputError(excerptForMessage(path) + ": cannot encode image: " + out->geterror());
+  std::string error;
+  switch (tex::encodeImage(path, layout, pixels, bytes, error)) {
+    case tex::EncodeResult::Ok:
+      break;
+    case tex::EncodeResult::NoWriter:
+      throw InputError(excerptForMessage(path) + ": no image writer for this file type");
+    case tex::EncodeResult::NoMemoryWriter:
+      throw InputError(excerptForMessage(path) + ": this image type cannot be written here");
+    case tex::EncodeResult::Failed:
+      throw InputError(excerptForMessage(path) + ": cannot encode image: " + error);
   }
   return bytes;
 }
@@ -130,21 +131,21 @@ std::vector<unsigned char> encodeImage(const std::string& path, const OIIO::Imag
 
 void writeRgb8Png(const std::string& path, int width, int height,
                   const std::vector<unsigned char>& pixels, const ImageAttributes& attributes) {
-  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  tex::ImageLayout layout{width, height, 3, tex::PixelFormat::Uint8, {}, {}};
   if (attributes.interrupted) {  // PNG text chunks
-    spec.attribute("tessera:interrupted", "1");
-    spec.attribute("tessera:spp_reached", std::to_string(attributes.sppReached));
-    spec.attribute("tessera:spp_requested", std::to_string(attributes.sppRequested));
+    layout.attributes.push_back({"tessera:interrupted", std::string("1")});
+    layout.attributes.push_back({"tessera:spp_reached", std::to_string(attributes.sppReached)});
+    layout.attributes.push_back({"tessera:spp_requested", std::to_string(attributes.sppRequested)});
   }
-  const std::vector<unsigned char> bytes = encodeImage(path, spec, pixels.data());
+  const std::vector<unsigned char> bytes = encodeImage(path, layout, pixels.data());
   writeFileAtomically(path,
                       std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 void checkImageOutputPath(const std::string& path) {
   checkOutputPath(path);
-  auto out = OIIO::ImageOutput::create(path);
-  if (!out) throw InputError(excerptForMessage(path) + ": no image writer for this file type");
+  if (!tex::hasImageWriter(path))
+    throw InputError(excerptForMessage(path) + ": no image writer for this file type");
 }
 
 void writeLodPng(const std::string& path, const Film& film, float maxLevel, float maxAnisotropy,
