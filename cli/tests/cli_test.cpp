@@ -130,9 +130,6 @@ TEST(Cli, SelfContainedScenesRender) {
   }
 }
 
-}  // namespace
-}  // namespace tessera::test
-
 // The environment variable set for one runTessera() call (the child inherits it).
 class ScopedEnv {
  public:
@@ -195,3 +192,6 @@ TEST(Cli, MissingOpenImageIoModuleIsAnInternalError) {
     EXPECT_FALSE(std::filesystem::exists(out));
   }
 }
+
+}  // namespace
+}  // namespace tessera::test

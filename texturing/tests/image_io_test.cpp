@@ -15,11 +15,11 @@ namespace {
 using testing::TempDir;
 
 TEST(ImageIo, WritesAndReadsPixelsAndAttributes) {
-  TempDir dir;
+  TempDir dir("tessera-image-io");
   const std::string path = dir.file("a.png");
-  std::vector<unsigned char> pixels(5 * 3 * 2);
+  std::vector<unsigned char> pixels(5 * 3 * 3);
   for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = static_cast<unsigned char>(i * 7);
-  const ImageLayout layout{5, 3, 2, PixelFormat::Uint8, {}, {{"tessera:note", std::string("x")}}};
+  const ImageLayout layout{5, 3, 3, PixelFormat::Uint8, {}, {{"tessera:note", std::string("x")}}};
   std::string error;
   ASSERT_TRUE(writeImageFile(path, layout, pixels.data(), error)) << error;
 
@@ -28,21 +28,21 @@ TEST(ImageIo, WritesAndReadsPixelsAndAttributes) {
   const ImageInfo info = in->info();
   EXPECT_EQ(info.width, 5);
   EXPECT_EQ(info.height, 3);
-  EXPECT_EQ(info.channels, 2);
+  EXPECT_EQ(info.channels, 3);
   EXPECT_EQ(info.format, PixelFormat::Uint8);
   EXPECT_TRUE(info.uniformFormat);
-  EXPECT_EQ(info.pixelBytes, 2u);
+  EXPECT_EQ(info.pixelBytes, 3u);
   EXPECT_EQ(in->stringAttribute("tessera:note"), "x");
   EXPECT_EQ(in->stringAttribute("tessera:absent"), "");
   EXPECT_EQ(in->intAttribute("tessera:absent", 42), 42);
   EXPECT_FALSE(in->seekLevel(1));  // a PNG has one level
   std::vector<unsigned char> back(pixels.size());
-  ASSERT_TRUE(in->readLevel(0, 2, PixelFormat::Uint8, back.data(), error)) << error;
+  ASSERT_TRUE(in->readLevel(0, 3, PixelFormat::Uint8, back.data(), error)) << error;
   EXPECT_EQ(back, pixels);
 }
 
 TEST(ImageIo, EncodesInMemoryAsTheFileWouldBe) {
-  TempDir dir;
+  TempDir dir("tessera-image-io");
   const std::vector<unsigned char> pixels = {0, 64, 128, 255, 32, 16};
   const ImageLayout layout{2, 1, 3, PixelFormat::Uint8, {}, {}};
   std::vector<unsigned char> bytes;
