@@ -6,18 +6,285 @@
 #       None: export the object's evaluated (tessellated) mesh as usual. Otherwise a Tessera
 #       shape object whose control mesh the function has written (ctx.mesh_path(name) -> str
 #       gives a path in the export directory, relative to the scene file), to be used instead.
+#       The dict has "type", "file", "subdivision" and "displacement"; the exporter adds
+#       "material" and "transform". Positions are in the object's own coordinates (Blender's
+#       axes), as the exporter's transform expects of every mesh it writes.
+#       ctx.texture(...) registers the height images (linear, as docs/displacement.md asks).
+#       Optional: ctx.mesh_file(name) -> (absolute path to write, path for the scene); without
+#       it ctx.mesh_path(name) is used for both (absolute, or relative to the working directory).
+#
+# The control mesh is the object evaluated WITHOUT its last modifier (the Subdivision Surface):
+# that modifier is switched off for the evaluation and restored. Polygons are kept, with one UV
+# map (the active render one), and edge creases as OBJ `t crease` tags with OpenSubdiv
+# sharpness 10 c^2, Blender's own crease-to-sharpness rule.
 
-import bpy  # noqa: F401
+import os
+
+import bpy
+import numpy as np
+from bpy.props import (CollectionProperty, EnumProperty, FloatProperty, IntProperty,
+                       PointerProperty)
+
+MAX_LAYERS = 5
+
+
+class TesseraDisplacementLayer(bpy.types.PropertyGroup):
+    image: PointerProperty(name="Height", type=bpy.types.Image)
+    channel: EnumProperty(name="Channel", items=[("r", "R", ""), ("g", "G", ""),
+                                                  ("b", "B", ""), ("a", "A", "")], default="r")
+    scale: FloatProperty(name="Scale", default=0.1, soft_min=-1.0, soft_max=1.0,
+                         description="Object units per unit of texture value")
+    midlevel: FloatProperty(name="Midlevel", default=0.5, soft_min=0.0, soft_max=1.0,
+                            description="Texture value meaning no displacement")
+
+
+class TesseraDisplacementSettings(bpy.types.PropertyGroup):
+    layers: CollectionProperty(type=TesseraDisplacementLayer)
+    layer_index: IntProperty(default=0)
+    dicing: EnumProperty(name="Dicing", default="UNIFORM", items=[
+        ("UNIFORM", "Uniform", "2^level segments per control edge, level = the modifier's "
+         "render levels"),
+        ("ADAPTIVE", "Adaptive", "segments per edge from its projected length in the camera")])
+    max_edge_pixels: FloatProperty(name="Max Edge Pixels", default=2.0, min=0.1)
+    max_level: IntProperty(name="Max Level", default=8, min=0, max=12)
+
+
+def _subsurf(obj):
+    """The object's last modifier when it is an enabled Subdivision Surface, else None."""
+    if obj.type != "MESH" or len(obj.modifiers) == 0:
+        return None
+    mod = obj.modifiers[-1]
+    if mod.type != "SUBSURF" or not mod.show_render:
+        return None
+    return mod
+
+
+def _control_mesh_arrays(obj, depsgraph):
+    """Positions, polygon sizes, loop vertices, loop UVs and creases of the control mesh."""
+    original = obj.original if obj.original is not None else obj
+    mod = original.modifiers[-1]
+    saved = (mod.show_render, mod.show_viewport)
+    mod.show_render = mod.show_viewport = False
+    try:
+        depsgraph.update()
+        evaluated = original.evaluated_get(depsgraph)
+        mesh = evaluated.to_mesh()
+        try:
+            n_v, n_p, n_l = len(mesh.vertices), len(mesh.polygons), len(mesh.loops)
+            co = np.empty(n_v * 3, np.float32)
+            mesh.vertices.foreach_get("co", co)
+            sizes = np.empty(n_p, np.int32)
+            mesh.polygons.foreach_get("loop_total", sizes)
+            starts = np.empty(n_p, np.int32)
+            mesh.polygons.foreach_get("loop_start", starts)
+            loop_v = np.empty(n_l, np.int32)
+            mesh.loops.foreach_get("vertex_index", loop_v)
+            uv = None
+            layer = mesh.uv_layers.active
+            for candidate in mesh.uv_layers:
+                if candidate.active_render:
+                    layer = candidate
+            if layer is not None:
+                uv = np.empty(n_l * 2, np.float32)
+                layer.data.foreach_get("uv", uv)
+                uv = uv.reshape(-1, 2)
+            creases = _creases(mesh)
+        finally:
+            evaluated.to_mesh_clear()
+    finally:
+        mod.show_render, mod.show_viewport = saved
+        depsgraph.update()
+    order = np.argsort(starts, kind="stable")
+    if not np.array_equal(starts[order], np.concatenate(([0], np.cumsum(sizes[order])[:-1]))):
+        raise RuntimeError("polygon loops are not contiguous")
+    return co.reshape(-1, 3), sizes[order], loop_v, uv, creases
+
+
+def _creases(mesh):
+    n_e = len(mesh.edges)
+    if n_e == 0:
+        return None
+    crease = np.zeros(n_e, np.float32)
+    try:
+        mesh.edges.foreach_get("crease", crease)
+    except (AttributeError, TypeError, RuntimeError):
+        attribute = mesh.attributes.get("crease")
+        if attribute is None or attribute.domain != "EDGE":
+            return None
+        attribute.data.foreach_get("value", crease)
+    keep = crease > 0.0
+    if not keep.any():
+        return None
+    verts = np.empty(n_e * 2, np.int32)
+    mesh.edges.foreach_get("vertices", verts)
+    verts = verts.reshape(-1, 2)[keep]
+    sharpness = 10.0 * crease[keep].astype(np.float64) ** 2
+    return verts, sharpness
+
+
+def write_control_obj(path, co, sizes, loop_v, uv, creases):
+    """Writes an OBJ of polygons (vertex/uv indices, 1-based), UVs shared per (vertex, uv)."""
+    with open(path, "w", encoding="ascii") as out:
+        out.write("# Tessera control mesh (Blender object without its Subdivision Surface)\n")
+        np.savetxt(out, co, fmt="v %.9g %.9g %.9g")
+        if uv is not None:
+            keys = np.column_stack([loop_v.astype(np.float64), uv.astype(np.float64)])
+            unique, loop_uv = np.unique(keys, axis=0, return_inverse=True)
+            np.savetxt(out, unique[:, 1:], fmt="vt %.9g %.9g")
+            loop_uv = loop_uv.reshape(-1)
+        starts = np.concatenate(([0], np.cumsum(sizes)[:-1]))
+        for k in np.unique(sizes):
+            first = starts[sizes == k]
+            idx = first[:, None] + np.arange(k)[None, :]
+            v = loop_v[idx] + 1
+            if uv is not None:
+                cols = np.empty((len(first), 2 * k), np.int64)
+                cols[:, 0::2] = v
+                cols[:, 1::2] = loop_uv[idx] + 1
+                np.savetxt(out, cols, fmt="f" + " %d/%d" * k)
+            else:
+                np.savetxt(out, v, fmt="f" + " %d" * k)
+        if creases is not None:
+            verts, sharpness = creases
+            rows = np.column_stack([verts.astype(np.float64), sharpness])
+            np.savetxt(out, rows, fmt="t crease 2/1 %d %d %.6g")
 
 
 def subdivision_shape(obj, depsgraph, ctx):
-    """Placeholder until displacement layers land: Blender's own tessellation is exported."""
-    return None
+    """The subdivided Tessera shape of `obj`, or None (see the top of this file)."""
+    settings = getattr(obj, "tessera_displacement", None)
+    mod = _subsurf(obj)
+    if mod is None or settings is None or len(settings.layers) == 0:
+        return None
+    layers = []
+    for layer in list(settings.layers)[:MAX_LAYERS]:
+        if layer.image is None:
+            continue
+        texture = ctx.texture(layer.image, color_space="linear", wrap="repeat", filter=None)
+        layers.append({"texture": texture, "channel": layer.channel,
+                       "scale": float(layer.scale), "midlevel": float(layer.midlevel)})
+    if len(settings.layers) > MAX_LAYERS:
+        ctx.warn(f"object '{obj.name}': only the first {MAX_LAYERS} displacement layers are "
+                 "exported")
+    if not layers:
+        return None
+    co, sizes, loop_v, uv, creases = _control_mesh_arrays(obj, depsgraph)
+    if uv is None:
+        ctx.warn(f"object '{obj.name}': displacement needs a UV map, Blender's subdivision "
+                 "is exported instead")
+        return None
+    name = f"{obj.name}_control.obj"
+    if hasattr(ctx, "mesh_file"):
+        write_path, scene_path = ctx.mesh_file(name)
+    else:
+        write_path = scene_path = ctx.mesh_path(name)
+    write_control_obj(os.fspath(write_path), co, sizes, loop_v, uv, creases)
+    if mod.subdivision_type != "CATMULL_CLARK":
+        ctx.warn(f"object '{obj.name}': Simple subdivision exported as bilinear")
+    subdivision = {"scheme": "catmull-clark" if mod.subdivision_type == "CATMULL_CLARK"
+                   else "bilinear"}
+    if settings.dicing == "ADAPTIVE":
+        subdivision["max_edge_pixels"] = float(settings.max_edge_pixels)
+        subdivision["max_level"] = int(settings.max_level)
+    else:
+        subdivision["level"] = int(mod.render_levels)
+    return {"type": "mesh", "file": scene_path, "subdivision": subdivision,
+            "displacement": layers}
+
+
+class TESSERA_UL_displacement(bpy.types.UIList):
+    def draw_item(self, context, layout, data, item, icon, active_data, active_prop):
+        row = layout.row(align=True)
+        row.label(text=item.image.name if item.image else "(no image)", icon="MOD_DISPLACE")
+        row.label(text=f"{item.scale:g}")
+
+
+class TESSERA_OT_displacement_add(bpy.types.Operator):
+    bl_idname = "tessera.displacement_add"
+    bl_label = "Add Displacement Layer"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.object
+        return obj is not None and len(obj.tessera_displacement.layers) < MAX_LAYERS
+
+    def execute(self, context):
+        settings = context.object.tessera_displacement
+        settings.layers.add()
+        settings.layer_index = len(settings.layers) - 1
+        return {"FINISHED"}
+
+
+class TESSERA_OT_displacement_remove(bpy.types.Operator):
+    bl_idname = "tessera.displacement_remove"
+    bl_label = "Remove Displacement Layer"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.object
+        return obj is not None and len(obj.tessera_displacement.layers) > 0
+
+    def execute(self, context):
+        settings = context.object.tessera_displacement
+        settings.layers.remove(settings.layer_index)
+        settings.layer_index = max(0, min(settings.layer_index, len(settings.layers) - 1))
+        return {"FINISHED"}
+
+
+class TESSERA_PT_displacement(bpy.types.Panel):
+    bl_idname = "TESSERA_PT_displacement"
+    bl_label = "Tessera Displacement"
+    bl_space_type = "PROPERTIES"
+    bl_region_type = "WINDOW"
+    bl_context = "modifier"
+    COMPAT_ENGINES = {"TESSERA"}
+
+    @classmethod
+    def poll(cls, context):
+        obj = context.object
+        return (context.scene.render.engine in cls.COMPAT_ENGINES and obj is not None
+                and obj.type == "MESH")
+
+    def draw(self, context):
+        layout = self.layout
+        obj = context.object
+        settings = obj.tessera_displacement
+        if _subsurf(obj) is None:
+            layout.label(text="Needs a Subdivision Surface as the last modifier", icon="INFO")
+        layout.prop(settings, "dicing")
+        if settings.dicing == "ADAPTIVE":
+            row = layout.row(align=True)
+            row.prop(settings, "max_edge_pixels")
+            row.prop(settings, "max_level")
+        row = layout.row()
+        row.template_list("TESSERA_UL_displacement", "", settings, "layers", settings,
+                          "layer_index", rows=2, maxrows=MAX_LAYERS)
+        col = row.column(align=True)
+        col.operator("tessera.displacement_add", icon="ADD", text="")
+        col.operator("tessera.displacement_remove", icon="REMOVE", text="")
+        if 0 <= settings.layer_index < len(settings.layers):
+            layer = settings.layers[settings.layer_index]
+            layout.template_ID(layer, "image", open="image.open")
+            row = layout.row(align=True)
+            row.prop(layer, "channel", expand=True)
+            row = layout.row(align=True)
+            row.prop(layer, "scale")
+            row.prop(layer, "midlevel")
+
+
+classes = (TesseraDisplacementLayer, TesseraDisplacementSettings, TESSERA_UL_displacement,
+           TESSERA_OT_displacement_add, TESSERA_OT_displacement_remove, TESSERA_PT_displacement)
 
 
 def register():
-    pass
+    for cls in classes:
+        bpy.utils.register_class(cls)
+    bpy.types.Object.tessera_displacement = PointerProperty(type=TesseraDisplacementSettings)
 
 
 def unregister():
-    pass
+    del bpy.types.Object.tessera_displacement
+    for cls in reversed(classes):
+        bpy.utils.unregister_class(cls)

@@ -1,0 +1,420 @@
+# Material and displacement export tests, run inside Debian's Blender 3.4:
+#
+#   blender -b --factory-startup --python-exit-code 1 --python tests/blender/test_materials.py \
+#       -- --tessera build/bin/tessera --out DIR
+#
+# Builds materials by script, checks the Tessera JSON that tessera_blender.materials and
+# tessera_blender.displacement produce, renders some with `tessera render` (through the stand-in
+# exporter context of material_ctx.py) and compares diffuse and emissive ones with Cycles' mean
+# colour. Exits non-zero on the first failed check (with --python-exit-code 1).
+
+import argparse
+import math
+import os
+import subprocess
+import sys
+
+import bpy
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(REPO, "plugins", "blender"))
+sys.path.insert(0, HERE)
+
+import material_ctx  # noqa: E402
+import tessera_blender  # noqa: E402
+from tessera_blender import displacement, materials  # noqa: E402
+
+# Cycles and Tessera both estimate the same integral (Lambert or emission, uniform sky), so the
+# mean colours differ by the Monte Carlo noise of the two estimates (48x48 pixels, 32 spp: the
+# standard error of the mean is < 0.3 %), the texture filters (Cycles' bilinear/Closest vs
+# Tessera's EWA over the same texels: < 1 % on a mean) and the sRGB decoding (both exact).
+# 3 % leaves room for the checker's partial squares at the frame border.
+MEAN_TOLERANCE = 0.03
+
+FAILURES = []
+
+
+def check(condition, message):
+    if not condition:
+        FAILURES.append(message)
+        print("FAIL:", message)
+    else:
+        print("ok:", message)
+
+
+def arguments():
+    argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--tessera", required=True)
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--no-cycles", action="store_true")
+    return parser.parse_args(argv)
+
+
+# ---- building blocks ------------------------------------------------------------------------
+
+def image(name, pixels, colorspace="sRGB"):
+    """A generated image from an (h, w, 4) float array (row 0 = bottom, as Blender)."""
+    h, w = pixels.shape[:2]
+    img = bpy.data.images.new(name, w, h, alpha=True)
+    img.colorspace_settings.name = colorspace  # first: it regenerates a generated image
+    img.pixels.foreach_set(np.ascontiguousarray(pixels, np.float32).ravel())
+    img.update()
+    return img
+
+
+def checker(n, size, c0, c1):
+    y, x = np.mgrid[0:size, 0:size]
+    on = ((x * n // size) + (y * n // size)) % 2 == 1
+    out = np.empty((size, size, 4), np.float32)
+    out[...] = (*c0, 1.0)
+    out[on] = (*c1, 1.0)
+    return out
+
+
+def new_material(name):
+    mat = bpy.data.materials.new(name)
+    mat.use_nodes = True
+    return mat, mat.node_tree.nodes, mat.node_tree.links
+
+
+def output_of(nodes):
+    return next(n for n in nodes if n.bl_idname == "ShaderNodeOutputMaterial")
+
+
+def replace_surface(mat, bl_idname):
+    nodes, links = mat.node_tree.nodes, mat.node_tree.links
+    for node in list(nodes):
+        if node.bl_idname == "ShaderNodeBsdfPrincipled":
+            nodes.remove(node)
+    shader = nodes.new(bl_idname)
+    links.new(shader.outputs[0], output_of(nodes).inputs["Surface"])
+    return shader
+
+
+def tex_node(nodes, img, **settings):
+    node = nodes.new("ShaderNodeTexImage")
+    node.image = img
+    for key, value in settings.items():
+        setattr(node, key, value)
+    return node
+
+
+# ---- JSON checks ----------------------------------------------------------------------------
+
+def test_principled_textures(ctx):
+    mat, nodes, links = new_material("Principled textures")
+    bsdf = nodes["Principled BSDF"]
+    base = tex_node(nodes, image("base", checker(4, 16, (0.9, 0.2, 0.1), (0.1, 0.3, 0.8))))
+    packed = tex_node(nodes, image("metal_rough", checker(2, 8, (0, 0.4, 1), (0, 0.7, 0)),
+                                   "Non-Color"), extension="EXTEND", interpolation="Closest")
+    normal = tex_node(nodes, image("normal", checker(2, 8, (0.5, 0.5, 1), (0.6, 0.5, 0.9)),
+                                   "Non-Color"), extension="CLIP")
+    normal.image.tessera.filter = "ewa"
+    uv = nodes.new("ShaderNodeUVMap")
+    uv.uv_map = "UVMap.001"
+    links.new(uv.outputs["UV"], normal.inputs["Vector"])
+    sep = nodes.new("ShaderNodeSeparateColor")
+    nmap = nodes.new("ShaderNodeNormalMap")
+    nmap.inputs["Strength"].default_value = 0.7
+    links.new(base.outputs["Color"], bsdf.inputs["Base Color"])
+    links.new(packed.outputs["Color"], sep.inputs["Color"])
+    links.new(sep.outputs["Green"], bsdf.inputs["Roughness"])
+    links.new(sep.outputs["Blue"], bsdf.inputs["Metallic"])
+    links.new(normal.outputs["Color"], nmap.inputs["Color"])
+    links.new(nmap.outputs["Normal"], bsdf.inputs["Normal"])
+    bsdf.inputs["IOR"].default_value = 1.45
+    out = materials.export_material(mat, ctx)
+    print(out)
+    check(out["type"] == "principled", "principled: type")
+    check(ctx.textures[out["base_color"]["texture"]]["color_space"] == "srgb",
+          "principled: base colour texture is sRGB")
+    rough, metal = out["roughness"], out["metallic"]
+    check(rough.get("channel") == "g" and metal.get("channel") == "b"
+          and rough["texture"] == metal["texture"], "principled: packed metal-rough channels")
+    packed_tex = ctx.textures[rough["texture"]]
+    check(packed_tex == dict(packed_tex, color_space="linear", wrap="clamp", filter="point"),
+          "principled: packed texture linear, EXTEND -> clamp, Closest -> point")
+    nm = out["normal_map"]
+    check(abs(nm["strength"] - 0.7) < 1e-6 and nm["uv_set"] == 1,
+          "principled: normal map strength and second UV set")
+    check(ctx.textures[nm["texture"]]["wrap"] == "black"
+          and ctx.textures[nm["texture"]]["filter"] == "ewa",
+          "principled: CLIP -> black, per-image filter ewa")
+    check(abs(out["specular"] - 0.04) < 1e-6 and abs(out["ior"] - 1.45) < 1e-6,
+          "principled: specular 0.5 -> F0 0.04, IOR")
+    check(not ctx.warnings, f"principled: no warnings ({ctx.warnings})")
+    return mat, out
+
+
+def test_bump_alpha_emission(ctx):
+    mat, nodes, links = new_material("Bump alpha emission")
+    bsdf = nodes["Principled BSDF"]
+    height = tex_node(nodes, image("height", checker(2, 8, (0, 0, 0), (1, 1, 1)), "Non-Color"))
+    bump = nodes.new("ShaderNodeBump")
+    bump.inputs["Strength"].default_value = 0.5
+    bump.inputs["Distance"].default_value = 0.2
+    links.new(height.outputs["Color"], bump.inputs["Height"])
+    links.new(bump.outputs["Normal"], bsdf.inputs["Normal"])
+    links.new(height.outputs["Alpha"], bsdf.inputs["Alpha"])
+    bsdf.inputs["Emission"].default_value = (1.0, 0.5, 0.25, 1.0)
+    bsdf.inputs["Emission Strength"].default_value = 3.0
+    mat.blend_method = "CLIP"
+    mat.alpha_threshold = 0.3
+    out = materials.export_material(mat, ctx)
+    print(out)
+    check(abs(out["bump_map"]["strength"] - 0.1) < 1e-6, "bump: strength x distance")
+    check(out["alpha_mode"] == "mask" and abs(out["alpha_cutoff"] - 0.3) < 1e-6
+          and out["alpha"].get("channel") == "a", "alpha: clip -> mask, alpha channel")
+    check(out["emission"] == [1.0, 0.5, 0.25] and out["emission_strength"] == 3.0,
+          "emission colour and strength")
+
+
+def test_glass_emission(ctx):
+    mat, nodes, links = new_material("Glass")
+    glass = replace_surface(mat, "ShaderNodeBsdfGlass")
+    glass.inputs["IOR"].default_value = 1.33
+    glass.inputs["Roughness"].default_value = 0.1
+    out = materials.export_material(mat, ctx)
+    check(out["type"] == "dielectric" and abs(out["ior"] - 1.33) < 1e-6
+          and abs(out["roughness"] - 0.1) < 1e-6, f"glass -> dielectric ({out})")
+    mat, nodes, links = new_material("Emission")
+    emission = replace_surface(mat, "ShaderNodeEmission")
+    emission.inputs["Color"].default_value = (0.8, 0.4, 0.2, 1.0)
+    emission.inputs["Strength"].default_value = 2.0
+    out = materials.export_material(mat, ctx)
+    check(out == {"type": "emissive", "emission": [0.800000011920929, 0.4000000059604645,
+                                                   0.20000000298023224],
+                  "emission_strength": 2.0}, f"emission -> emissive ({out})")
+    return mat
+
+
+def test_unsupported(ctx):
+    mat, nodes, links = new_material("Toon")
+    toon = replace_surface(mat, "ShaderNodeBsdfToon")
+    toon.name = "My Toon"
+    before = len(ctx.warnings)
+    out = materials.export_material(mat, ctx)
+    new = ctx.warnings[before:]
+    check(out == {"type": "diffuse", "base_color": [0.8, 0.8, 0.8]}, "unsupported: grey diffuse")
+    check(len(new) == 1 and "My Toon" in new[0] and "Toon" in new[0],
+          f"unsupported: exactly one warning naming the node ({new})")
+    mat, nodes, links = new_material("Noise")
+    noise = nodes.new("ShaderNodeTexNoise")
+    links.new(noise.outputs["Fac"], nodes["Principled BSDF"].inputs["Roughness"])
+    links.new(noise.outputs["Color"], nodes["Principled BSDF"].inputs["Base Color"])
+    before = len(ctx.warnings)
+    out = materials.export_material(mat, ctx)
+    new = ctx.warnings[before:]
+    check(len(new) == 1 and "'Roughness'" in new[0] and "'Base Color'" in new[0],
+          f"partial: one warning naming the inputs ({new})")
+
+
+def test_vertex_color(ctx):
+    mat, nodes, links = new_material("Vertex colour")
+    attr = nodes.new("ShaderNodeVertexColor")
+    links.new(attr.outputs["Color"], nodes["Principled BSDF"].inputs["Base Color"])
+    out = materials.export_material(mat, ctx)
+    check(out["base_color"] == [1.0, 1.0, 1.0] and materials.uses_vertex_color(mat),
+          "colour attribute -> base colour 1 times the vertex colour")
+
+
+def test_layered(ctx):
+    mat, nodes, links = new_material("Layered")
+    bsdf = nodes["Principled BSDF"]
+    bsdf.inputs["Base Color"].default_value = (0.8, 0.1, 0.1, 1.0)
+    bsdf.inputs["Specular"].default_value = 0.0
+    settings = mat.tessera
+    settings.use_layers = True
+    layer = settings.layers.add()
+    layer.type = "diffuse"
+    layer.base_color = (0.1, 0.1, 0.8)
+    layer.mask_type = "vertex_color"
+    layer.mask_channel = "0"
+    layer.mask_contrast = 2.0
+    out = materials.export_material(mat, ctx)
+    print(out)
+    check(out["type"] == "layered" and len(out["layers"]) == 2, "layered: two layers")
+    check(out["layers"][1]["mask"] == {"type": "vertex_color", "channel": 0, "contrast": 2.0},
+          "layered: colour-attribute mask")
+    check(materials.uses_vertex_color(mat), "layered: reads the colour attribute")
+    for _ in range(5):
+        settings.layers.add()
+    before = len(ctx.warnings)
+    out = materials.export_material(mat, ctx)
+    check(len(out["layers"]) == 5 and len(ctx.warnings) == before + 1,
+          "layered: at most five layers, one warning")
+    while len(settings.layers) > 1:
+        settings.layers.remove(1)
+    return mat
+
+
+def test_displacement(ctx, out_dir):
+    bpy.ops.mesh.primitive_grid_add(x_subdivisions=4, y_subdivisions=4, size=2.0)
+    obj = bpy.context.object
+    mod = obj.modifiers.new("Subdivision", "SUBSURF")
+    mod.render_levels = 3
+    obj.data.edges[0].crease = 1.0
+    height = image("bricks", checker(4, 32, (0, 0, 0), (1, 1, 1)), "Non-Color")
+    layer = obj.tessera_displacement.layers.add()
+    layer.image = height
+    layer.scale = 0.1
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    shape = displacement.subdivision_shape(obj, depsgraph, ctx)
+    print(shape)
+    check(shape is not None and shape["subdivision"] == {"scheme": "catmull-clark", "level": 3},
+          "displacement: catmull-clark at the render level")
+    check(abs(shape["displacement"][0]["scale"] - 0.1) < 1e-6
+          and ctx.textures[shape["displacement"][0]["texture"]]["color_space"] == "linear",
+          "displacement: layer with a linear height texture")
+    with open(shape["file"]) as f:
+        text = f.read()
+    faces = [line for line in text.splitlines() if line.startswith("f ")]
+    check(len(faces) == 16 and all(len(f.split()) == 5 for f in faces),
+          "displacement: the control mesh keeps its 16 quads (not Blender's tessellation)")
+    check("t crease 2/1" in text, "displacement: the crease is written")
+    check(mod.show_render and mod.show_viewport, "displacement: the modifier is restored")
+    return obj, shape
+
+
+# ---- rendering ------------------------------------------------------------------------------
+
+def run_tessera(args, path):
+    result = subprocess.run([args.tessera, "render", path, "--threads", "2"],
+                            capture_output=True, text=True)
+    check(result.returncode == 0, f"tessera renders {os.path.basename(path)} "
+          f"({result.stderr.strip()[-400:]})")
+    return result.returncode == 0
+
+
+def read_exr(path):
+    img = bpy.data.images.load(path)
+    w, h = img.size
+    pixels = np.empty(w * h * 4, np.float32)
+    img.pixels.foreach_get(pixels)
+    bpy.data.images.remove(img)
+    return pixels.reshape(h, w, 4)[..., :3]
+
+
+CAMERA = {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 30}
+QUAD = {"type": "quad", "transform": {"rotation_deg": [90, 0, 0], "scale": 2}}
+
+
+def cycles_mean(mat, path, world, spp=32):
+    """Cycles' mean colour of a 2x2 plane with `mat` seen by the test camera."""
+    scene = bpy.context.scene
+    for obj in list(scene.objects):
+        bpy.data.objects.remove(obj)
+    bpy.ops.mesh.primitive_plane_add(size=2.0)
+    plane = bpy.context.object
+    plane.data.materials.append(mat)
+    cam = bpy.data.cameras.new("cam")
+    cam.angle = math.radians(CAMERA["fov_y"])
+    cam_obj = bpy.data.objects.new("cam", cam)
+    cam_obj.location = (0, 0, 3)
+    scene.collection.objects.link(cam_obj)
+    scene.camera = cam_obj
+    scene.world.use_nodes = True
+    scene.world.node_tree.nodes["Background"].inputs["Color"].default_value = (*world, 1.0)
+    scene.world.node_tree.nodes["Background"].inputs["Strength"].default_value = 1.0
+    scene.render.engine = "CYCLES"
+    cycles = scene.cycles
+    cycles.device = "CPU"
+    cycles.samples = spp
+    cycles.use_adaptive_sampling = False
+    cycles.use_denoising = False
+    cycles.sample_clamp_direct = cycles.sample_clamp_indirect = 0.0
+    cycles.pixel_filter_type = "BOX"
+    cycles.max_bounces = 4
+    scene.render.resolution_x = scene.render.resolution_y = 48
+    scene.render.resolution_percentage = 100
+    scene.render.threads_mode = "FIXED"
+    scene.render.threads = 2
+    scene.view_settings.view_transform = "Standard"
+    scene.view_settings.look = "None"
+    scene.render.image_settings.file_format = "OPEN_EXR"
+    scene.render.image_settings.color_depth = "32"
+    scene.render.filepath = path
+    scene.render.use_file_extension = False
+    bpy.ops.render.render(write_still=True)
+    return read_exr(path).reshape(-1, 3).mean(axis=0)
+
+
+def compare(args, ctx, name, mat, world, lights):
+    out = materials.export_material(mat, ctx)
+    scene = material_ctx.scene(ctx, out, QUAD, camera=CAMERA, lights=lights, spp=32,
+                               output=name + ".exr")
+    path = material_ctx.write_scene(ctx, scene, name + ".json")
+    if not run_tessera(args, path):
+        return
+    tessera = read_exr(os.path.join(ctx.directory, name + ".exr")).reshape(-1, 3).mean(axis=0)
+    if args.no_cycles:
+        print(f"{name}: tessera mean {tessera}")
+        return
+    cycles = cycles_mean(mat, os.path.join(ctx.directory, name + "_cycles.exr"), world)
+    ratio = tessera / np.maximum(cycles, 1e-6)
+    print(f"AGREEMENT {name}: tessera {tessera} cycles {cycles} ratio {ratio}")
+    check(np.all(np.abs(ratio - 1.0) < MEAN_TOLERANCE),
+          f"{name}: mean colour within {MEAN_TOLERANCE:.0%} of Cycles (ratio {ratio})")
+
+
+def render_tests(args, ctx, emission_mat, layered_mat, disp_shape):
+    # Lambert with an sRGB checker texture under a uniform sky of radiance 0.5. Closest
+    # interpolation (-> Tessera's point filter): with Linear, Cycles' mean came out 11-15 %
+    # lower in the channels where the two colours differ most, as if it interpolated the 8-bit
+    # sRGB texels before decoding them, while Tessera filters decoded (linear) texels.
+    mat, nodes, links = new_material("Diffuse checker")
+    diffuse = replace_surface(mat, "ShaderNodeBsdfDiffuse")
+    tex = tex_node(nodes, image("diffuse_checker", checker(16, 64, (0.9, 0.5, 0.1),
+                                                           (0.2, 0.4, 0.7))),
+                   interpolation="Closest")
+    links.new(tex.outputs["Color"], diffuse.inputs["Color"])
+    sky = {"type": "environment", "radiance": [0.5, 0.5, 0.5]}
+    compare(args, ctx, "diffuse_checker", mat, (0.5, 0.5, 0.5), [sky])
+    compare(args, ctx, "emission", emission_mat, (0.0, 0.0, 0.0), [])
+
+    # Layered: red base, blue top masked by the colour attribute's red channel (1 on the left
+    # half of the quad's OBJ, 0 on the right).
+    obj_path = os.path.join(ctx.directory, "vcol_quad.obj")
+    with open(obj_path, "w") as f:
+        f.write("v -1 -1 0 1 0 0\nv 0 -1 0 1 0 0\nv 0 1 0 1 0 0\nv -1 1 0 1 0 0\n"
+                "v 0.001 -1 0 0 0 0\nv 1 -1 0 0 0 0\nv 1 1 0 0 0 0\nv 0.001 1 0 0 0 0\n"
+                "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\nf 5/1 6/2 7/3 8/4\n")
+    out = materials.export_material(layered_mat, ctx)
+    scene = material_ctx.scene(ctx, out, {"type": "mesh", "file": obj_path}, camera=CAMERA,
+                               lights=[sky], spp=8, output="layered.exr")
+    path = material_ctx.write_scene(ctx, scene, "layered.json")
+    if run_tessera(args, path):
+        img = read_exr(os.path.join(ctx.directory, "layered.exr"))
+        left, right = img[:, :20].reshape(-1, 3).mean(0), img[:, 28:].reshape(-1, 3).mean(0)
+        print("layered left", left, "right", right)
+        check(left[2] > 2 * left[0] and right[0] > 2 * right[2],
+              "layered: the colour-attribute mask shows the top layer where red = 1")
+
+    # The displaced control mesh renders (tessellated by OpenSubdiv inside tessera).
+    scene = material_ctx.scene(ctx, {"type": "diffuse"}, disp_shape, camera=CAMERA,
+                               lights=[sky], spp=4, output="displaced.exr")
+    run_tessera(args, material_ctx.write_scene(ctx, scene, "displaced.json"))
+
+
+def main():
+    args = arguments()
+    tessera_blender.register()
+    ctx = material_ctx.StandInCtx(args.out)
+    test_principled_textures(ctx)
+    test_bump_alpha_emission(ctx)
+    emission_mat = test_glass_emission(ctx)
+    test_unsupported(ctx)
+    test_vertex_color(ctx)
+    layered_mat = test_layered(ctx)
+    _, shape = test_displacement(ctx, args.out)
+    render_tests(args, ctx, emission_mat, layered_mat, shape)
+    if FAILURES:
+        print(f"{len(FAILURES)} check(s) failed")
+        sys.exit(1)
+    print("all material checks passed")
+
+
+main()
