@@ -276,7 +276,62 @@ def test_displacement(ctx, out_dir):
           "displacement: the control mesh keeps its 16 quads (not Blender's tessellation)")
     check("t crease 2/1" in text, "displacement: the crease is written")
     check(mod.show_render and mod.show_viewport, "displacement: the modifier is restored")
+
+    # A modifier before the Subdivision Surface: the control mesh is evaluated without it.
+    bpy.ops.mesh.primitive_grid_add(x_subdivisions=4, y_subdivisions=4, size=2.0,
+                                    location=(5, 0, 0))
+    arrayed = bpy.context.object
+    arrayed.modifiers.new("Array", "ARRAY").count = 2
+    sub = arrayed.modifiers.new("Subdivision", "SUBSURF")
+    sub.render_levels = 2
+    arrayed.tessera_displacement.dicing = "ADAPTIVE"
+    arrayed.tessera_displacement.layers.add().image = height
+    depsgraph = bpy.context.evaluated_depsgraph_get()
+    arrayed_shape = displacement.subdivision_shape(arrayed, depsgraph, ctx)
+    with open(arrayed_shape["file"]) as f:
+        faces = [line for line in f if line.startswith("f ")]
+    check(len(faces) == 32 and "max_edge_pixels" in arrayed_shape["subdivision"],
+          "displacement: modifiers before the Subdivision Surface apply, adaptive dicing")
+    check(sub.show_render and sub.show_viewport, "displacement: the modifier is restored")
+    sub.show_render = False
+    check(displacement.subdivision_shape(arrayed, depsgraph, ctx) is None,
+          "displacement: no enabled Subdivision Surface last -> Blender's mesh")
+    bpy.data.objects.remove(arrayed)
     return obj, shape
+
+
+def test_mapping_and_operators(ctx):
+    mat, nodes, links = new_material("Mapping")
+    tex = tex_node(nodes, image("mapped", checker(2, 8, (1, 1, 1), (0, 0, 0))))
+    mapping = nodes.new("ShaderNodeMapping")
+    mapping.inputs["Scale"].default_value = (2.0, 2.0, 1.0)
+    uv = nodes.new("ShaderNodeUVMap")
+    uv.uv_map = "UVMap"
+    links.new(uv.outputs["UV"], mapping.inputs["Vector"])
+    links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
+    links.new(tex.outputs["Color"], nodes["Principled BSDF"].inputs["Base Color"])
+    before = len(ctx.warnings)
+    out = materials.export_material(mat, ctx)
+    new = ctx.warnings[before:]
+    check("uv_set" not in out["base_color"] and len(new) == 1 and "Mapping" in new[0],
+          f"mapping: first UV map, one warning: no texture transform ({new})")
+    mapping.inputs["Scale"].default_value = (1.0, 1.0, 1.0)
+    before = len(ctx.warnings)
+    materials.export_material(mat, ctx)
+    check(len(ctx.warnings) == before, "mapping: an identity Mapping is silent")
+
+    with bpy.context.temp_override(material=mat):
+        for _ in range(7):
+            if bpy.ops.tessera.layer_add.poll():
+                bpy.ops.tessera.layer_add()
+        check(len(mat.tessera.layers) == 5, "operators: at most five layers")
+        names = [layer.name for layer in mat.tessera.layers]
+        mat.tessera.layer_index = 4
+        bpy.ops.tessera.layer_move(direction="DOWN")
+        check(mat.tessera.layers[3].name == names[4] and mat.tessera.layer_index == 3,
+              "operators: move a layer down")
+        bpy.ops.tessera.layer_remove()
+        check(len(mat.tessera.layers) == 4, "operators: remove a layer")
 
 
 # ---- rendering ------------------------------------------------------------------------------
@@ -410,6 +465,7 @@ def main():
     test_vertex_color(ctx)
     layered_mat = test_layered(ctx)
     _, shape = test_displacement(ctx, args.out)
+    test_mapping_and_operators(ctx)
     render_tests(args, ctx, emission_mat, layered_mat, shape)
     if FAILURES:
         print(f"{len(FAILURES)} check(s) failed")

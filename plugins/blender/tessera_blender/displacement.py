@@ -14,9 +14,11 @@
 #       it ctx.mesh_path(name) is used for both (absolute, or relative to the working directory).
 #
 # The control mesh is the object evaluated WITHOUT its last modifier (the Subdivision Surface):
-# that modifier is switched off for the evaluation and restored. Polygons are kept, with one UV
-# map (the active render one), and edge creases as OBJ `t crease` tags with OpenSubdiv
-# sharpness 10 c^2, Blender's own crease-to-sharpness rule.
+# the original mesh when nothing else changes it, else the depsgraph evaluated with that
+# modifier switched off (and restored). Polygons are kept, with one UV map (the active render
+# one; corners of a vertex with equal UVs share a UV value), and, when the modifier uses
+# creases, edge creases as OBJ `t crease` tags with OpenSubdiv sharpness 10 c^2 (Blender's
+# BKE_subdiv_crease_to_sharpness_f).
 
 import os
 
@@ -30,8 +32,8 @@ MAX_LAYERS = 5
 
 class TesseraDisplacementLayer(bpy.types.PropertyGroup):
     image: PointerProperty(name="Height", type=bpy.types.Image)
-    channel: EnumProperty(name="Channel", items=[("r", "R", ""), ("g", "G", ""),
-                                                  ("b", "B", ""), ("a", "A", "")], default="r")
+    channel: EnumProperty(name="Channel", default="r",
+                          items=[("r", "R", ""), ("g", "G", ""), ("b", "B", ""), ("a", "A", "")])
     scale: FloatProperty(name="Scale", default=0.1, soft_min=-1.0, soft_max=1.0,
                          description="Object units per unit of texture value")
     midlevel: FloatProperty(name="Midlevel", default=0.5, soft_min=0.0, soft_max=1.0,
@@ -59,10 +61,45 @@ def _subsurf(obj):
     return mod
 
 
+def _mesh_arrays(mesh, with_creases):
+    """Positions, polygon sizes (in loop order), loop vertices, loop UVs and creases."""
+    n_v, n_p, n_l = len(mesh.vertices), len(mesh.polygons), len(mesh.loops)
+    co = np.empty(n_v * 3, np.float32)
+    mesh.vertices.foreach_get("co", co)
+    sizes = np.empty(n_p, np.int32)
+    mesh.polygons.foreach_get("loop_total", sizes)
+    starts = np.empty(n_p, np.int32)
+    mesh.polygons.foreach_get("loop_start", starts)
+    loop_v = np.empty(n_l, np.int32)
+    mesh.loops.foreach_get("vertex_index", loop_v)
+    uv = None
+    layer = mesh.uv_layers.active
+    for candidate in mesh.uv_layers:
+        if candidate.active_render:
+            layer = candidate
+    if layer is not None:
+        uv = np.empty(n_l * 2, np.float32)
+        layer.data.foreach_get("uv", uv)
+        uv = uv.reshape(-1, 2)
+    creases = _creases(mesh) if with_creases else None
+    order = np.argsort(starts, kind="stable")
+    sizes = sizes[order]
+    if n_p and not np.array_equal(starts[order], np.cumsum(sizes) - sizes):
+        raise RuntimeError(f"mesh '{mesh.name}': polygon loops are not contiguous")
+    return co.reshape(-1, 3), sizes, loop_v, uv, creases
+
+
 def _control_mesh_arrays(obj, depsgraph):
-    """Positions, polygon sizes, loop vertices, loop UVs and creases of the control mesh."""
+    """The control mesh: the object evaluated without its last (Subdivision Surface) modifier.
+    With no other modifier for rendering and no shape keys that is the original mesh, read
+    directly; otherwise the modifier is switched off, the depsgraph re-evaluated, read, and the
+    modifier switched back on."""
     original = obj.original if obj.original is not None else obj
     mod = original.modifiers[-1]
+    with_creases = getattr(mod, "use_creases", True)
+    others = [m for m in original.modifiers[:-1] if m.show_render]
+    if not others and original.data.shape_keys is None:
+        return _mesh_arrays(original.data, with_creases)
     saved = (mod.show_render, mod.show_viewport)
     mod.show_render = mod.show_viewport = False
     try:
@@ -70,34 +107,12 @@ def _control_mesh_arrays(obj, depsgraph):
         evaluated = original.evaluated_get(depsgraph)
         mesh = evaluated.to_mesh()
         try:
-            n_v, n_p, n_l = len(mesh.vertices), len(mesh.polygons), len(mesh.loops)
-            co = np.empty(n_v * 3, np.float32)
-            mesh.vertices.foreach_get("co", co)
-            sizes = np.empty(n_p, np.int32)
-            mesh.polygons.foreach_get("loop_total", sizes)
-            starts = np.empty(n_p, np.int32)
-            mesh.polygons.foreach_get("loop_start", starts)
-            loop_v = np.empty(n_l, np.int32)
-            mesh.loops.foreach_get("vertex_index", loop_v)
-            uv = None
-            layer = mesh.uv_layers.active
-            for candidate in mesh.uv_layers:
-                if candidate.active_render:
-                    layer = candidate
-            if layer is not None:
-                uv = np.empty(n_l * 2, np.float32)
-                layer.data.foreach_get("uv", uv)
-                uv = uv.reshape(-1, 2)
-            creases = _creases(mesh)
+            return _mesh_arrays(mesh, with_creases)
         finally:
             evaluated.to_mesh_clear()
     finally:
         mod.show_render, mod.show_viewport = saved
         depsgraph.update()
-    order = np.argsort(starts, kind="stable")
-    if not np.array_equal(starts[order], np.concatenate(([0], np.cumsum(sizes[order])[:-1]))):
-        raise RuntimeError("polygon loops are not contiguous")
-    return co.reshape(-1, 3), sizes[order], loop_v, uv, creases
 
 
 def _creases(mesh):
