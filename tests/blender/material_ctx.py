@@ -70,3 +70,13 @@ def write_scene(ctx, scene_dict, name):
     with open(path, "w", encoding="utf-8") as out:
         json.dump(scene_dict, out, indent=1)
     return path
+
+
+def write_mesh_obj(ctx, obj, name):
+    """An OBJ of the object's mesh (object space, polygons, the render UV map), for a Tessera
+    `mesh` shape with exactly Blender's UVs."""
+    from tessera_blender import displacement
+    arrays = displacement.mesh_arrays(obj.data, with_creases=False)
+    path = os.path.join(ctx.directory, name)
+    displacement.write_control_obj(path, *arrays)
+    return path

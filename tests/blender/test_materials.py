@@ -32,6 +32,11 @@ from tessera_blender import displacement, materials  # noqa: E402
 # Tessera's EWA over the same texels: < 1 % on a mean) and the sRGB decoding (both exact).
 # 3 % leaves room for the checker's partial squares at the frame border.
 MEAN_TOLERANCE = 0.03
+# Per 12x12-pixel block (relative to the brightest block): the same texels under the same UVs
+# (the plane's own mesh is rendered), so only the checker edges differ — about 70 of a block's
+# 144 pixels straddle one, and there the two renderers' sub-pixel sample positions (32
+# samples, different patterns) estimate the covered fraction differently. Observed: <= 1.2 %.
+BLOCK_TOLERANCE = 0.03
 
 FAILURES = []
 
@@ -354,11 +359,11 @@ def read_exr(path):
 
 
 CAMERA = {"position": [0, 0, 3], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov_y": 30}
-QUAD = {"type": "quad", "transform": {"rotation_deg": [90, 0, 0], "scale": 2}}
+BLOCKS = 4
 
 
-def cycles_mean(mat, path, world, spp=32):
-    """Cycles' mean colour of a 2x2 plane with `mat` seen by the test camera."""
+def plane_scene(mat, world):
+    """A fresh Blender scene: a 2x2 plane with `mat`, the test camera, a uniform world."""
     scene = bpy.context.scene
     for obj in list(scene.objects):
         bpy.data.objects.remove(obj)
@@ -374,6 +379,12 @@ def cycles_mean(mat, path, world, spp=32):
     scene.world.use_nodes = True
     scene.world.node_tree.nodes["Background"].inputs["Color"].default_value = (*world, 1.0)
     scene.world.node_tree.nodes["Background"].inputs["Strength"].default_value = 1.0
+    return plane
+
+
+def cycles_render(path, spp=32):
+    """Cycles as an unbiased path tracer with Tessera's conventions (as tests/peer_cycles)."""
+    scene = bpy.context.scene
     scene.render.engine = "CYCLES"
     cycles = scene.cycles
     cycles.device = "CPU"
@@ -381,7 +392,9 @@ def cycles_mean(mat, path, world, spp=32):
     cycles.use_adaptive_sampling = False
     cycles.use_denoising = False
     cycles.sample_clamp_direct = cycles.sample_clamp_indirect = 0.0
+    cycles.light_sampling_threshold = 0.0
     cycles.pixel_filter_type = "BOX"
+    cycles.filter_width = 1.0
     cycles.max_bounces = 4
     scene.render.resolution_x = scene.render.resolution_y = 48
     scene.render.resolution_percentage = 100
@@ -394,25 +407,40 @@ def cycles_mean(mat, path, world, spp=32):
     scene.render.filepath = path
     scene.render.use_file_extension = False
     bpy.ops.render.render(write_still=True)
-    return read_exr(path).reshape(-1, 3).mean(axis=0)
+    return read_exr(path)
+
+
+def block_means(img):
+    h, w = img.shape[:2]
+    return img.reshape(BLOCKS, h // BLOCKS, BLOCKS, w // BLOCKS, 3).mean(axis=(1, 3))
 
 
 def compare(args, ctx, name, mat, world, lights):
+    """Renders `mat` on the plane with tessera (the plane's own mesh and UVs) and Cycles;
+    checks the mean colour and the means of 4x4 blocks. Returns the worst deviations."""
+    plane = plane_scene(mat, world)
     out = materials.export_material(mat, ctx)
-    scene = material_ctx.scene(ctx, out, QUAD, camera=CAMERA, lights=lights, spp=32,
+    shape = {"type": "mesh", "file": material_ctx.write_mesh_obj(ctx, plane, name + ".obj")}
+    scene = material_ctx.scene(ctx, out, shape, camera=CAMERA, lights=lights, spp=32,
                                output=name + ".exr")
     path = material_ctx.write_scene(ctx, scene, name + ".json")
     if not run_tessera(args, path):
         return
-    tessera = read_exr(os.path.join(ctx.directory, name + ".exr")).reshape(-1, 3).mean(axis=0)
+    tessera = read_exr(os.path.join(ctx.directory, name + ".exr"))
     if args.no_cycles:
-        print(f"{name}: tessera mean {tessera}")
+        print(f"{name}: tessera mean {tessera.reshape(-1, 3).mean(0)}")
         return
-    cycles = cycles_mean(mat, os.path.join(ctx.directory, name + "_cycles.exr"), world)
-    ratio = tessera / np.maximum(cycles, 1e-6)
-    print(f"AGREEMENT {name}: tessera {tessera} cycles {cycles} ratio {ratio}")
-    check(np.all(np.abs(ratio - 1.0) < MEAN_TOLERANCE),
-          f"{name}: mean colour within {MEAN_TOLERANCE:.0%} of Cycles (ratio {ratio})")
+    cycles = cycles_render(os.path.join(ctx.directory, name + "_cycles.exr"))
+    t_mean, c_mean = tessera.reshape(-1, 3).mean(0), cycles.reshape(-1, 3).mean(0)
+    mean_dev = np.abs(t_mean / np.maximum(c_mean, 1e-6) - 1.0).max()
+    t_blocks, c_blocks = block_means(tessera), block_means(cycles)
+    block_dev = (np.abs(t_blocks - c_blocks) / np.maximum(c_blocks.max(), 1e-6)).max()
+    print(f"AGREEMENT {name}: tessera mean {t_mean} cycles mean {c_mean}: mean deviation "
+          f"{mean_dev:.3%}, worst 12x12-pixel block {block_dev:.3%} (of the brightest block)")
+    check(mean_dev < MEAN_TOLERANCE, f"{name}: mean colour within {MEAN_TOLERANCE:.0%} of "
+          f"Cycles ({mean_dev:.3%})")
+    check(block_dev < BLOCK_TOLERANCE, f"{name}: every 12x12 block within "
+          f"{BLOCK_TOLERANCE:.0%} of Cycles ({block_dev:.3%})")
 
 
 def render_tests(args, ctx, emission_mat, layered_mat, disp_shape):
@@ -429,6 +457,16 @@ def render_tests(args, ctx, emission_mat, layered_mat, disp_shape):
     sky = {"type": "environment", "radiance": [0.5, 0.5, 0.5]}
     compare(args, ctx, "diffuse_checker", mat, (0.5, 0.5, 0.5), [sky])
     compare(args, ctx, "emission", emission_mat, (0.0, 0.0, 0.0), [])
+
+    # An Emission node with an image (Closest) as its colour -> emissive + emission_texture.
+    mat, nodes, links = new_material("Emission texture")
+    emission = replace_surface(mat, "ShaderNodeEmission")
+    emission.inputs["Strength"].default_value = 1.5
+    tex = tex_node(nodes, image("emission_checker", checker(8, 32, (1.0, 0.6, 0.2),
+                                                            (0.1, 0.2, 0.9))),
+                   interpolation="Closest")
+    links.new(tex.outputs["Color"], emission.inputs["Color"])
+    compare(args, ctx, "emission_texture", mat, (0.0, 0.0, 0.0), [])
 
     # Layered: red base, blue top masked by the colour attribute's red channel (1 on the left
     # half of the quad's OBJ, 0 on the right).

@@ -61,7 +61,7 @@ def _subsurf(obj):
     return mod
 
 
-def _mesh_arrays(mesh, with_creases):
+def mesh_arrays(mesh, with_creases):
     """Positions, polygon sizes (in loop order), loop vertices, loop UVs and creases."""
     n_v, n_p, n_l = len(mesh.vertices), len(mesh.polygons), len(mesh.loops)
     co = np.empty(n_v * 3, np.float32)
@@ -99,7 +99,7 @@ def _control_mesh_arrays(obj, depsgraph):
     with_creases = getattr(mod, "use_creases", True)
     others = [m for m in original.modifiers[:-1] if m.show_render]
     if not others and original.data.shape_keys is None:
-        return _mesh_arrays(original.data, with_creases)
+        return mesh_arrays(original.data, with_creases)
     saved = (mod.show_render, mod.show_viewport)
     mod.show_render = mod.show_viewport = False
     try:
@@ -107,7 +107,7 @@ def _control_mesh_arrays(obj, depsgraph):
         evaluated = original.evaluated_get(depsgraph)
         mesh = evaluated.to_mesh()
         try:
-            return _mesh_arrays(mesh, with_creases)
+            return mesh_arrays(mesh, with_creases)
         finally:
             evaluated.to_mesh_clear()
     finally:
