@@ -305,6 +305,45 @@ def test_displacement(ctx, out_dir):
     return obj, shape
 
 
+def test_specular_tint_and_mix(ctx):
+    mat, nodes, links = new_material("Tinted")
+    bsdf = nodes["Principled BSDF"]
+    bsdf.inputs["Base Color"].default_value = (0.5, 0.25, 0.0, 1.0)
+    bsdf.inputs["Specular Tint"].default_value = 1.0
+    out = materials.export_material(mat, ctx)
+    luminance = 0.2126 * 0.5 + 0.7152 * 0.25
+    f0 = [0.04 * c / luminance for c in (0.5, 0.25, 0.0)]
+    got = [out["specular"] * t for t in out["specular_tint"]]
+    check(max(out["specular_tint"]) == 1.0 and np.allclose(got, f0, rtol=1e-5),
+          f"specular tint: F0 = specular x specular_tint as Blender's tinted F0 ({got})")
+
+    mat, nodes, links = new_material("Mix chain")
+    for node in list(nodes):
+        if node.bl_idname == "ShaderNodeBsdfPrincipled":
+            nodes.remove(node)
+    diffuse, glossy, glass = (nodes.new("ShaderNodeBsdfDiffuse"),
+                              nodes.new("ShaderNodeBsdfGlossy"),
+                              nodes.new("ShaderNodeBsdfGlass"))
+    inner, outer = nodes.new("ShaderNodeMixShader"), nodes.new("ShaderNodeMixShader")
+    attr, sep = nodes.new("ShaderNodeVertexColor"), nodes.new("ShaderNodeSeparateColor")
+    links.new(attr.outputs["Color"], sep.inputs["Color"])
+    links.new(sep.outputs["Green"], inner.inputs["Fac"])
+    links.new(diffuse.outputs[0], inner.inputs[1])
+    links.new(glossy.outputs[0], inner.inputs[2])
+    links.new(inner.outputs[0], outer.inputs[1])
+    links.new(glass.outputs[0], outer.inputs[2])
+    outer.inputs["Fac"].default_value = 0.25
+    links.new(outer.outputs[0], output_of(nodes).inputs["Surface"])
+    out = materials.export_material(mat, ctx)
+    print(out)
+    types = [layer["type"] for layer in out.get("layers", [])]
+    check(out["type"] == "layered" and types == ["diffuse", "conductor", "dielectric"],
+          f"mix shader chain -> three layers bottom to top ({types})")
+    check(out["layers"][1]["mask"] == {"type": "vertex_color", "channel": 1}
+          and out["layers"][2]["mask"] == {"type": "constant", "value": 0.25}
+          and materials.uses_vertex_color(mat), "mix shader: factors -> masks")
+
+
 def test_mapping_and_operators(ctx):
     mat, nodes, links = new_material("Mapping")
     tex = tex_node(nodes, image("mapped", checker(2, 8, (1, 1, 1), (0, 0, 0))))
@@ -458,6 +497,24 @@ def render_tests(args, ctx, emission_mat, layered_mat, disp_shape):
     compare(args, ctx, "diffuse_checker", mat, (0.5, 0.5, 0.5), [sky])
     compare(args, ctx, "emission", emission_mat, (0.0, 0.0, 0.0), [])
 
+    # Two Diffuse BSDFs mixed by a texture: Tessera's layered material blends base colours,
+    # which for two Lambert lobes is exactly Cycles' mix of the BSDFs.
+    mat, nodes, links = new_material("Mixed diffuse")
+    for node in list(nodes):
+        if node.bl_idname == "ShaderNodeBsdfPrincipled":
+            nodes.remove(node)
+    red, blue = nodes.new("ShaderNodeBsdfDiffuse"), nodes.new("ShaderNodeBsdfDiffuse")
+    red.inputs["Color"].default_value = (0.8, 0.1, 0.05, 1.0)
+    blue.inputs["Color"].default_value = (0.05, 0.2, 0.7, 1.0)
+    mix = nodes.new("ShaderNodeMixShader")
+    fac = tex_node(nodes, image("mix_factor", checker(4, 16, (0.2, 0.2, 0.2), (0.9, 0.9, 0.9)),
+                                "Non-Color"), interpolation="Closest")
+    links.new(fac.outputs["Color"], mix.inputs["Fac"])
+    links.new(red.outputs[0], mix.inputs[1])
+    links.new(blue.outputs[0], mix.inputs[2])
+    links.new(mix.outputs[0], output_of(nodes).inputs["Surface"])
+    compare(args, ctx, "mixed_diffuse", mat, (0.5, 0.5, 0.5), [sky])
+
     # An Emission node with an image (Closest) as its colour -> emissive + emission_texture.
     mat, nodes, links = new_material("Emission texture")
     emission = replace_surface(mat, "ShaderNodeEmission")
@@ -504,6 +561,7 @@ def main():
     layered_mat = test_layered(ctx)
     _, shape = test_displacement(ctx, args.out)
     test_mapping_and_operators(ctx)
+    test_specular_tint_and_mix(ctx)
     render_tests(args, ctx, emission_mat, layered_mat, shape)
     if FAILURES:
         print(f"{len(FAILURES)} check(s) failed")

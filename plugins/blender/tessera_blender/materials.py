@@ -83,6 +83,10 @@ def _node_tree_material(tr, material):
                            "grey diffuse")
         return {"type": "diffuse", "base_color": GREY}
     mat = handler(tr, node)
+    if mat is None:
+        tr.notes.insert(0, f"node '{node.name}' ({node.bl_idname}) is not translatable, "
+                           "grey diffuse")
+        return {"type": "diffuse", "base_color": GREY}
     alpha_socket = mat.pop("_alpha", None)
     mat.update(_alpha_keys(tr, material, alpha_socket))
     return mat
@@ -171,7 +175,9 @@ def _layered(tr, material, base):
     outer = {k: base.pop(k) for k in MATERIAL_KEYS if k in base}
     layers = []
     if settings.use_node_tree_as_base:
-        if base.get("type") in SURFACE_TYPES:
+        if base.get("type") == "layered":
+            layers.extend(base["layers"])
+        elif base.get("type") in SURFACE_TYPES:
             layers.append(base)
         else:
             tr.note(f"the node tree's '{base.get('type')}' surface cannot be a layer, "

@@ -401,6 +401,38 @@ def _emission_keys(tr, colour_socket, strength_socket):
     return keys
 
 
+def _specular_tint(tr, node, mat):
+    """Blender's Specular Tint t (a float in 3.4) tints the dielectric F0 towards the base
+    colour's hue: F0 = 0.08 specular lerp(1, base / luminance(base), t). Tessera's F0 is
+    specular x min(specular_tint, 1), so the tint is divided by its largest component and the
+    specular multiplied by it: exact for a constant base colour."""
+    socket = node.inputs["Specular Tint"]
+    tint = tr.value(socket)
+    if tint.kind != "const" or tint.values[0] == 0.0:
+        if tint.kind != "const":
+            tr.note(f"{node.name}: input 'Specular Tint' only maps as a constant, ignored")
+        return
+    base = mat.get("base_color")
+    if not isinstance(base, list):
+        tr.note(f"{node.name}: input 'Specular Tint' over a textured base colour, ignored")
+        return
+    t = min(max(tint.values[0], 0.0), 1.0)
+    luminance = _grey(base)
+    hue = [c / luminance for c in base] if luminance > 0.0 else [1.0, 1.0, 1.0]
+    colour = [1.0 - t + t * h for h in hue]
+    peak = max(colour)
+    if peak <= 0.0:
+        return
+    mat["specular_tint"] = [c / peak for c in colour]
+    if isinstance(mat["specular"], dict):
+        mat["specular"]["scale"] = mat["specular"].get("scale", 1.0) * peak
+    else:
+        mat["specular"] = mat["specular"] * peak
+    if isinstance(mat["specular"], float) and mat["specular"] > 1.0:
+        tr.note(f"{node.name}: tinted specular F0 above 1 clamped")
+        mat["specular"] = 1.0
+
+
 def _principled(tr, node):
     inp = node.inputs
     mat = {"type": "principled"}
@@ -418,7 +450,8 @@ def _principled(tr, node):
         mat["clearcoat_roughness"] = tr.scalar_input(inp["Clearcoat Roughness"])
     mat.update(_emission_keys(tr, inp["Emission"], inp["Emission Strength"]))
     mat.update(tr.normal_keys(inp["Normal"]))
-    _nonzero(tr, node, ("Subsurface", "Sheen", "Anisotropic", "Specular Tint"))
+    _specular_tint(tr, node, mat)
+    _nonzero(tr, node, ("Subsurface", "Sheen", "Anisotropic"))
     for name in ("Clearcoat Normal", "Tangent", "Transmission Roughness"):
         if name in inp and inp[name].is_linked:
             tr.note(f"{node.name}: input '{name}' is not supported, ignored")
@@ -464,7 +497,91 @@ def _emission(tr, node):
     return mat
 
 
+SURFACE_TYPES = ("principled", "conductor", "dielectric", "diffuse")
+LAYER_DROPPED_KEYS = ("emission", "emission_strength", "emission_texture")
+MAX_LAYERS = 5
+
+
+def _mask(tr, socket):
+    """A Tessera layer mask from a Mix Shader's Fac."""
+    value = tr.value(socket)
+    if value.kind == "const":
+        return {"type": "constant", "value": min(max(_grey(value.values), 0.0), 1.0)}
+    if value.kind == "vcol":
+        tr.uses_vertex_color = True
+        if value.channel is None:
+            tr.note(f"input '{socket.name}': a colour attribute's colour as a factor reads its "
+                    "red channel (use Separate Color)")
+        return {"type": "vertex_color", "channel": value.channel or 0}
+    mask = {"type": "texture"}
+    mask.update(tr.texture_ref(value))
+    mask["channel"] = value.channel or 0
+    if value.invert:
+        mask["invert"] = True
+    if value.scale != 1.0:
+        tr.note(f"input '{socket.name}': a scaled factor texture is not supported, unscaled")
+    return mask
+
+
+def _layer_surface(tr, socket, mix):
+    """The surface layer a Mix Shader input carries, or None (reported)."""
+    source = tr.linked_socket(socket)
+    node = source.node if source is not None else None
+    handler = SHADERS.get(node.bl_idname) if node is not None and not node.mute else None
+    if handler is None or handler is _mix_shader:
+        what = f"node '{node.name}' ({node.bl_idname})" if node is not None else "nothing"
+        tr.note(f"Mix Shader '{mix.name}': {what} in a shader input is not supported as a "
+                "layer")
+        return None
+    before = tr.uses_vertex_color
+    layer = handler(tr, node)
+    if tr.uses_vertex_color and not before:
+        tr.note(f"Mix Shader '{mix.name}': a colour attribute inside a layered material is "
+                "read as a mask only, base colour 1 used")
+    alpha = layer.pop("_alpha", None)
+    if alpha is not None and (alpha.is_linked or alpha.default_value < 1.0):
+        tr.note(f"'{node.name}': alpha inside a Mix Shader is not supported, ignored")
+    if any(layer.pop(key, None) is not None for key in LAYER_DROPPED_KEYS):
+        tr.note(f"'{node.name}': emission inside a Mix Shader is not supported, ignored")
+    if layer.get("type") not in SURFACE_TYPES:
+        tr.note(f"Mix Shader '{mix.name}': '{node.name}' is not a surface layer")
+        return None
+    return layer
+
+
+def _mix_shader(tr, node):
+    """Mix Shader -> layered: bottom = the first shader, top = the second with Fac as its mask.
+    A chain nested through the first input flattens exactly (the "over" operator composes as
+    nested mixes do); the blend is of parameters, not of BSDFs (docs/scene-format.md)."""
+    chain = []
+    current = node
+    while True:
+        chain.append((current.inputs[2], current.inputs[0]))
+        inner = tr.linked_socket(current.inputs[1])
+        if inner is not None and inner.node.bl_idname == "ShaderNodeMixShader" \
+                and not inner.node.mute:
+            current = inner.node
+            continue
+        break
+    bottom = _layer_surface(tr, current.inputs[1], current)
+    if bottom is None:
+        return None
+    layers = [bottom]
+    for shader_socket, fac in reversed(chain):
+        layer = _layer_surface(tr, shader_socket, node)
+        if layer is None:
+            return None
+        layer["mask"] = _mask(tr, fac)
+        layers.append(layer)
+    if len(layers) > MAX_LAYERS:
+        tr.note(f"Mix Shader '{node.name}': {len(layers)} layers, the top "
+                f"{len(layers) - MAX_LAYERS} dropped (Tessera takes five)")
+        layers = layers[:MAX_LAYERS]
+    return {"type": "layered", "layers": layers}
+
+
 SHADERS = {
+    "ShaderNodeMixShader": _mix_shader,
     "ShaderNodeBsdfPrincipled": _principled,
     "ShaderNodeBsdfDiffuse": _diffuse,
     "ShaderNodeBsdfGlossy": _glossy,
