@@ -137,17 +137,48 @@ def _creases(mesh):
     return verts, sharpness
 
 
+def shared_uvs(loop_v, uv):
+    """UV values shared per (vertex, uv): (values, per-loop index). A loop whose UV equals its
+    vertex's first loop's UV takes that vertex's value (linear time); only the others (UV
+    seams) go through a sort."""
+    n_l = len(loop_v)
+    order = np.argsort(loop_v, kind="stable")
+    used, first_at = np.unique(loop_v[order], return_index=True)
+    first = np.full(int(loop_v.max()) + 1 if n_l else 0, -1, np.int64)
+    first[used] = order[first_at]
+    slot = np.full(len(first), -1, np.int64)
+    slot[used] = np.arange(len(used))
+    same = np.all(uv == uv[first[loop_v]], axis=1)
+    index = np.where(same, slot[loop_v], -1)
+    values = uv[first[used]]
+    seam = np.flatnonzero(~same)
+    if len(seam):
+        keys = np.empty(len(seam), dtype=[("v", "<i4"), ("u", "<f4"), ("w", "<f4")])
+        keys["v"], keys["u"], keys["w"] = loop_v[seam], uv[seam, 0], uv[seam, 1]
+        unique, inverse = np.unique(keys.view("V12"), return_inverse=True)
+        unique = unique.view(keys.dtype)
+        index[seam] = len(values) + inverse.reshape(-1)
+        values = np.concatenate([values, np.column_stack([unique["u"], unique["w"]])])
+    return values, index
+
+
+def _write_rows(out, line, rows, chunk=65536):
+    """Writes `line` % row for each row: one formatting call per chunk of rows (much faster
+    than a Python call per row, e.g. numpy.savetxt)."""
+    for start in range(0, len(rows), chunk):
+        block = rows[start:start + chunk]
+        out.write((line * len(block)) % tuple(block.ravel().tolist()))
+
+
 def write_control_obj(path, co, sizes, loop_v, uv, creases):
     """Writes an OBJ of polygons (vertex/uv indices, 1-based), UVs shared per (vertex, uv)."""
     with open(path, "w", encoding="ascii") as out:
         out.write("# Tessera control mesh (Blender object without its Subdivision Surface)\n")
-        np.savetxt(out, co, fmt="v %.9g %.9g %.9g")
+        _write_rows(out, "v %.9g %.9g %.9g\n", co.astype(np.float64))
         if uv is not None:
-            keys = np.column_stack([loop_v.astype(np.float64), uv.astype(np.float64)])
-            unique, loop_uv = np.unique(keys, axis=0, return_inverse=True)
-            np.savetxt(out, unique[:, 1:], fmt="vt %.9g %.9g")
-            loop_uv = loop_uv.reshape(-1)
-        starts = np.concatenate(([0], np.cumsum(sizes)[:-1]))
+            values, loop_uv = shared_uvs(loop_v, uv)
+            _write_rows(out, "vt %.9g %.9g\n", values.astype(np.float64))
+        starts = np.cumsum(sizes) - sizes
         for k in np.unique(sizes):
             first = starts[sizes == k]
             idx = first[:, None] + np.arange(k)[None, :]
@@ -156,13 +187,13 @@ def write_control_obj(path, co, sizes, loop_v, uv, creases):
                 cols = np.empty((len(first), 2 * k), np.int64)
                 cols[:, 0::2] = v
                 cols[:, 1::2] = loop_uv[idx] + 1
-                np.savetxt(out, cols, fmt="f" + " %d/%d" * k)
+                _write_rows(out, "f" + " %d/%d" * k + "\n", cols)
             else:
-                np.savetxt(out, v, fmt="f" + " %d" * k)
+                _write_rows(out, "f" + " %d" * k + "\n", v.astype(np.int64))
         if creases is not None:
             verts, sharpness = creases
             rows = np.column_stack([verts.astype(np.float64), sharpness])
-            np.savetxt(out, rows, fmt="t crease 2/1 %d %d %.6g")
+            _write_rows(out, "t crease 2/1 %d %d %.6g\n", rows)
 
 
 def subdivision_shape(obj, depsgraph, ctx):
