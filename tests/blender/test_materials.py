@@ -377,6 +377,18 @@ def test_mapping_and_operators(ctx):
         bpy.ops.tessera.layer_remove()
         check(len(mat.tessera.layers) == 4, "operators: remove a layer")
 
+    class FakeContext:
+        def __init__(self, engine):
+            self.scene = type("S", (), {"render": type("R", (), {"engine": engine})()})()
+            self.material = mat
+            self.object = next(o for o in bpy.data.objects if o.type == "MESH")
+
+    panels = (bpy.types.TESSERA_PT_material, bpy.types.TESSERA_PT_material_textures,
+              bpy.types.TESSERA_PT_displacement)
+    check(all(p.poll(FakeContext("TESSERA")) for p in panels)
+          and not any(p.poll(FakeContext("CYCLES")) for p in panels),
+          "panels: shown only when the render engine is Tessera")
+
 
 # ---- rendering ------------------------------------------------------------------------------
 

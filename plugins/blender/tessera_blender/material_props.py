@@ -249,7 +249,8 @@ class TESSERA_PT_material(bpy.types.Panel):
         row = layout.row(align=True)
         row.prop(layer, "normal_image")
         row.prop(layer, "normal_strength")
-        if settings.layer_index > 0 or not settings.use_node_tree_as_base:
+        # The bottom layer has no mask: the node tree when it is the base, else the first.
+        if settings.use_node_tree_as_base or settings.layer_index > 0:
             _draw_mask(layout, layer)
 
 

@@ -26,7 +26,7 @@
 import bpy  # noqa: F401
 
 from . import material_props
-from .node_translate import SHADERS, Translator
+from .node_translate import LINEAR_SPACES, SHADERS, Translator
 
 GREY = [0.8, 0.8, 0.8]
 SURFACE_TYPES = ("principled", "conductor", "dielectric", "diffuse")
@@ -96,7 +96,7 @@ def _image_texture(ctx, image, color_space=None):
     chosen = image.tessera.filter
     space = color_space
     if space is None:
-        linear = image.colorspace_settings.name in ("Non-Color", "Linear", "Raw")
+        linear = image.colorspace_settings.name in LINEAR_SPACES
         space = "linear" if linear else "srgb"
     return ctx.texture(image, color_space=space, wrap="repeat",
                        filter=None if chosen == "DEFAULT" else chosen)

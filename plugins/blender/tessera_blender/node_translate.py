@@ -473,6 +473,7 @@ def _glossy(tr, node):
     mat = {"type": "conductor",
            "base_color": tr.colour_input(node.inputs["Color"], "base_color"),
            "roughness": roughness}
+    _nonzero(tr, node, ("Anisotropy",))
     mat.update(tr.normal_keys(node.inputs["Normal"]))
     return {k: v for k, v in mat.items() if v is not None}
 
