@@ -46,7 +46,13 @@ class StandInCtx:
         self.warnings.append(message)
 
     def mesh_path(self, name):
-        return os.path.join(self.directory, name)
+        """Relative to the scene file, as the exporter's context gives it."""
+        os.makedirs(os.path.join(self.directory, "meshes"), exist_ok=True)
+        return os.path.join("meshes", name)
+
+    def world_direction(self, direction):
+        """The stand-in scenes keep Blender's axes."""
+        return list(direction)
 
 
 def scene(ctx, material, shape, *, camera, lights=(), resolution=(48, 48), spp=16,

@@ -253,6 +253,17 @@ def test_layered(ctx):
           "layered: at most five layers, one warning")
     while len(settings.layers) > 1:
         settings.layers.remove(1)
+    top = settings.layers.add()
+    top.mask_type = "normal"
+    top.mask_invert = True
+    top.mask_use_threshold = True
+    top.mask_threshold, top.mask_softness = 0.4, 0.1
+    out = materials.export_material(mat, ctx)
+    mask = out["layers"][2]["mask"]
+    check(mask["type"] == "normal" and mask["direction"] == [0.0, 0.0, 1.0] and mask["invert"]
+          and abs(mask["threshold"] - 0.4) < 1e-6 and abs(mask["softness"] - 0.1) < 1e-6,
+          f"layered: normal-direction mask with invert and threshold ({mask})")
+    settings.layers.remove(1)
     return mat
 
 
@@ -274,7 +285,7 @@ def test_displacement(ctx, out_dir):
     check(abs(shape["displacement"][0]["scale"] - 0.1) < 1e-6
           and ctx.textures[shape["displacement"][0]["texture"]]["color_space"] == "linear",
           "displacement: layer with a linear height texture")
-    with open(shape["file"]) as f:
+    with open(os.path.join(ctx.directory, shape["file"])) as f:
         text = f.read()
     faces = [line for line in text.splitlines() if line.startswith("f ")]
     check(len(faces) == 16 and all(len(f.split()) == 5 for f in faces),
@@ -293,7 +304,7 @@ def test_displacement(ctx, out_dir):
     arrayed.tessera_displacement.layers.add().image = height
     depsgraph = bpy.context.evaluated_depsgraph_get()
     arrayed_shape = displacement.subdivision_shape(arrayed, depsgraph, ctx)
-    with open(arrayed_shape["file"]) as f:
+    with open(os.path.join(ctx.directory, arrayed_shape["file"])) as f:
         faces = [line for line in f if line.startswith("f ")]
     check(len(faces) == 32 and "max_edge_pixels" in arrayed_shape["subdivision"],
           "displacement: modifiers before the Subdivision Surface apply, adaptive dicing")
@@ -556,9 +567,21 @@ def render_tests(args, ctx, emission_mat, layered_mat, disp_shape):
               "layered: the colour-attribute mask shows the top layer where red = 1")
 
     # The displaced control mesh renders (tessellated by OpenSubdiv inside tessera).
-    scene = material_ctx.scene(ctx, {"type": "diffuse"}, disp_shape, camera=CAMERA,
-                               lights=[sky], spp=4, output="displaced.exr")
-    run_tessera(args, material_ctx.write_scene(ctx, scene, "displaced.json"))
+    # Against the same control mesh undisplaced (scale 0), the displaced one must differ: its
+    # bricks occlude the sky in their grooves.
+    images = []
+    for name, scale in (("displaced", None), ("undisplaced", 0.0)):
+        shape = dict(disp_shape)
+        if scale is not None:
+            shape["displacement"] = [dict(layer, scale=scale) for layer in shape["displacement"]]
+        scene = material_ctx.scene(ctx, {"type": "diffuse"}, shape, camera=CAMERA,
+                                   lights=[sky], spp=4, output=name + ".exr")
+        if run_tessera(args, material_ctx.write_scene(ctx, scene, name + ".json")):
+            images.append(read_exr(os.path.join(ctx.directory, name + ".exr")))
+    if len(images) == 2:
+        difference = float(np.abs(images[0] - images[1]).mean())
+        check(difference > 0.005, f"displacement: visible in the render (mean |difference| "
+              f"{difference:.4f})")
 
 
 def main():

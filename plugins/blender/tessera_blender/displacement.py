@@ -10,8 +10,7 @@
 #       "material" and "transform". Positions are in the object's own coordinates (Blender's
 #       axes), as the exporter's transform expects of every mesh it writes.
 #       ctx.texture(...) registers the height images (linear, as docs/displacement.md asks).
-#       Optional: ctx.mesh_file(name) -> (absolute path to write, path for the scene); without
-#       it ctx.mesh_path(name) is used for both (absolute, or relative to the working directory).
+#       A relative ctx.mesh_path is written under ctx.directory (the scene file's directory).
 #
 # The control mesh is the object evaluated WITHOUT its last modifier (the Subdivision Surface):
 # the original mesh when nothing else changes it, else the depsgraph evaluated with that
@@ -220,11 +219,11 @@ def subdivision_shape(obj, depsgraph, ctx):
                  "is exported instead")
         return None
     name = f"{obj.name}_control.obj"
-    if hasattr(ctx, "mesh_file"):
-        write_path, scene_path = ctx.mesh_file(name)
-    else:
-        write_path = scene_path = ctx.mesh_path(name)
-    write_control_obj(os.fspath(write_path), co, sizes, loop_v, uv, creases)
+    scene_path = os.fspath(ctx.mesh_path(name))
+    write_path = scene_path
+    if not os.path.isabs(scene_path):
+        write_path = os.path.join(getattr(ctx, "directory", ""), scene_path)
+    write_control_obj(write_path, co, sizes, loop_v, uv, creases)
     if mod.subdivision_type != "CATMULL_CLARK":
         ctx.warn(f"object '{obj.name}': Simple subdivision exported as bilinear")
     subdivision = {"scheme": "catmull-clark" if mod.subdivision_type == "CATMULL_CLARK"

@@ -10,7 +10,8 @@
 #   ctx.warn(message)                one warning in Blender's report
 # and optionally
 #   ctx.world_direction(vector) -> [x, y, z]   a Blender world direction in the scene's axes
-#       (for normal-direction masks); without it the direction is written unchanged.
+#       (for normal-direction masks); without it the exporter's scene_export.
+#       to_tessera_direction, and without that module the direction unchanged.
 # `material` may be None (an object without material): a grey diffuse.
 #   uses_vertex_color(material) -> bool  whether the node tree multiplies base colour by a
 #       Color Attribute (Tessera multiplies base_color by the mesh's vertex colour whenever the
@@ -113,6 +114,19 @@ def _layer_scalar(ctx, layer, prop):
     return ref
 
 
+def _world_direction(ctx):
+    """Blender world direction -> the scene's axes: ctx.world_direction, else the exporter's
+    axis conversion (scene_export.to_tessera_direction), else unchanged."""
+    convert = getattr(ctx, "world_direction", None)
+    if convert is not None:
+        return convert
+    try:
+        from .scene_export import to_tessera_direction
+    except ImportError:
+        return lambda direction: direction
+    return to_tessera_direction
+
+
 def _layer_mask(ctx, layer):
     kind = layer.mask_type
     mask = {"type": kind}
@@ -132,8 +146,7 @@ def _layer_mask(ctx, layer):
         mask["scale"] = layer.mask_scale
     elif kind == "normal":
         direction = list(layer.mask_direction)
-        convert = getattr(ctx, "world_direction", None)
-        mask["direction"] = list(convert(direction)) if convert else direction
+        mask["direction"] = [float(v) for v in _world_direction(ctx)(direction)]
     if layer.mask_invert:
         mask["invert"] = True
     if layer.mask_contrast != 1.0:
