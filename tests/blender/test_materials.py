@@ -225,6 +225,23 @@ def test_vertex_color(ctx):
     check(out["base_color"] == [1.0, 1.0, 1.0] and materials.uses_vertex_color(mat),
           "colour attribute -> base colour 1 times the vertex colour")
 
+    # Mix (Multiply, factor 1): image x colour attribute, then x a constant colour.
+    tex = tex_node(nodes, image("albedo", checker(2, 8, (0.5, 0.5, 0.5), (1, 1, 1))))
+    by_vcol, by_const = nodes.new("ShaderNodeMix"), nodes.new("ShaderNodeMix")
+    for mix in (by_vcol, by_const):
+        mix.data_type, mix.blend_type = "RGBA", "MULTIPLY"
+        mix.inputs["Factor"].default_value = 1.0
+    links.new(tex.outputs["Color"], by_vcol.inputs[6])
+    links.new(attr.outputs["Color"], by_vcol.inputs[7])
+    links.new(by_vcol.outputs[2], by_const.inputs[6])
+    by_const.inputs[7].default_value = (0.5, 0.25, 1.0, 1.0)
+    links.new(by_const.outputs[2], nodes["Principled BSDF"].inputs["Base Color"])
+    before = len(ctx.warnings)
+    out = materials.export_material(mat, ctx)
+    check(out["base_color"].get("scale") == [0.5, 0.25, 1.0] and len(ctx.warnings) == before
+          and materials.uses_vertex_color(mat),
+          f"mix multiply: texture x colour attribute x constant -> scale ({out['base_color']})")
+
 
 def test_layered(ctx):
     mat, nodes, links = new_material("Layered")
