@@ -15,6 +15,9 @@ PACKAGES=(
   # The peer test against Blender Cycles (tests/peer_cycles): Blender and the numpy its glTF
   # importer needs.
   blender python3-numpy
+  # The Blender add-on (plugins/blender) reads Tessera's multi-layer EXR with OpenImageIO's
+  # Python module, which Debian's Blender (running the system Python) can import.
+  python3-openimageio
   # clang and its runtimes (libFuzzer, the sanitizers: only a Recommends of clang, which
   # --no-install-recommends skips) for `make fuzz` (fuzz/); `make sanitize` uses the default
   # compiler.

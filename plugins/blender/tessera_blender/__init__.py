@@ -17,8 +17,9 @@ bl_info = {
 }
 
 from . import materials, displacement  # noqa: E402
+from . import properties, engine, operators  # noqa: E402
 
-_modules = (materials, displacement)
+_modules = (materials, displacement, properties, engine, operators)
 
 
 def register():

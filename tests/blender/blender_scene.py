@@ -1,0 +1,188 @@
+# Shared helpers of the Blender add-on tests (run inside `blender -b --factory-startup`):
+# enable the add-on from the repository, build small scenes by script, render with an engine
+# and read the render result's passes back as numpy arrays.
+
+import os
+import sys
+
+import addon_utils
+import bpy
+import numpy as np
+
+REPO = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+
+
+def enable_addon(binary):
+    """Enable tessera_blender from plugins/blender and point it at `binary`."""
+    sys.path.insert(0, os.path.join(REPO, "plugins", "blender"))
+    addon_utils.enable("tessera_blender", default_set=True, handle_error=None)
+    preferences = bpy.context.preferences.addons["tessera_blender"].preferences
+    preferences.binary = binary
+
+
+def arguments():
+    """The arguments after Blender's `--`."""
+    return sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
+
+
+def clear_scene():
+    for collection in (bpy.data.objects, bpy.data.meshes, bpy.data.lights, bpy.data.cameras,
+                       bpy.data.materials):
+        for item in list(collection):
+            collection.remove(item)
+
+
+def diffuse_material(name, colour):
+    """A Diffuse BSDF (roughness 0: Lambert) material; Tessera's grey-diffuse fallback path
+    reads the same colour through the materials module."""
+    material = bpy.data.materials.new(name)
+    material.use_nodes = True
+    nodes = material.node_tree.nodes
+    nodes.clear()
+    diffuse = nodes.new("ShaderNodeBsdfDiffuse")
+    diffuse.inputs["Color"].default_value = (*colour, 1.0)
+    diffuse.inputs["Roughness"].default_value = 0.0
+    output = nodes.new("ShaderNodeOutputMaterial")
+    material.node_tree.links.new(diffuse.outputs["BSDF"], output.inputs["Surface"])
+    material.diffuse_color = (*colour, 1.0)
+    return material
+
+
+def add_camera(location=(0.0, -6.0, 2.0), target=(0.0, 0.0, 0.5), lens=35.0):
+    import mathutils
+    data = bpy.data.cameras.new("camera")
+    data.lens = lens
+    obj = bpy.data.objects.new("camera", data)
+    bpy.context.scene.collection.objects.link(obj)
+    obj.location = location
+    direction = mathutils.Vector(target) - mathutils.Vector(location)
+    obj.rotation_euler = direction.to_track_quat("-Z", "Y").to_euler()
+    bpy.context.scene.camera = obj
+    return obj
+
+
+def add_mesh_object(name, mesh, material=None, location=(0, 0, 0)):
+    obj = bpy.data.objects.new(name, mesh)
+    bpy.context.scene.collection.objects.link(obj)
+    obj.location = location
+    if material is not None:
+        mesh.materials.append(material)
+    return obj
+
+
+def plane_mesh(name, size):
+    s = size / 2.0
+    mesh = bpy.data.meshes.new(name)
+    mesh.from_pydata([(-s, -s, 0), (s, -s, 0), (s, s, 0), (-s, s, 0)], [], [(0, 1, 2, 3)])
+    mesh.update()
+    return mesh
+
+
+def cube_mesh(name, size):
+    import bmesh
+    mesh = bpy.data.meshes.new(name)
+    bm = bmesh.new()
+    bmesh.ops.create_cube(bm, size=size)
+    bm.to_mesh(mesh)
+    bm.free()
+    return mesh
+
+
+def sphere_mesh(name, radius, segments=32, rings=16):
+    import bmesh
+    mesh = bpy.data.meshes.new(name)
+    bm = bmesh.new()
+    bmesh.ops.create_uvsphere(bm, u_segments=segments, v_segments=rings, radius=radius)
+    bm.to_mesh(mesh)
+    bm.free()
+    for polygon in mesh.polygons:
+        polygon.use_smooth = True
+    return mesh
+
+
+def add_light(kind, name, energy, location, target=(0, 0, 0), **settings):
+    import mathutils
+    light = bpy.data.lights.new(name, kind)
+    light.energy = energy
+    for key, value in settings.items():
+        setattr(light, key, value)
+    obj = bpy.data.objects.new(name, light)
+    bpy.context.scene.collection.objects.link(obj)
+    obj.location = location
+    direction = mathutils.Vector(target) - mathutils.Vector(location)
+    obj.rotation_euler = direction.to_track_quat("-Z", "Y").to_euler()
+    return obj
+
+
+def set_world(colour):
+    world = bpy.data.worlds.new("world")
+    world.use_nodes = True
+    background = world.node_tree.nodes["Background"]
+    background.inputs["Color"].default_value = (*colour, 1.0)
+    background.inputs["Strength"].default_value = 1.0
+    bpy.context.scene.world = world
+
+
+def set_resolution(width, height, percentage=100):
+    render = bpy.context.scene.render
+    render.resolution_x, render.resolution_y = width, height
+    render.resolution_percentage = percentage
+
+
+def render_passes(engine):
+    """Render the scene with `engine`; return {pass name: (h, w, c) array, top row first}."""
+    scene = bpy.context.scene
+    scene.render.engine = engine
+    scene.view_settings.view_transform = "Standard"
+    bpy.ops.render.render()
+    result = bpy.data.images["Render Result"]
+    # The Render Result image exposes only the combined pixels through the API; save the
+    # multi-layer EXR to read every pass.
+    path = os.path.join(bpy.app.tempdir, "result_%s.exr" % engine.lower())
+    settings = scene.render.image_settings
+    settings.file_format = "OPEN_EXR_MULTILAYER"
+    settings.color_depth = "32"
+    settings.exr_codec = "ZIP"
+    result.save_render(path)
+    return read_multilayer(path)
+
+
+def read_multilayer(path):
+    """{pass name: array} of a Blender multi-layer EXR (channels Layer.Pass.Channel)."""
+    import OpenImageIO as oiio
+    image = oiio.ImageInput.open(path)
+    spec = image.spec()
+    pixels = np.asarray(image.read_image(0, 0, 0, spec.nchannels, oiio.FLOAT),
+                        dtype=np.float32).reshape(spec.height, spec.width, spec.nchannels)
+    image.close()
+    passes = {}
+    for index, name in enumerate(spec.channelnames):
+        parts = name.split(".")
+        pass_name = parts[-2] if len(parts) >= 2 else "Combined"
+        passes.setdefault(pass_name, []).append(index)
+    return {name: pixels[:, :, indices] for name, indices in passes.items()}
+
+
+def configure_cycles(samples, seed, max_bounces):
+    """Cycles as an unbiased path tracer with Tessera's conventions (tests/peer_cycles)."""
+    scene = bpy.context.scene
+    cycles = scene.cycles
+    cycles.device = "CPU"
+    cycles.samples = samples
+    cycles.seed = seed
+    cycles.use_adaptive_sampling = False
+    cycles.use_denoising = False
+    cycles.sample_clamp_direct = 0.0
+    cycles.sample_clamp_indirect = 0.0
+    cycles.light_sampling_threshold = 0.0
+    cycles.blur_glossy = 0.0
+    cycles.pixel_filter_type = "BOX"
+    cycles.filter_width = 1.0
+    bounces = max(0, max_bounces - 1)
+    for name in ("max_bounces", "diffuse_bounces", "glossy_bounces",
+                 "transmission_bounces"):
+        setattr(cycles, name, bounces)
+    cycles.volume_bounces = 0
+    for layer in scene.view_layers:
+        layer.cycles.use_denoising = False
+    scene.render.film_transparent = False
