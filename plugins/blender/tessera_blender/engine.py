@@ -42,6 +42,15 @@ PREVIEW_CHANNELS = {"ao": "ao.Y", "cavity": "cavity.Y", "mask1": "mask.layer1",
                     "mask2": "mask.layer2", "mask3": "mask.layer3", "mask4": "mask.layer4"}
 _PROGRESS = re.compile(r"render:\s*(\d+)%.*eta\s+(\S+)")
 
+# The last CLI run: exit status and, after a cancel, the seconds from SIGINT to the exit
+# (read by the tests).
+last_run = {}
+
+
+def should_stop(engine):
+    """Whether the user cancelled the render (a test replaces this to cancel on a timer)."""
+    return engine.test_break()
+
 
 class TesseraError(Exception):
     """A failure shown in Blender's report instead of a traceback."""
@@ -145,7 +154,7 @@ class TesseraRenderEngine(bpy.types.RenderEngine):
             status = self._run(binary, scene_path, exr)
             if os.path.isfile(exr):
                 self._load(depsgraph, exr)
-            elif status != 0 and not self.test_break():
+            elif status != 0 and not should_stop(self):
                 raise TesseraError("the render wrote no image")
         finally:
             if not os.environ.get("TESSERA_BLENDER_KEEP_EXPORT"):
@@ -169,15 +178,20 @@ class TesseraRenderEngine(bpy.types.RenderEngine):
             if line is not None:
                 output.append(line)
                 self._progress(line)
-            if not interrupted and self.test_break():
+            if not interrupted and process.poll() is None and should_stop(self):
                 process.send_signal(signal.SIGINT)
                 interrupted = True
-                deadline = time.monotonic() + 5.0
+                signalled = time.monotonic()
+                deadline = signalled + 5.0
             if interrupted and process.poll() is None and time.monotonic() > deadline:
                 process.kill()
             if process.poll() is not None and line is None and not thread.is_alive():
                 break
         status = process.wait()
+        last_run.clear()
+        last_run["status"] = status
+        if interrupted:
+            last_run["cancel_seconds"] = time.monotonic() - signalled
         if status == 2 or status == 1 or status < 0 and not interrupted:
             message = "; ".join(l for l in output if l and not _PROGRESS.match(l))
             raise TesseraError(message[-2000:] or f"tessera exited with status {status}")
