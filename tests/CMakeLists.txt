@@ -21,6 +21,7 @@ tessera_add_test(emitter_shadow_test LABELS convergence SOURCES emitter_shadow_t
 tessera_add_test(peer_cornell_test LABELS convergence SOURCES peer_cornell_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
 add_subdirectory(peer_cycles)
+add_subdirectory(blender)
 tessera_add_test(gltf_materials_render_test LABELS gltf SOURCES gltf_materials_render_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
 tessera_add_test(gltf_scene_render_test LABELS gltf SOURCES gltf_scene_render_test.cpp

@@ -1,0 +1,104 @@
+# Blender add-on test against Cycles (runs inside `blender -b --factory-startup`): one diffuse
+# scene (a floor and a cube, Lambertian grey 0.8) lit in turn by each light type — point, spot,
+# sun, rectangular and disk area lights, a uniform world — rendered by the Tessera engine and by
+# Cycles (box filter one pixel wide, no denoising, no clamping, no adaptive sampling, max
+# bounces = Tessera's max_depth - 1). The mean colours must agree within
+#
+#     tolerance = MODEL + 4 sqrt(se_tessera^2 + se_cycles^2)      (relative to the mean)
+#
+# where se is each image mean's standard error, estimated from the variance of horizontally
+# adjacent pixel differences (var(a - b) / 2 per pixel, an over-estimate where the image has
+# gradients, so the bound is conservative) divided by the pixel count, and MODEL is 2 % for the
+# light models that coincide and 3 % for the spot light, whose edge falloff differs (Cycles: a
+# smoothstep over the blend region; Tessera: glTF's squared linear ramp).
+#
+#   blender -b --factory-startup --python-exit-code 1 --python cycles_agreement_test.py --
+#       TESSERA OUT.json
+
+import json
+import math
+import os
+import sys
+
+import bpy
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import blender_scene as bs  # noqa: E402
+
+SAMPLES = 64
+WIDTH, HEIGHT = 64, 48
+MAX_BOUNCES = 8
+
+LIGHTS = {
+    "point": (0.02, lambda: bs.add_light("POINT", "light", 400.0, (2.0, -2.0, 4.0),
+                                         shadow_soft_size=0.0)),
+    "spot": (0.03, lambda: bs.add_light("SPOT", "light", 600.0, (1.0, -2.0, 5.0), (0, 0, 0),
+                                        spot_size=math.radians(50.0), spot_blend=0.15,
+                                        shadow_soft_size=0.0)),
+    "sun": (0.02, lambda: bs.add_light("SUN", "light", 2.0, (0.0, 0.0, 5.0), (1.0, 2.0, 0.0),
+                                       angle=math.radians(2.0))),
+    "area_rect": (0.02, lambda: bs.add_light("AREA", "light", 300.0, (0.5, -1.0, 3.0),
+                                             (0.0, 0.0, 0.0), shape="RECTANGLE", size=1.5,
+                                             size_y=0.75)),
+    "area_disk": (0.02, lambda: bs.add_light("AREA", "light", 300.0, (-0.5, -1.0, 3.0),
+                                             (0.0, 0.0, 0.0), shape="DISK", size=1.2)),
+    "world": (0.02, lambda: bs.set_world((0.4, 0.45, 0.5))),
+}
+
+
+def build_scene(light):
+    bs.clear_scene()
+    bpy.context.scene.world = None
+    bs.set_resolution(WIDTH, HEIGHT)
+    grey = bs.diffuse_material("grey", (0.8, 0.8, 0.8))
+    bs.add_mesh_object("floor", bs.plane_mesh("floor", 8), grey)
+    bs.add_mesh_object("cube", bs.cube_mesh("cube", 1.0), grey, (0.3, 0.5, 0.5))
+    bs.add_camera((0.0, -5.0, 3.0), (0.0, 0.0, 0.3), lens=30.0)
+    light()
+    settings = bpy.context.scene.tessera
+    settings.samples = SAMPLES
+    settings.max_bounces = MAX_BOUNCES
+    settings.seed = 1
+    bs.configure_cycles(SAMPLES, 1, MAX_BOUNCES)
+
+
+def standard_error(image):
+    """Standard error of the image's mean luminance from adjacent-pixel differences."""
+    luminance = image[..., :3].mean(axis=-1)
+    differences = luminance[:, 1:] - luminance[:, :-1]
+    return math.sqrt(float(np.mean(differences ** 2)) / 2.0 / luminance.size)
+
+
+def main():
+    tessera, report_path = bs.arguments()[:2]
+    bs.enable_addon(tessera)
+    report = {}
+    failures = []
+    for name, (model, light) in LIGHTS.items():
+        build_scene(light)
+        tessera_image = bs.render_passes("TESSERA")["Combined"]
+        cycles_image = bs.render_passes("CYCLES")["Combined"]
+        mean_t = float(tessera_image[..., :3].mean())
+        mean_c = float(cycles_image[..., :3].mean())
+        relative = (mean_t - mean_c) / mean_c
+        statistical = math.hypot(standard_error(tessera_image),
+                                 standard_error(cycles_image)) / mean_c
+        tolerance = model + 4.0 * statistical
+        report[name] = {"tessera_mean": mean_t, "cycles_mean": mean_c,
+                        "relative_difference": relative, "tolerance": tolerance,
+                        "standard_error": statistical}
+        verdict = "ok" if abs(relative) <= tolerance else "FAIL"
+        print(f"{verdict}: {name}: Tessera {mean_t:.4f} Cycles {mean_c:.4f} "
+              f"({100 * relative:+.2f} %, tolerance {100 * tolerance:.2f} %, "
+              f"standard error {100 * statistical:.2f} %)")
+        if verdict != "ok":
+            failures.append(name)
+    with open(report_path, "w", encoding="utf-8") as file:
+        json.dump(report, file, indent=1)
+    if failures:
+        raise AssertionError("mean colour differs from Cycles: " + ", ".join(failures))
+    print("cycles_agreement_test: all light types agree")
+
+
+main()
