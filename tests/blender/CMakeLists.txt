@@ -1,6 +1,11 @@
-# Tests of the Blender add-on (plugins/blender, docs/blender.md): Debian's blender runs each
-# script of this directory headless with the add-on enabled from the repository. Skipped
-# (exit 77, reported as such by CTest) when blender is not installed.
+# Blender add-on tests (label `blender`): Debian's blender runs the scripts headless with the
+# add-on from plugins/blender. Skipped (reported as such by CTest, exit code 77) when blender is
+# not installed.
+
+# The render engine and the scene export (run_blender_test.py runs blender and checks the
+# result; it exits 77 itself without blender): passes, resolution, instancing, Combined vs
+# `tessera render` of the exported scene bit for bit, cancel; mean colour against Cycles per
+# light type; readable reports for a missing binary and for a CLI error.
 foreach(_case engine cycles missing-binary cli-error)
   add_test(NAME blender_${_case}
     COMMAND /usr/bin/env python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_blender_test.py ${_case}

@@ -138,7 +138,6 @@ class TesseraRenderEngine(bpy.types.RenderEngine):
             self.report({"ERROR"}, f"Tessera: {error}")
 
     def _render(self, depsgraph):
-        scene = depsgraph.scene
         binary = find_binary()
         directory = tempfile.mkdtemp(prefix="tessera-blender-")
         try:
@@ -193,7 +192,7 @@ class TesseraRenderEngine(bpy.types.RenderEngine):
         if interrupted:
             last_run["cancel_seconds"] = time.monotonic() - signalled
         if status == 2 or status == 1 or status < 0 and not interrupted:
-            message = "; ".join(l for l in output if l and not _PROGRESS.match(l))
+            message = "; ".join(text for text in output if text and not _PROGRESS.match(text))
             raise TesseraError(message[-2000:] or f"tessera exited with status {status}")
         for line in output:
             if "warning" in line.lower():

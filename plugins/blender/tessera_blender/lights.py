@@ -162,4 +162,3 @@ def export_world(world, ctx):
     if radiance.max() <= 0.0:
         return None
     return {"type": "environment", "radiance": _list(radiance)}
-

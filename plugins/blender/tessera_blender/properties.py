@@ -77,8 +77,8 @@ def _compatible_panels():
              "DATA_PT_camera", "DATA_PT_camera_dof", "DATA_PT_camera_dof_aperture",
              "DATA_PT_light", "DATA_PT_EEVEE_light", "DATA_PT_area", "DATA_PT_spot",
              "DATA_PT_context_light", "DATA_PT_context_camera", "WORLD_PT_context_world",
-             "EEVEE_WORLD_PT_surface", "EEVEE_MATERIAL_PT_surface", "EEVEE_MATERIAL_PT_context_material",
-             "MATERIAL_PT_preview")
+             "EEVEE_WORLD_PT_surface", "EEVEE_MATERIAL_PT_surface",
+             "EEVEE_MATERIAL_PT_context_material", "MATERIAL_PT_preview")
     for name in names:
         panel = getattr(bpy.types, name, None)
         if panel is not None and hasattr(panel, "COMPAT_ENGINES"):
