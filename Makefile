@@ -3,7 +3,8 @@ BUILD_DIR ?= build
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 
-.PHONY: all deps configure build demo test bench bench-textured format clean sanitize fuzz
+.PHONY: all deps configure build demo test bench bench-textured format clean sanitize fuzz \
+	blender-addon
 
 all: build
 
@@ -44,3 +45,7 @@ sanitize: deps
 # libFuzzer runs of the fuzz targets (build-fuzz/), FUZZ_SECONDS each (default 60).
 fuzz: deps
 	bash fuzz/run-fuzzers.sh
+
+# The Blender add-on as an installable zip, $(BUILD_DIR)/tessera_blender.zip (docs/blender.md).
+blender-addon:
+	@python3 scripts/make-blender-addon.py $(BUILD_DIR)/tessera_blender.zip

@@ -27,6 +27,31 @@ def _loop_colours(mesh, vertex_index):
     return None
 
 
+def _merge_equal_rows(vertex_index, table):
+    """(first loop of each glTF vertex, glTF vertex of each loop) for loops whose rows agree.
+
+    Loops are sorted by (vertex index, a 32-bit hash of the row's bits) and a loop starts a
+    new glTF vertex unless its row equals the previous one bit for bit; equal rows always
+    share the key, so they end up adjacent unless a hash collision interleaves them, which
+    only costs a duplicate vertex. Much faster than np.unique over whole rows.
+    """
+    bits = table.view(np.uint32)
+    digest = np.full(len(bits), 0xCBF29CE484222325, dtype=np.uint64)
+    for column in range(1, bits.shape[1]):  # column 0 is the vertex index itself
+        digest ^= bits[:, column].astype(np.uint64)
+        digest *= np.uint64(0x100000001B3)  # FNV-1a style mixing, wrapping
+    digest ^= digest >> np.uint64(32)
+    key = (vertex_index.astype(np.uint64) << np.uint64(32)) | \
+        (digest & np.uint64(0xFFFFFFFF))
+    order = np.argsort(key, kind="stable")
+    ordered = bits[order]
+    starts = np.ones(len(order), dtype=bool)
+    starts[1:] = np.any(ordered[1:] != ordered[:-1], axis=1)
+    inverse = np.empty(len(order), dtype=np.int64)
+    inverse[order] = np.cumsum(starts) - 1
+    return order[starts], inverse
+
+
 def mesh_arrays(mesh, uv_names):
     """Vertex attributes and primitives of `mesh` (already triangulated by calc_loop_triangles).
 
@@ -42,8 +67,9 @@ def mesh_arrays(mesh, uv_names):
     loop_count = len(mesh.loops)
     triangle_loops = np.empty(triangle_count * 3, dtype=np.int32)
     mesh.loop_triangles.foreach_get("loops", triangle_loops)
-    material_index = np.empty(triangle_count, dtype=np.int32)
-    mesh.loop_triangles.foreach_get("material_index", material_index)
+    material_index = np.zeros(triangle_count, dtype=np.int32)
+    if len(mesh.materials) > 1:
+        mesh.loop_triangles.foreach_get("material_index", material_index)
     vertex_index = np.empty(loop_count, dtype=np.int32)
     mesh.loops.foreach_get("vertex_index", vertex_index)
     positions = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
@@ -68,9 +94,7 @@ def mesh_arrays(mesh, uv_names):
         names.append(("COLOR_0", start, start + 4))
 
     table = np.ascontiguousarray(np.hstack(columns))
-    row = np.dtype((np.void, table.dtype.itemsize * table.shape[1]))
-    _, first, inverse = np.unique(table.view(row).ravel(), return_index=True,
-                                  return_inverse=True)
+    first, inverse = _merge_equal_rows(vertex_index, table)
     unique = table[first]
     attributes = {"POSITION": positions.reshape(-1, 3)[vertex_index[first]]}
     for name, begin, end in names:

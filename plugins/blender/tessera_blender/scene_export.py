@@ -264,7 +264,11 @@ def _export_meshes(depsgraph, ctx, scene_materials, shapes):
     used_files = set()
     for group in groups.values():
         obj = group.object
-        mesh = obj.to_mesh(preserve_all_data_layers=False, depsgraph=depsgraph)
+        # A mesh object's evaluated data is its mesh after modifiers (read as it is, no copy);
+        # curves, text and metaballs are converted with to_mesh.
+        converted = obj.type != "MESH"
+        mesh = obj.to_mesh(preserve_all_data_layers=False, depsgraph=depsgraph) \
+            if converted else obj.data
         try:
             uv_names = [layer.name for layer in mesh.uv_layers]
             if len(uv_names) > 2:
@@ -272,7 +276,8 @@ def _export_meshes(depsgraph, ctx, scene_materials, shapes):
                          "are exported")
             arrays = mesh_data.mesh_arrays(mesh, uv_names[:2])
         finally:
-            obj.to_mesh_clear()
+            if converted:
+                obj.to_mesh_clear()
         if arrays is None:
             continue
         attributes, primitives = arrays
