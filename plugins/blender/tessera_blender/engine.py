@@ -45,6 +45,10 @@ _PROGRESS = re.compile(r"render:\s*(\d+)%.*eta\s+(\S+)")
 # The last CLI run: exit status and, after a cancel, the seconds from SIGINT to the exit
 # (read by the tests).
 last_run = {}
+# Tests set this to get the Combined pass as stored in the render result (rows bottom up) in
+# last_run["combined"]: saving the Render Result image goes through Blender's colour
+# management, which may round the last bit.
+keep_combined = False
 
 
 def should_stop(engine):
@@ -232,6 +236,10 @@ class TesseraRenderEngine(bpy.types.RenderEngine):
         try:
             layer = result.layers[0]
             _set_pass(layer.passes["Combined"], combined)
+            if keep_combined:
+                stored = np.empty((width * height, 4), dtype=np.float32)
+                layer.passes["Combined"].rect.foreach_get(stored)
+                last_run["combined"] = stored.reshape(combined.shape)
             for aov in scene_export.output_aovs(scene, view_layer):
                 entries = [BUILTIN_PASSES[aov]] if aov in BUILTIN_PASSES else \
                     NAMED_PASSES.get(aov, [])
