@@ -109,9 +109,10 @@ def _linked_node(socket):
 def _environment_rotation(texture_node, ctx):
     """Tessera's rotation_deg (about +Y) for an Environment Texture and its Mapping node.
 
-    Blender's equirectangular lookup puts u = 0.5 on -X; Tessera's on +Z of its frame
-    (Blender -Y), a quarter turn apart; a Mapping node turns the lookup vector about Z.
-    Together: rotation_deg = 90 - the Mapping node's Z rotation (for Point / Vector type).
+    Cycles looks up u = 0.5 - atan2(y, x) / 2 pi (the image centre on +X); Tessera's
+    u = 0.5 + atan2(x, -z) / 2 pi of its frame puts it on Blender's -Y, a quarter turn the
+    other way; a Mapping node turns the lookup vector about Z. Together: rotation_deg =
+    -90 - the Mapping node's Z rotation (Point / Vector type; Texture type turns the other way).
     """
     mapping = _linked_node(texture_node.inputs["Vector"])
     angle = 0.0
@@ -125,7 +126,7 @@ def _environment_rotation(texture_node, ctx):
     elif mapping is not None and mapping.type != "TEX_COORD":
         ctx.warn(f"world: node '{mapping.name}' before the Environment Texture is not "
                  "supported, ignored")
-    return 90.0 - angle
+    return -90.0 - angle
 
 
 def export_world(world, ctx):
