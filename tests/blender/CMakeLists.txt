@@ -18,3 +18,16 @@ else()
     COMMAND sh -c "echo 'no blender (Debian package blender): blender_materials skipped'; exit 77")
 endif()
 set_tests_properties(blender_materials PROPERTIES LABELS blender SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The render engine and the scene export (run_blender_test.py runs blender and checks the
+# result; it exits 77 itself without blender): passes, resolution, instancing, Combined vs
+# `tessera render` of the exported scene bit for bit, cancel; mean colour against Cycles per
+# light type; the environment map's orientation and Mapping rotation against Cycles; readable
+# reports for a missing binary and for a CLI error.
+foreach(_case engine cycles environment missing-binary cli-error)
+  add_test(NAME blender_${_case}
+    COMMAND /usr/bin/env python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_blender_test.py ${_case}
+      $<TARGET_FILE:tessera> ${CMAKE_CURRENT_BINARY_DIR}/${_case})
+  set_tests_properties(blender_${_case} PROPERTIES LABELS blender SKIP_RETURN_CODE 77
+    TIMEOUT 240 PROCESSORS 2)
+endforeach()

@@ -4,7 +4,12 @@
 #
 # Modules (each registers its own classes):
 #   materials     Blender material (node tree + Tessera material settings) -> Tessera material
-#   displacement  Tessera displacement layers of a subdivided mesh -> control-mesh shape keys
+#                 (node_translate: the node table; material_props: layer stack, image filters)
+#   displacement  Tessera displacement layers of a subdivided mesh -> a control-mesh shape
+#   properties    the Tessera render settings (Render Properties) and add-on preferences
+#   engine        the RenderEngine: export, run the CLI, load the EXR passes
+#   operators     File > Export > Tessera scene (.json)
+#   scene_export, mesh_data, glb, lights: the depsgraph -> scene JSON + .glb exporter
 
 bl_info = {
     "name": "Tessera",
@@ -17,8 +22,9 @@ bl_info = {
 }
 
 from . import materials, displacement  # noqa: E402
+from . import properties, engine, operators  # noqa: E402
 
-_modules = (materials, displacement)
+_modules = (materials, displacement, properties, engine, operators)
 
 
 def register():
