@@ -3,8 +3,10 @@
 // log RMSE against log spp, fitted by least squares over five spp levels, must lie in
 // [-0.6, -0.4]. The lamp is outside the view: a directly visible emitter edge makes a few
 // pixels' error a rare-event (coverage) estimate whose RMSE fluctuates far more than the rest
-// of the image. The reference uses another seed; its own noise (2048 spp) inflates the MSE at
-// 64 spp by about 3 %, which moves the slope by less than 0.01.
+// of the image. The rate is that of independent samples, so the test pins the "independent"
+// sampler: the stratified default converges faster than N^-1/2 on the smooth parts of the
+// image, by a scene-dependent amount. The reference uses another seed; its own noise (2048 spp)
+// inflates the MSE at 64 spp by about 3 %, which moves the slope by less than 0.01.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,11 +18,12 @@
 namespace tessera::test {
 namespace {
 
-std::string room(int spp, int seed) {
+std::string room(int spp, int seed, const std::string& sampler = "independent") {
   return R"({
     "camera": {"position": [0, 0.7, 3.4], "look_at": [0, 0.7, 0], "fov_y": 36, "resolution": [48, 48]},
     "render": {"spp": )" +
-         std::to_string(spp) + R"(, "max_depth": 6, "seed": )" + std::to_string(seed) + R"(},
+         std::to_string(spp) + R"(, "max_depth": 6, "seed": )" + std::to_string(seed) +
+         R"(, "sampler": ")" + sampler + R"("},
     "materials": {
       "white": {"base_color": 0.75}, "red": {"base_color": [0.7, 0.1, 0.1]},
       "green": {"base_color": [0.1, 0.6, 0.1]},

@@ -1,5 +1,6 @@
-// Determinism (label: determinism): the same scene, spp and seed give bit-identical images at
-// 1 and 2 threads, and a different seed gives a different image.
+// Determinism (label: determinism): the same scene, spp, seed and sampler give bit-identical
+// images at 1 and 2 threads (with each sampler kind), and a different seed or sampler gives a
+// different image.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -14,13 +15,14 @@
 namespace tessera::test {
 namespace {
 
-Film renderDefault(int threads, uint64_t seed) {
+Film renderDefault(int threads, uint64_t seed, SamplerKind sampler = kDefaultSamplerKind) {
   SceneDesc desc = parseScene(parseJsonText(kDefaultSceneJson, "default"), "default", "");
   desc.camera.width = 96;
   desc.camera.height = 60;
   desc.render.spp = 8;
   desc.render.threads = threads;
   desc.render.seed = seed;
+  desc.render.sampler = sampler;
   Scene scene = buildScene(desc, tex::FilterOptions{});
   RenderStats stats;
   Film f = renderScene(scene, stats);
@@ -29,13 +31,15 @@ Film renderDefault(int threads, uint64_t seed) {
 }
 
 // A textured grazing plane with every texture filtered by `filter`.
-Film renderGrazingPlane(int threads, const char* filter) {
+Film renderGrazingPlane(int threads, const char* filter,
+                        SamplerKind sampler = kDefaultSamplerKind) {
   SceneDesc desc = parseSceneFile("scenes/filtering/grazing-plane.json");
   for (TextureDecl& t : desc.textures) t.filter = filter;
   desc.camera.width = 80;
   desc.camera.height = 48;
   desc.render.spp = 4;
   desc.render.threads = threads;
+  desc.render.sampler = sampler;
   tex::FilterOptions options;
   tex::parseFilterMode(filter, options.mode);
   Scene scene = buildScene(desc, options);
@@ -48,16 +52,40 @@ bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-TEST(Determinism, ThreadCountDoesNotChangeAnyBit) {
-  const Film one = renderDefault(1, 5);
-  const Film two = renderDefault(2, 5);
+// Every test runs with each sampler kind (render/sampler_kind.h).
+class DeterminismOfSampler : public ::testing::TestWithParam<SamplerKind> {};
+
+TEST_P(DeterminismOfSampler, ThreadCountDoesNotChangeAnyBit) {
+  const Film one = renderDefault(1, 5, GetParam());
+  const Film two = renderDefault(2, 5, GetParam());
   EXPECT_TRUE(sameBits(one.beauty, two.beauty));
   EXPECT_TRUE(sameBits(one.aovs, two.aovs));  // every AOV
 }
 
-TEST(Determinism, SeedChangesTheNoise) {
-  const Film a = renderDefault(2, 5);
-  const Film b = renderDefault(2, 6);
+TEST_P(DeterminismOfSampler, SeedChangesTheNoise) {
+  const Film a = renderDefault(2, 5, GetParam());
+  const Film b = renderDefault(2, 6, GetParam());
+  EXPECT_FALSE(sameBits(a.beauty, b.beauty));
+}
+
+TEST_P(DeterminismOfSampler, StochasticFilterThreadCountDoesNotChangeAnyBit) {
+  const Film one = renderGrazingPlane(1, "ewa-stochastic", GetParam());
+  const Film two = renderGrazingPlane(2, "ewa-stochastic", GetParam());
+  EXPECT_TRUE(sameBits(one.beauty, two.beauty));
+  EXPECT_TRUE(sameBits(one.aovs, two.aovs));
+}
+
+INSTANTIATE_TEST_SUITE_P(Samplers, DeterminismOfSampler,
+                         ::testing::Values(SamplerKind::PaddedSobol, SamplerKind::Independent),
+                         [](const auto& info) {
+                           return info.param == SamplerKind::PaddedSobol ? "PaddedSobol"
+                                                                         : "Independent";
+                         });
+
+// The sampler kind is part of what the image depends on.
+TEST(Determinism, SamplerChangesTheNoise) {
+  const Film a = renderDefault(2, 5, SamplerKind::PaddedSobol);
+  const Film b = renderDefault(2, 5, SamplerKind::Independent);
   EXPECT_FALSE(sameBits(a.beauty, b.beauty));
 }
 

@@ -37,7 +37,8 @@ std::string referenceCacheKey(const std::string& sceneText, const SceneDesc& des
       << "resolution " << desc.camera.width << 'x' << desc.camera.height << '\n'
       << "max_depth " << desc.render.maxDepth << '\n'
       << "spp " << spp << '\n'
-      << "seed " << seed << '\n';
+      << "seed " << seed << '\n'
+      << "sampler " << samplerKindName(desc.render.sampler) << '\n';
   for (const std::string& path : sceneInputFiles(desc)) {
     const InputFileStamp s = stampInputFile(path);
     key << "file " << s.path << ' ';

@@ -36,6 +36,7 @@ struct RenderOptions {
   std::optional<uint64_t> seed;
   std::string statsJson;
   std::string filter;
+  std::optional<SamplerKind> sampler;
   std::string lodPng;
   std::string camera;  // --camera: a glTF camera's name or index; empty = the scene's camera
   std::optional<std::string> maxMemory;  // --max-memory, as given
@@ -76,6 +77,13 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
       tex::FilterMode m;
       if (!tex::parseFilterMode(o.filter, m))
         throw InputError("--filter: unknown filter '" + excerptForMessage(o.filter) + "'");
+    } else if (a == "--sampler") {
+      const std::string v = value();
+      SamplerKind kind;
+      if (!parseSamplerKind(v, kind))
+        throw InputError("--sampler: unknown sampler '" + excerptForMessage(v) + "' (expected " +
+                         samplerKindNames() + ")");
+      o.sampler = kind;
     } else if (a == "--exposure") {
       const std::string v = value();
       char* end = nullptr;
@@ -128,6 +136,7 @@ void applyOverrides(const RenderOptions& o, SceneDesc& d) {
   if (o.threads) d.render.threads = *o.threads;
   if (o.seed) d.render.seed = *o.seed;
   if (o.maxDepth) d.render.maxDepth = *o.maxDepth;
+  if (o.sampler) d.render.sampler = *o.sampler;
   if (o.width) {
     d.camera.width = *o.width;
     d.camera.height = *o.height;
@@ -199,6 +208,7 @@ void writeStats(const std::string& path, const RenderStats& s, uint64_t memoryLi
                       {"spp_requested", s.sppRequested},
                       {"interrupted", s.interrupted},
                       {"threads", s.threads},
+                      {"sampler", samplerKindName(scene.render.sampler)},
                       {"invalid_samples", s.invalidSamples},
                       {"triangles", s.triangles},
                       {"unique_triangles", s.uniqueTriangles},
@@ -262,6 +272,17 @@ void writeOutputs(const RenderOptions& o, const std::string& out, const Scene& s
   }
 }
 
+// The --sampler lines of --help: one per sampler kind.
+std::string samplerHelp() {
+  std::string text;
+  for (const SamplerKindInfo& s : kSamplerKinds) {
+    std::string name = std::string("    ") + s.name;
+    name.resize(std::max<std::size_t>(name.size() + 1, 27), ' ');
+    text += name + s.help + "\n";
+  }
+  return text;
+}
+
 }  // namespace
 
 void printRenderUsage(std::FILE* out) {
@@ -276,6 +297,8 @@ void printRenderUsage(std::FILE* out) {
       "  --spp N                samples per pixel\n"
       "  --threads N            worker threads (0 = all cores)\n"
       "  --seed S               random seed\n"
+      "  --sampler NAME         random numbers of the paths:\n"
+      "%s"
       "  --resolution WxH       image size\n"
       "  --camera NAME|INDEX    a camera of the glTF file (the scene's camera \"gltf\", else\n"
       "                         its first glTF mesh): by name, or by index into `cameras`\n"
@@ -295,7 +318,7 @@ void printRenderUsage(std::FILE* out) {
       "  143; a second one exits at once without writing.\n"
       "exit status: 0 written, 2 bad input or output path, 130/143 interrupted, 1 internal\n"
       "  error\n",
-      tex::filterModeHelp("    ", true).c_str(), maxMemoryHelp().c_str());
+      samplerHelp().c_str(), tex::filterModeHelp("    ", true).c_str(), maxMemoryHelp().c_str());
 }
 
 int runRenderCommand(const std::vector<std::string>& args) {

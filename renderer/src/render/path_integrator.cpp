@@ -63,6 +63,7 @@ inline bool leaveVertex(PathState& path, const SurfaceHit& hit, const glm::vec3&
   ++path.depth;
   if (path.depth > 3) {
     const float q = std::min(0.95f, maxComponent(path.beta));
+    sampler.seek(VertexDimension::Roulette);
     if (q <= 0.0f || sampler.uniform() >= q) return false;
     path.beta *= 1.0f / q;
   }
@@ -198,6 +199,7 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
       if (!found[j]) continue;
       surfaces[j] = makeSurfaceHit(scene_, hits[j]);
       PathSampler& sampler = samplers[live[j]];
+      sampler.beginVertex(paths[live[j]].depth);
       const float uSelect = sampler.uniform();
       const glm::vec2 u = sampler.uniform2();
       lightFound[j] = lights_.sample(surfaces[j].position, uSelect, u, lightSamples[j]);
@@ -241,6 +243,7 @@ ShadedSurface PathIntegrator::shade(const Material& material, const SurfaceHit& 
   // lookups (so maps of the same layout read the same texel), drawn only for materials that
   // need them: other materials keep their random sequence.
   tex::LookupRandom random;
+  sampler.seek(VertexDimension::Shading);
   if (stochasticMaterials_[hit.material]) {
     random.u0 = sampler.uniform();
     random.u1 = sampler.uniform();
@@ -291,6 +294,7 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
   }
   // Continue the path by sampling the BSDF.
   mat::BsdfSample bs;
+  sampler.seek(VertexDimension::Bsdf);
   const float uLobe = sampler.uniform();
   if (!mat::sampleBsdf(shaded.bsdf, woLocal, uLobe, sampler.uniform2(), bs) || bs.pdf <= 0.0f)
     return false;
@@ -365,6 +369,7 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   shadow.contribution *= path.beta;
   // BSDF sampling: a cosine-lobe direction, weight f cos / pdf = albedo. The lobe number is
   // drawn, as in the general path, to keep the random sequence the same.
+  sampler.seek(VertexDimension::Bsdf);
   (void)sampler.uniform();
   const glm::vec2 u = sampler.uniform2();
   if (cosWo <= 0.0f || !scatters) return false;

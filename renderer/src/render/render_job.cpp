@@ -17,10 +17,10 @@
 #include <mutex>
 
 #include "tessera/core/memory_budget.h"
-#include "tessera/renderer/render/memory_estimate.h"
 #include "tessera/renderer/render/camera.h"
 #include "tessera/renderer/render/embree_scene.h"
 #include "tessera/renderer/render/light_sampler.h"
+#include "tessera/renderer/render/memory_estimate.h"
 #include "tessera/renderer/render/path_integrator.h"
 
 namespace tessera {
@@ -118,7 +118,8 @@ struct TileRenderer {
     for (int packet = first; packet < end; packet += kPacket) {
       const int count = std::min(kPacket, end - packet);
       for (int k = 0; k < count; ++k) {
-        samplers[k] = PathSampler(scene.render.seed, pixelIndex, static_cast<uint64_t>(packet + k));
+        samplers[k] = PathSampler(scene.render.sampler, scene.render.seed, pixelIndex,
+                                  static_cast<uint32_t>(packet + k), static_cast<uint32_t>(spp));
         const glm::vec2 jitter = samplers[k].uniform2();
         const glm::vec2 lens = samplers[k].uniform2();
         const glm::vec2 raster = glm::vec2(x, y) + jitter;

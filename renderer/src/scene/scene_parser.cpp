@@ -96,6 +96,12 @@ struct Parser {
     if (o.has("seed")) r.seed = seed(o);
     r.threads = o.getInt("threads", r.threads);
     r.shadows = o.getBool("shadows", r.shadows);
+    if (o.has("sampler")) {
+      const std::string name = o.getString("sampler", "");
+      if (!parseSamplerKind(name, r.sampler))
+        o.fail("sampler", "unknown sampler '" + excerptForMessage(name) + "' (expected " +
+                              samplerKindNames() + ")");
+    }
     if (r.spp < 1 || r.spp > 1 << 20) o.fail("spp", "must be in 1..1048576");
     if (r.maxDepth < 1 || r.maxDepth > 1024) o.fail("max_depth", "must be in 1..1024");
     if (r.threads < 0 || r.threads > kMaxThreads)

@@ -1,15 +1,48 @@
-// Random numbers for one (pixel, sample) path. Each path gets its own PCG32 stream derived
-// only from (seed, pixel, sample index), so an image depends on the scene, spp and seed and
-// never on thread count or scheduling.
+// Random numbers for one (pixel, sample) path, from one of two samplers (render/sampler_kind.h):
 //
-// Choice: independent uniform samples (plain Monte Carlo), not a low-discrepancy sequence. It
-// keeps every estimator's error at the textbook O(N^-1/2) rate the convergence test checks and
-// keeps samples of different dimensions uncorrelated without per-dimension bookkeeping.
+// - padded-sobol (the default): stratified. Every request -- a 1-D number or a 2-D pair -- takes
+//   the next *dimension* of the path, and each dimension has its own pseudo-random (hashed)
+//   scramble and sample order: "padding" (Kollig & Keller 2002, "Efficient Multidimensional
+//   Sampling"). Within a dimension, the pixel's samples 0..spp-1 take the points 0..spp-1 of
+//   Sobol's first two dimensions -- a (0,2)-sequence in base 2 -- in an order shuffled per
+//   (pixel, dimension) by a hashed permutation of 0..spp-1 (Kensler 2013), each coordinate
+//   Owen-scrambled by a hash seeded per (pixel, dimension) (Burley 2020); render/sobol.h.
+//   Shuffling decorrelates dimensions from each other, scrambling makes every point uniform
+//   on its own (so each estimate stays unbiased) and keeps the stratification: for spp = 2^k
+//   the pixel's 2-D points of one dimension form a (0,k,2)-net (one point in every elementary
+//   interval of area 2^-k), and its 1-D numbers one point in each interval [j/spp, (j+1)/spp).
+// - independent: a PCG32 stream per path; every estimator keeps the textbook O(N^-1/2) error and
+//   all numbers are independent.
+//
+// Dimensions are numbered per path vertex so that the same decision takes the same dimension in
+// every sample of a pixel even when earlier vertices drew a different count of numbers:
+// dimension = (vertex, offset). The camera is vertex 0 (offset 0: the pixel jitter, 1: the lens);
+// beginVertex(depth) starts vertex depth + 1 and seek() jumps to a fixed offset in it
+// (VertexDimension). The independent sampler ignores both, so its stream is the plain sequence of
+// requests. Either way an image depends only on the scene, spp, seed and sampler kind, never on
+// thread count, scheduling or render passes (the sample index is the pixel's global one).
+//
+// Thread-safety: a PathSampler is a small value owned by one path; no shared state.
+// Allocation: none.
+// Degenerate inputs (padded-sobol):
+// - spp = 1: every pixel has one point per dimension, uniform by the scramble alone --
+//   equivalent to independent sampling;
+// - spp not a power of two: the points 0..spp-1 of the sequence, a prefix, which is still
+//   stratified (within each aligned block of 2^k points a net) and covers [0,1) uniformly;
+// - sampleIndex >= spp (not produced by the renderer): the index is used unshuffled;
+// - an interrupted render (a prefix of the samples): a random subset of the pixel's points,
+//   unbiased but only partly stratified;
+// - dimension overflow: there is no table to run out of; a dimension is a key hashed with the
+//   pixel, the offset counter is 32 bits per vertex (wrapping after 2^32 requests of one vertex)
+//   and the vertex index is the path depth (at most max_depth + 1).
 #pragma once
 
 #include <glm/glm.hpp>
 
 #include <cstdint>
+
+#include "tessera/renderer/render/sampler_kind.h"
+#include "tessera/renderer/render/sobol.h"
 
 namespace tessera {
 
@@ -21,19 +54,67 @@ inline uint64_t mix64(uint64_t z) {
   return z ^ (z >> 31);
 }
 
-// PCG32 (O'Neill 2014): 64-bit LCG state, XSH-RR output.
+// Fixed offsets of a path vertex's dimensions (padded-sobol; see above). The light sample takes
+// Light (selection) and Light + 1 (the point), BSDF sampling Bsdf (lobe) and Bsdf + 1 (the
+// direction), Russian roulette Roulette; shading (stochastic texture filters, ambient-occlusion
+// rays) draws from Shading on, as many as the material needs.
+enum class VertexDimension : uint32_t { Light = 0, Bsdf = 2, Roulette = 4, Shading = 5 };
+
 class PathSampler {
  public:
   PathSampler() = default;
+  // An independent (PCG32) stream derived only from (seed, pixel, sample index).
   PathSampler(uint64_t seed, uint64_t pixelIndex, uint64_t sampleIndex) {
-    const uint64_t key = mix64(seed ^ mix64(pixelIndex ^ mix64(sampleIndex + 0x51ed27)));
-    inc_ = (mix64(key + 1) << 1) | 1u;
-    state_ = 0;
-    next();
-    state_ += key;
-    next();
+    startPcg(seed, pixelIndex, sampleIndex);
+  }
+  // Sample `sampleIndex` of `samplesPerPixel` (the pixel's requested total, >= 1) of a pixel
+  // with the given sampler kind.
+  PathSampler(SamplerKind kind, uint64_t seed, uint64_t pixelIndex, uint32_t sampleIndex,
+              uint32_t samplesPerPixel) {
+    if (kind == SamplerKind::Independent) {
+      startPcg(seed, pixelIndex, sampleIndex);
+      return;
+    }
+    sobol_ = true;
+    pixelKey_ = mix64(seed ^ mix64(pixelIndex + 0x632be59bd9b4e019ull));
+    sampleIndex_ = sampleIndex;
+    samplesPerPixel_ = samplesPerPixel;
   }
 
+  // Uniform in [0, 1).
+  float uniform() {
+    if (!sobol_) return sobol::toUnitFloat(next());
+    const Point p = nextPoint();
+    return sobol::toUnitFloat(sobol::owenScrambleReversed(sobol::dimension0Reversed(p.index),
+                                                          static_cast<uint32_t>(p.hash >> 32)));
+  }
+  // Uniform in [0, 1)^2.
+  glm::vec2 uniform2() {
+    if (!sobol_) {
+      const float a = uniform();
+      return {a, uniform()};
+    }
+    const Point p = nextPoint();
+    // The second coordinate's scramble seed: other bits of the dimension's hash, remixed by
+    // one multiplication.
+    const uint32_t scrambleY = static_cast<uint32_t>((p.hash * 0xd6e8feb86659fd93ull) >> 32);
+    return {sobol::toUnitFloat(sobol::owenScrambleReversed(sobol::dimension0Reversed(p.index),
+                                                           static_cast<uint32_t>(p.hash >> 32))),
+            sobol::toUnitFloat(
+                sobol::owenScrambleReversed(sobol::dimension1Reversed(p.index), scrambleY))};
+  }
+
+  // The path reaches the vertex after `depth` bounces: the next request takes its Light
+  // dimension.
+  void beginVertex(int depth) {
+    vertex_ = static_cast<uint32_t>(depth) + 1u;
+    offset_ = 0;
+  }
+  // The next request takes the current vertex's dimension `d`.
+  void seek(VertexDimension d) { offset_ = static_cast<uint32_t>(d); }
+
+  // The next 32 random bits of the independent stream (PCG32, O'Neill 2014: 64-bit LCG state,
+  // XSH-RR output).
   uint32_t next() {
     const uint64_t old = state_;
     state_ = old * 6364136223846793005ull + inc_;
@@ -42,15 +123,35 @@ class PathSampler {
     return (xorshifted >> rot) | (xorshifted << ((32u - rot) & 31u));
   }
 
-  // Uniform in [0, 1).
-  float uniform() { return static_cast<float>(next() >> 8) * 0x1p-24f; }
-  glm::vec2 uniform2() {
-    const float a = uniform();
-    return {a, uniform()};
+ private:
+  void startPcg(uint64_t seed, uint64_t pixelIndex, uint64_t sampleIndex) {
+    const uint64_t key = mix64(seed ^ mix64(pixelIndex ^ mix64(sampleIndex + 0x51ed27)));
+    inc_ = (mix64(key + 1) << 1) | 1u;
+    state_ = 0;
+    next();
+    state_ += key;
+    next();
   }
 
- private:
-  uint64_t state_ = 0, inc_ = 1;
+  // A request's point: the index of this sample's point in its dimension (the shuffled sample
+  // index) and the hash of (pixel, dimension) whose high bits seed the first coordinate's
+  // scramble (the low bits seed the shuffle).
+  struct Point {
+    uint32_t index;
+    uint64_t hash;
+  };
+  Point nextPoint() {
+    const uint64_t dimension = (uint64_t(vertex_) << 32) | offset_++;
+    const uint64_t h = mix64(pixelKey_ ^ (dimension * 0xd1342543de82ef95ull));
+    if (sampleIndex_ >= samplesPerPixel_) return {sampleIndex_, h};
+    return {sobol::permuteIndex(sampleIndex_, samplesPerPixel_, static_cast<uint32_t>(h)), h};
+  }
+
+  uint64_t state_ = 0, inc_ = 1;  // independent
+  uint64_t pixelKey_ = 0;         // padded-sobol: hash of (seed, pixel)
+  uint32_t sampleIndex_ = 0, samplesPerPixel_ = 1;
+  uint32_t vertex_ = 0, offset_ = 0;  // the next request's dimension
+  bool sobol_ = false;
 };
 
 }  // namespace tessera

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tessera/geometry/subdivision.h"
+#include "tessera/renderer/render/sampler_kind.h"
 #include "tessera/renderer/scene/light_types.h"
 #include "tessera/renderer/scene/material.h"
 #include "tessera/renderer/scene/shape_types.h"
@@ -45,6 +46,7 @@ struct RenderSettings {
   uint64_t seed = 0;
   int threads = 0;      // 0 = all cores
   bool shadows = true;  // false: look-development mode (shadow rays never blocked)
+  SamplerKind sampler = kDefaultSamplerKind;  // "sampler" (render/sampler_kind.h)
 };
 
 struct OutputSettings {

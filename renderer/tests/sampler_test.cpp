@@ -1,0 +1,169 @@
+// The path samplers (render/sampler.h): the padded Sobol sampler's stratification -- a pixel's
+// 2-D points of one dimension form a (0,k,2)-net for spp = 2^k, its 1-D numbers one per
+// interval of width 1/spp --, uniform coverage for other spp (chi-square, fixed seed), the
+// decorrelation of dimensions, and the independent sampler's stream being the plain PCG32 one.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "tessera/renderer/render/sampler.h"
+
+namespace tessera {
+namespace {
+
+// Sample `sample` of `spp` of a pixel, advanced to dimension (vertex of `depth`, `offset`).
+PathSampler samplerAt(uint64_t seed, uint64_t pixel, uint32_t sample, uint32_t spp, int depth,
+                      uint32_t offset) {
+  PathSampler s(SamplerKind::PaddedSobol, seed, pixel, sample, spp);
+  if (depth >= 0) s.beginVertex(depth);
+  for (uint32_t k = 0; k < offset; ++k) (void)s.uniform();
+  return s;
+}
+
+std::vector<glm::vec2> pixelPoints2(uint64_t seed, uint64_t pixel, uint32_t spp, int depth,
+                                    uint32_t offset) {
+  std::vector<glm::vec2> points;
+  for (uint32_t i = 0; i < spp; ++i)
+    points.push_back(samplerAt(seed, pixel, i, spp, depth, offset).uniform2());
+  return points;
+}
+
+// Whether every elementary interval [a 2^-i, (a+1) 2^-i) x [b 2^-(k-i), (b+1) 2^-(k-i)) of
+// area 2^-k, for every split i = 0..k, holds exactly one of the 2^k points.
+bool isZeroNet(const std::vector<glm::vec2>& points, int k) {
+  const int n = 1 << k;
+  for (int i = 0; i <= k; ++i) {
+    std::vector<int> count(static_cast<std::size_t>(n), 0);
+    for (const glm::vec2& p : points) {
+      if (!(p.x >= 0.0f && p.x < 1.0f && p.y >= 0.0f && p.y < 1.0f)) return false;
+      const int a = static_cast<int>(p.x * float(1 << i));
+      const int b = static_cast<int>(p.y * float(1 << (k - i)));
+      ++count[static_cast<std::size_t>((a << (k - i)) | b)];
+    }
+    for (const int c : count)
+      if (c != 1) return false;
+  }
+  return true;
+}
+
+TEST(PaddedSobolSampler, PixelPointsOfADimensionAreAZeroNet) {
+  for (const int k : {0, 1, 2, 4, 6, 8, 10}) {
+    const uint32_t spp = 1u << k;
+    for (const uint64_t pixel : {0ull, 1ull, 77ull, 123456ull}) {
+      // The camera vertex, and dimensions of the first and a deep vertex.
+      for (const auto [depth, offset] : {std::pair{-1, 0u}, std::pair{-1, 1u}, std::pair{0, 0u},
+                                         std::pair{0, 3u}, std::pair{5, 9u}}) {
+        EXPECT_TRUE(isZeroNet(pixelPoints2(3, pixel, spp, depth, offset), k))
+            << "k " << k << " pixel " << pixel << " depth " << depth << " offset " << offset;
+      }
+    }
+  }
+}
+
+TEST(PaddedSobolSampler, OneDimensionalNumbersAreStratified) {
+  for (const int k : {2, 5, 8}) {
+    const uint32_t spp = 1u << k;
+    for (const uint32_t offset : {0u, 1u, 2u, 7u}) {
+      std::vector<int> count(spp, 0);
+      for (uint32_t i = 0; i < spp; ++i) {
+        const float u = samplerAt(11, 42, i, spp, 2, offset).uniform();
+        ASSERT_TRUE(u >= 0.0f && u < 1.0f);
+        ++count[static_cast<std::size_t>(u * float(spp))];
+      }
+      for (const int c : count) EXPECT_EQ(c, 1) << "spp " << spp << " offset " << offset;
+    }
+  }
+}
+
+// Pearson's chi-square of 2-D points pooled over many pixels in a 10 x 10 grid of cells.
+double chiSquare(uint32_t spp, uint64_t seed) {
+  constexpr int kCells = 10, kPixels = 600;
+  std::vector<double> count(kCells * kCells, 0.0);
+  for (uint64_t pixel = 0; pixel < kPixels; ++pixel) {
+    for (const glm::vec2& p : pixelPoints2(seed, pixel, spp, 1, 2))
+      count[static_cast<std::size_t>(int(p.x * kCells) * kCells + int(p.y * kCells))] += 1.0;
+  }
+  const double expected = double(kPixels) * spp / (kCells * kCells);
+  double chi2 = 0.0;
+  for (const double c : count) chi2 += (c - expected) * (c - expected) / expected;
+  return chi2;
+}
+
+// With spp not a power of two the points are a prefix of the sequence in a shuffled order:
+// still uniform on [0,1)^2. 99 degrees of freedom: the 0.999 quantile is 148.2 (independent
+// uniform points exceed it once in a thousand seeds; stratified ones spread more evenly).
+TEST(PaddedSobolSampler, NonPowerOfTwoSppCoversTheSquareUniformly) {
+  for (const uint32_t spp : {1u, 3u, 12u, 100u}) {
+    const double chi2 = chiSquare(spp, 7);
+    EXPECT_LT(chi2, 148.2) << "spp " << spp;
+  }
+}
+
+// Two dimensions of one pixel are shuffled independently: the correlation of their numbers over
+// the pixel's samples is that of independent ones, with standard error 1 / sqrt(spp).
+TEST(PaddedSobolSampler, DimensionsAreUncorrelated) {
+  constexpr uint32_t kSpp = 1024;
+  for (const uint32_t other : {1u, 2u, 5u}) {
+    double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+    for (uint32_t i = 0; i < kSpp; ++i) {
+      PathSampler s = samplerAt(5, 9, i, kSpp, 0, 0);
+      const double a = s.uniform();
+      for (uint32_t k = 1; k < other; ++k) (void)s.uniform();
+      const double b = s.uniform();
+      sa += a, sb += b, saa += a * a, sbb += b * b, sab += a * b;
+    }
+    const double n = kSpp;
+    const double r = (sab - sa * sb / n) / std::sqrt((saa - sa * sa / n) * (sbb - sb * sb / n));
+    EXPECT_LT(std::abs(r), 4.0 / std::sqrt(n)) << "dimensions 0 and " << other;
+  }
+}
+
+// Vertices restart the dimension numbering: the first request of a vertex does not depend on
+// how many numbers the vertex before it drew.
+TEST(PaddedSobolSampler, BeginVertexFixesTheDimension) {
+  PathSampler a(SamplerKind::PaddedSobol, 1, 2, 3, 16), b = a;
+  (void)a.uniform2();
+  for (int k = 0; k < 9; ++k) (void)b.uniform();
+  a.beginVertex(1);
+  b.beginVertex(1);
+  EXPECT_EQ(a.uniform(), b.uniform());
+  a.seek(VertexDimension::Bsdf);
+  b.uniform2();
+  EXPECT_EQ(a.uniform(), b.uniform());
+}
+
+TEST(PaddedSobolSampler, PixelsAndSeedsGetDifferentScrambles) {
+  const glm::vec2 p = samplerAt(0, 0, 0, 16, -1, 0).uniform2();
+  EXPECT_NE(p, samplerAt(0, 1, 0, 16, -1, 0).uniform2());
+  EXPECT_NE(p, samplerAt(1, 0, 0, 16, -1, 0).uniform2());
+}
+
+TEST(PaddedSobolSampler, PermuteIndexIsAPermutation) {
+  for (const uint32_t n : {1u, 2u, 3u, 7u, 16u, 100u, 384u, 1000u, 4096u}) {
+    for (const uint32_t seed : {0u, 1u, 0x9e3779b9u, 0xffffffffu}) {
+      std::vector<int> hits(n, 0);
+      for (uint32_t i = 0; i < n; ++i) {
+        const uint32_t p = sobol::permuteIndex(i, n, seed);
+        ASSERT_LT(p, n);
+        ++hits[p];
+      }
+      for (const int h : hits) EXPECT_EQ(h, 1) << "n " << n << " seed " << seed;
+    }
+  }
+}
+
+// The independent kind is the PCG32 stream of (seed, pixel, sample), untouched by the dimension
+// bookkeeping.
+TEST(IndependentSampler, IsThePlainStream) {
+  PathSampler plain(4, 5, 6);
+  PathSampler kind(SamplerKind::Independent, 4, 5, 6, 16);
+  for (int k = 0; k < 20; ++k) {
+    kind.beginVertex(k);
+    kind.seek(VertexDimension::Shading);
+    EXPECT_EQ(plain.uniform(), kind.uniform());
+  }
+}
+
+}  // namespace
+}  // namespace tessera
