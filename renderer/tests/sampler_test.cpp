@@ -52,8 +52,8 @@ TEST(PaddedSobolSampler, PixelPointsOfADimensionAreAZeroNet) {
     const uint32_t spp = 1u << k;
     for (const uint64_t pixel : {0ull, 1ull, 77ull, 123456ull}) {
       // The camera vertex, and dimensions of the first and a deep vertex.
-      for (const auto [depth, offset] : {std::pair{-1, 0u}, std::pair{-1, 1u}, std::pair{0, 0u},
-                                         std::pair{0, 3u}, std::pair{5, 9u}}) {
+      for (const auto& [depth, offset] : {std::pair{-1, 0u}, std::pair{-1, 1u}, std::pair{0, 0u},
+                                          std::pair{0, 3u}, std::pair{5, 9u}}) {
         EXPECT_TRUE(isZeroNet(pixelPoints2(3, pixel, spp, depth, offset), k))
             << "k " << k << " pixel " << pixel << " depth " << depth << " offset " << offset;
       }
