@@ -87,7 +87,7 @@ def curve_table(args):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
+    parser = argparse.ArgumentParser(description="RMSE of the two path samplers.")
     parser.add_argument("--tessera", default=os.path.join(ROOT, "build", "bin", "tessera"))
     parser.add_argument("--out", default="/tmp/tessera-sampler-error")
     parser.add_argument("--scale", type=int, default=4,
