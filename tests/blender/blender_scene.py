@@ -48,6 +48,18 @@ def diffuse_material(name, colour):
     return material
 
 
+def vertex_colour_material(name, attribute):
+    """A Diffuse BSDF whose colour is the mesh's colour attribute `attribute` (Tessera: the
+    vertex colour multiplying base_color, written to the .glb only for such materials)."""
+    material = diffuse_material(name, (1.0, 1.0, 1.0))
+    nodes = material.node_tree.nodes
+    colour = nodes.new("ShaderNodeVertexColor")
+    colour.layer_name = attribute
+    diffuse = next(n for n in nodes if n.bl_idname == "ShaderNodeBsdfDiffuse")
+    material.node_tree.links.new(colour.outputs["Color"], diffuse.inputs["Color"])
+    return material
+
+
 def add_camera(location=(0.0, -6.0, 2.0), target=(0.0, 0.0, 0.5), lens=35.0):
     import mathutils
     data = bpy.data.cameras.new("camera")

@@ -30,7 +30,7 @@ def build_scene():
     bs.add_mesh_object("floor", bs.plane_mesh("floor", 12), grey)
 
     cube = bs.cube_mesh("cube", 1.0)
-    cube.materials.append(grey)
+    cube.materials.append(bs.vertex_colour_material("tinted", "tint"))
     cube.materials.append(red)
     for polygon in cube.polygons:
         polygon.material_index = polygon.index % 2

@@ -21,7 +21,7 @@ def main():
     grey = bs.diffuse_material("grey", (0.8, 0.8, 0.8))
     bs.add_mesh_object("floor", bs.plane_mesh("floor", 30), grey)
     cube = bs.cube_mesh("cube", 0.8)
-    cube.materials.append(grey)
+    cube.materials.append(bs.vertex_colour_material("tinted", "tint"))
     colours = cube.color_attributes.new("tint", "FLOAT_COLOR", "CORNER")
     for polygon in cube.polygons:
         hue = polygon.index / 6.0
