@@ -22,6 +22,7 @@ add_library(tessera_geometry STATIC
   src/polygon_triangulation.cpp
   src/shapes.cpp
   src/subdivision.cpp
+  src/subdivision_budget.cpp
   src/subdivision_topology.cpp
 )
 add_library(tessera::geometry ALIAS tessera_geometry)

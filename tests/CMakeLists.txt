@@ -53,3 +53,5 @@ tessera_add_test(gltf_normal_map_render_test LABELS gltf SOURCES gltf_normal_map
 tessera_add_test(hardening_signals_test LABELS scene-errors hardening
   SOURCES hardening_signals_test.cpp
   LIBS tessera_test_support tessera::cli OpenImageIO::OpenImageIO)
+tessera_add_test(hardening_output_test LABELS scene-errors hardening
+  SOURCES hardening_output_test.cpp LIBS tessera_test_support)

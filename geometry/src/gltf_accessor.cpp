@@ -1,3 +1,5 @@
+// glTF accessors decoded into doubles, every range checked before anything is allocated, and
+// the checks a primitive's vertex attributes and indices must pass (see gltf_accessor.h).
 #include "gltf_accessor.h"
 
 #include "tessera/core/error.h"
@@ -316,6 +318,52 @@ bool positionsAllZero(const tinygltf::Model& model, const tinygltf::Primitive& p
   if (index < 0 || static_cast<size_t>(index) >= model.accessors.size()) return false;
   const tinygltf::Accessor& accessor = model.accessors[static_cast<size_t>(index)];
   return accessor.bufferView < 0 && !accessor.sparse.isSparse && accessor.count > 0;
+}
+
+std::optional<AccessorData> readAttribute(const tinygltf::Model& model,
+                                          const tinygltf::Primitive& prim, const char* name,
+                                          int minWidth, int maxWidth, size_t vertexCount,
+                                          const std::string& context) {
+  const auto it = prim.attributes.find(name);
+  if (it == prim.attributes.end()) return std::nullopt;
+  AccessorData data = readAccessor(model, it->second, context + " " + name);
+  if (data.components < minWidth || data.components > maxWidth) {
+    throw InputError(context + ": " + name + " has " + std::to_string(data.components) +
+                     " components per element");
+  }
+  if (vertexCount != 0 && data.count != vertexCount) {
+    throw InputError(context + ": " + name + " has " + std::to_string(data.count) +
+                     " elements but POSITION has " + std::to_string(vertexCount));
+  }
+  return data;
+}
+
+std::vector<uint32_t> readIndices(const tinygltf::Model& model, const tinygltf::Primitive& prim,
+                                  size_t vertexCount, const std::string& context) {
+  std::vector<uint32_t> indices;
+  if (prim.indices < 0) {
+    indices.resize(vertexCount);
+    for (size_t i = 0; i < vertexCount; ++i) indices[i] = static_cast<uint32_t>(i);
+    return indices;
+  }
+  const AccessorData data = readAccessor(model, prim.indices, context + " indices");
+  const int type = data.componentType;
+  if (data.components != 1 || (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                               type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                               type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
+    throw InputError(context + ": indices must be scalar unsigned 8/16/32-bit integers");
+  }
+  indices.reserve(data.count);
+  for (size_t i = 0; i < data.count; ++i) {
+    const double v = data.values[i];
+    if (v >= static_cast<double>(vertexCount)) {
+      throw InputError(context + ": index " + std::to_string(i) + " is " +
+                       std::to_string(static_cast<uint64_t>(v)) + " but the primitive has " +
+                       std::to_string(vertexCount) + " vertices");
+    }
+    indices.push_back(static_cast<uint32_t>(v));
+  }
+  return indices;
 }
 
 }  // namespace tessera::geometry_detail

@@ -1,5 +1,6 @@
 // Internal: decoding glTF accessors (dense, strided, sparse) into doubles with bounds checks,
-// and the memory estimate of a primitive made of them.
+// the checks on a primitive's attributes and indices, and the memory estimate of a primitive
+// made of them.
 // Not part of the public geometry interface.
 #pragma once
 
@@ -7,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,5 +49,19 @@ PrimitiveCost primitiveCost(const tinygltf::Model& model, const tinygltf::Primit
 // True if the primitive's POSITION accessor has neither a buffer view nor sparse values: every
 // vertex would be at the origin (the spec's zeros), so nothing could be rendered.
 bool positionsAllZero(const tinygltf::Model& model, const tinygltf::Primitive& prim);
+
+// Reads the primitive's vertex attribute `name` (nullopt when it has none), requiring
+// `minWidth`..`maxWidth` components per element and, if `vertexCount` is not 0, that many
+// elements. Throws InputError prefixed with `context` otherwise (and as readAccessor does).
+std::optional<AccessorData> readAttribute(const tinygltf::Model& model,
+                                          const tinygltf::Primitive& prim, const char* name,
+                                          int minWidth, int maxWidth, size_t vertexCount,
+                                          const std::string& context);
+
+// The primitive's vertex indices: its index accessor (scalar unsigned 8/16/32-bit integers,
+// each below `vertexCount`), or 0..vertexCount-1 without one. Throws InputError prefixed with
+// `context` for another type or an index out of range.
+std::vector<uint32_t> readIndices(const tinygltf::Model& model, const tinygltf::Primitive& prim,
+                                  size_t vertexCount, const std::string& context);
 
 }  // namespace tessera::geometry_detail

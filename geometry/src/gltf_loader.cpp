@@ -32,7 +32,8 @@ using geometry_detail::localTransform;
 using geometry_detail::positionsAllZero;
 using geometry_detail::PrimitiveCost;
 using geometry_detail::primitiveCost;
-using geometry_detail::readAccessor;
+using geometry_detail::readAttribute;
+using geometry_detail::readIndices;
 using geometry_detail::reportWarnings;
 
 // Image callback: pixels are never decoded here (the texturing library does it). An embedded
@@ -136,25 +137,6 @@ tinygltf::Model parseGltf(const std::string& path, std::vector<std::string>* war
   return model;
 }
 
-// Reads an optional vertex attribute; checks its element width and count.
-std::optional<AccessorData> readAttribute(const tinygltf::Model& model,
-                                          const tinygltf::Primitive& prim, const char* name,
-                                          int minWidth, int maxWidth, size_t vertexCount,
-                                          const std::string& context) {
-  const auto it = prim.attributes.find(name);
-  if (it == prim.attributes.end()) return std::nullopt;
-  AccessorData data = readAccessor(model, it->second, context + " " + name);
-  if (data.components < minWidth || data.components > maxWidth) {
-    throw InputError(context + ": " + name + " has " + std::to_string(data.components) +
-                     " components per element");
-  }
-  if (vertexCount != 0 && data.count != vertexCount) {
-    throw InputError(context + ": " + name + " has " + std::to_string(data.count) +
-                     " elements but POSITION has " + std::to_string(vertexCount));
-  }
-  return data;
-}
-
 // Copies POSITION, NORMAL, TEXCOORD_0, TEXCOORD_1, COLOR_0 and TANGENT into `mesh` (TANGENT
 // only with NORMAL: its w is relative to the vertex normal).
 void readVertices(const tinygltf::Model& model, const tinygltf::Primitive& prim,
@@ -178,35 +160,6 @@ void readVertices(const tinygltf::Model& model, const tinygltf::Primitive& prim,
                                  tangent->at(i, 3) < 0.0f ? -1.0f : 1.0f);
     }
   }
-}
-
-// The primitive's vertex indices (its index accessor, or 0..n-1), range-checked.
-std::vector<uint32_t> readIndices(const tinygltf::Model& model, const tinygltf::Primitive& prim,
-                                  size_t vertexCount, const std::string& context) {
-  std::vector<uint32_t> indices;
-  if (prim.indices < 0) {
-    indices.resize(vertexCount);
-    for (size_t i = 0; i < vertexCount; ++i) indices[i] = static_cast<uint32_t>(i);
-    return indices;
-  }
-  const AccessorData data = readAccessor(model, prim.indices, context + " indices");
-  const int type = data.componentType;
-  if (data.components != 1 || (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-                               type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-                               type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
-    throw InputError(context + ": indices must be scalar unsigned 8/16/32-bit integers");
-  }
-  indices.reserve(data.count);
-  for (size_t i = 0; i < data.count; ++i) {
-    const double v = data.values[i];
-    if (v >= static_cast<double>(vertexCount)) {
-      throw InputError(context + ": index " + std::to_string(i) + " is " +
-                       std::to_string(static_cast<uint64_t>(v)) + " but the primitive has " +
-                       std::to_string(vertexCount) + " vertices");
-    }
-    indices.push_back(static_cast<uint32_t>(v));
-  }
-  return indices;
 }
 
 // Turns an index list into triangles according to the primitive mode (spec section 3.7.2.1).

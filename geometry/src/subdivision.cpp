@@ -2,7 +2,8 @@
 //
 // Algorithm:
 //  1. validate the control mesh and options; build OpenSubdiv's topology (Far);
-//  2. one rate per control edge (uniform or adaptive), scaled down to meet the triangle budget;
+//  2. one rate per control edge (uniform or adaptive), scaled down to meet the triangle budget
+//     (subdivision_topology.cpp, subdivision_budget.cpp);
 //  3. per face: Bfr limit surfaces (vertex, face-varying UV, colour) and a Bfr tessellation
 //     pattern from the face's edge rates; corner and edge points are evaluated by the first
 //     face that reaches them and shared by the others (copies with other UVs at UV seams);
@@ -30,6 +31,9 @@ namespace Far = OpenSubdiv::Far;
 using Surface = Bfr::Surface<float>;
 constexpr uint32_t kNone = ~0u;
 constexpr uint32_t kMaxSubdividedFaceVertices = 256;
+using subdivision_detail::faceRates;
+using subdivision_detail::Inventory;
+using subdivision_detail::makePattern;
 
 // Step 1: option checks that do not need the topology.
 void validateOptions(const ControlMesh& mesh, const SubdivisionDesc& desc,
@@ -75,101 +79,6 @@ void validateOptions(const ControlMesh& mesh, const SubdivisionDesc& desc,
       }
     }
   }
-}
-
-// Rates of one face's edges, in face-edge order.
-void faceRates(const Far::TopologyLevel& level, int face, const std::vector<int>& edgeRates,
-               std::vector<int>& rates) {
-  const auto fe = level.GetFaceEdges(face);
-  rates.resize(size_t(fe.size()));
-  for (int i = 0; i < fe.size(); ++i) rates[size_t(i)] = edgeRates[size_t(fe[i])];
-}
-
-Bfr::Tessellation makePattern(const Bfr::Parameterization& param, const std::vector<int>& rates) {
-  return Bfr::Tessellation(param, int(rates.size()), rates.data(),
-                           Bfr::Tessellation::Options().SetFacetSize(3));
-}
-
-struct Inventory {
-  size_t triangles = 0, interiorPoints = 0;
-};
-
-// Step 2: triangles and interior points the current rates produce.
-Inventory countPatterns(const Bfr::SurfaceFactory& factory, const Far::TopologyLevel& level,
-                        const std::vector<int>& edgeRates) {
-  Inventory inv;
-  std::vector<int> rates;
-  for (int f = 0; f < level.GetNumFaces(); ++f) {
-    if (!factory.FaceHasLimitSurface(f)) continue;
-    faceRates(level, f, edgeRates, rates);
-    const Bfr::Tessellation pattern = makePattern(factory.GetFaceParameterization(f), rates);
-    inv.triangles += size_t(pattern.GetNumFacets());
-    inv.interiorPoints += size_t(pattern.GetNumInteriorCoords());
-  }
-  return inv;
-}
-
-// Step 2: scales the rates down (never below 1) until the budget holds.
-Inventory applyBudget(const Bfr::SurfaceFactory& factory, const Far::TopologyLevel& level,
-                      size_t budget, std::vector<int>& edgeRates, bool& limited,
-                      const std::string& what) {
-  Inventory inv = countPatterns(factory, level, edgeRates);
-  for (int iteration = 0; inv.triangles > budget; ++iteration) {
-    const bool allOne =
-        std::all_of(edgeRates.begin(), edgeRates.end(), [](int r) { return r == 1; });
-    if (allOne || iteration == 32) {
-      throw InputError(what + ".subdivision: the triangle budget (" + std::to_string(budget) +
-                       ") is too small for this control mesh (" + std::to_string(inv.triangles) +
-                       " triangles at the lowest rate)");
-    }
-    const double s = std::sqrt(double(budget) / double(inv.triangles)) * 0.98;
-    for (int& r : edgeRates) r = std::max(1, int(double(r) * s));
-    limited = true;
-    inv = countPatterns(factory, level, edgeRates);
-  }
-  return inv;
-}
-
-// Step 2: the memory the output and its construction take, known exactly before any of it is
-// allocated: per vertex position, normal, UV and colour, and as much again while normals are
-// rebuilt and boundary points shared; per triangle its indices and material.
-uint64_t tessellationBytes(size_t vertices, size_t triangles) {
-  constexpr uint64_t kBytesPerVertex = 2 * (12 + 12 + 8 + 12);
-  constexpr uint64_t kBytesPerTriangle = 12 + 4;
-  return addBytes(multiplyBytes(vertices, kBytesPerVertex),
-                  multiplyBytes(triangles, kBytesPerTriangle));
-}
-
-// Step 2: extra vertices the UV seams will need (a copy per further UV value at a point), so
-// the output can be reserved exactly and never reallocates (no 2x memory peak).
-size_t countSeamCopies(const Bfr::SurfaceFactory& factory, const Far::TopologyLevel& level,
-                       const std::vector<int>& edgeRates) {
-  if (level.GetNumFVarChannels() == 0) return 0;
-  size_t copies = 0;
-  std::unordered_map<uint64_t, char> cornerValues;
-  std::vector<uint8_t> vertexSeen(size_t(level.GetNumVertices()), 0);
-  std::vector<std::pair<int, int>> edgeValues(size_t(level.GetNumEdges()), {-1, -1});
-  for (int f = 0; f < level.GetNumFaces(); ++f) {
-    if (!factory.FaceHasLimitSurface(f)) continue;
-    const auto fv = level.GetFaceVertices(f);
-    const auto fe = level.GetFaceEdges(f);
-    const auto fvv = level.GetFaceFVarValues(f, 0);
-    for (int i = 0; i < fv.size(); ++i) {
-      const bool newPair =
-          cornerValues.try_emplace((uint64_t(uint32_t(fv[i])) << 32) | uint32_t(fvv[i]), 0).second;
-      if (newPair && vertexSeen[size_t(fv[i])]) ++copies;
-      vertexSeen[size_t(fv[i])] = 1;
-      const int e = fe[i];
-      std::pair<int, int> ends{fvv[i], fvv[(i + 1) % fv.size()]};
-      if (level.GetEdgeVertices(e)[0] != fv[i]) std::swap(ends.first, ends.second);
-      if (edgeValues[size_t(e)].first < 0) {
-        edgeValues[size_t(e)] = ends;
-      } else if (edgeValues[size_t(e)] != ends) {
-        copies += size_t(edgeRates[size_t(e)] - 1);
-      }
-    }
-  }
-  return copies;
 }
 
 // Step 3: the per-face state and the shared-point bookkeeping of the whole mesh.
@@ -469,11 +378,12 @@ TriangleMesh tessellate(const ControlMesh& mesh, const glm::mat4& objectToWorld,
   if (mesh.hasUvs()) factoryOptions.SetDefaultFVarID(0);
   const Bfr::RefinerSurfaceFactory<> factory(*refiner, factoryOptions);
   bool limited = false;
-  const Inventory inv = applyBudget(factory, level, desc.triangleBudget, edgeRates, limited, what);
+  const Inventory inv = subdivision_detail::applyBudget(factory, level, desc.triangleBudget,
+                                                        edgeRates, limited, what);
   size_t vertices = mesh.positions.size() + inv.interiorPoints;
   for (int r : edgeRates) vertices += size_t(r - 1);
-  vertices += countSeamCopies(factory, level, edgeRates);
-  requireMemory(tessellationBytes(vertices, inv.triangles),
+  vertices += subdivision_detail::countSeamCopies(factory, level, edgeRates);
+  requireMemory(subdivision_detail::tessellationBytes(vertices, inv.triangles),
                 what + ".subdivision: the tessellation (" + std::to_string(inv.triangles) +
                     " triangles, " + std::to_string(vertices) + " vertices)");
   TriangleMesh out;

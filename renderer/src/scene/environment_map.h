@@ -1,4 +1,4 @@
-// The environment map of an "environment" light as the scene keeps it (scene_builder.cpp).
+// The environment map of an "environment" light as the scene keeps it (scene_textures.cpp).
 #pragma once
 
 #include <memory>

@@ -1,7 +1,7 @@
 // Builds the renderable Scene from a SceneDesc: loads and tessellates shapes, loads or
-// rasterises textures, resolves names, and maps emissive triangles to area-light indices.
+// rasterises textures (scene_textures.cpp), resolves names, and maps emissive triangles to
+// area-light indices.
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -25,8 +25,8 @@
 #include "tessera/renderer/scene/scene.h"
 #include "tessera/renderer/scene/scene_limits.h"
 
-#include "environment_map.h"
 #include "material_import.h"
+#include "scene_textures.h"
 
 namespace tessera {
 
@@ -37,25 +37,6 @@ namespace {
 bool fileExists(const std::string& path) {
   std::error_code ec;
   return std::filesystem::exists(path, ec);
-}
-
-// Rasterises a procedural checkerboard into a texture (type "checker").
-std::shared_ptr<const tex::Texture> makeChecker(const CheckerTexture& t, tex::TextureDesc desc) {
-  const int n = t.resolution;
-  tex::checkImageSize(n, n, 3, 0, desc, "the checker");  // before its pixels are allocated
-  std::vector<float> pixels(static_cast<std::size_t>(n) * n * 3);
-  for (int y = 0; y < n; ++y) {
-    for (int x = 0; x < n; ++x) {
-      const int cx = x * t.checks / n, cy = y * t.checks / n;
-      const glm::vec3 c = ((cx + cy) & 1) ? t.color1 : t.color0;
-      float* p = &pixels[(static_cast<std::size_t>(y) * n + x) * 3];
-      p[0] = c.x;
-      p[1] = c.y;
-      p[2] = c.z;
-    }
-  }
-  desc.colorSpace = tex::ColorSpace::Linear;
-  return tex::Texture::fromPixels(n, n, 3, pixels.data(), desc);
 }
 
 // Reverses triangle winding and shading normals; tangents keep their bitangent (image up) on
@@ -100,33 +81,13 @@ class Builder {
     return f;
   }
 
+  // Where this scene's images are accounted (their budget, load time and error messages).
+  scene_detail::ImageLoadContext images() {
+    return {desc_.fileName, textureMemory_, scene_.textureLoadSeconds};
+  }
+
   int addTexture(const TextureDecl& t) {
-    SceneTexture st;
-    st.name = t.name;
-    st.filter = filterFor(t.filter);
-    tex::prepareFilter(st.filter);  // weight maps are built now, never while rendering
-    tex::TextureDesc desc = t.desc;
-    desc.maxBytes = textureMemory_.budget();
-    const bool checker = std::holds_alternative<CheckerTexture>(t.source);
-    st.source = checker ? "checker" : std::get<ImageTexture>(t.source).file;
-    const auto start = std::chrono::steady_clock::now();
-    try {
-      st.image =
-          std::visit(Overloaded{[&](const ImageTexture& image) {
-                                  desc.colorSpace = image.colorSpace;
-                                  return tex::loadTexture(image.file, desc);
-                                },
-                                [&](const CheckerTexture& c) { return makeChecker(c, desc); }},
-                     t.source);
-    } catch (const tex::TextureMemoryError& e) {
-      fail(t.jsonPath + (checker ? ".resolution" : ".file"),
-           e.what() + textureMemory_.explanation());
-    } catch (const tex::TextureError& e) {
-      fail(t.jsonPath + ".file", e.what());
-    }
-    scene_.textureLoadSeconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    textureMemory_.add(*st.image);
+    SceneTexture st = scene_detail::loadDeclaredTexture(t, filterFor(t.filter), images());
     textureIndex_[t.name] = static_cast<int>(scene_.textures.size());
     scene_.textures.push_back(std::move(st));
     return textureIndex_[t.name];
@@ -429,25 +390,9 @@ class Builder {
 
   void addLight(const LightDecl& l) {
     const auto* environment = std::get_if<EnvironmentLightDesc>(&l.kind);
-    if (environment && !environment->file.empty()) {
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        tex::TextureDesc d;
-        d.colorSpace = tex::ColorSpace::Linear;
-        d.wrapU = tex::WrapMode::Repeat;
-        d.wrapV = tex::WrapMode::Clamp;
-        d.maxBytes = textureMemory_.budget();
-        scene_.environmentMap =
-            withoutNegativeRadiance(tex::loadTexture(environment->file, d), environment->file);
-      } catch (const tex::TextureMemoryError& e) {
-        fail(l.jsonPath + ".file", e.what() + textureMemory_.explanation());
-      } catch (const tex::TextureError& e) {
-        fail(l.jsonPath + ".file", e.what());
-      }
-      scene_.textureLoadSeconds +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      textureMemory_.add(*scene_.environmentMap);
-    }
+    if (environment && !environment->file.empty())
+      scene_.environmentMap =
+          scene_detail::loadEnvironmentMap(environment->file, l.jsonPath, images());
     scene_.lights.push_back(l);
   }
 

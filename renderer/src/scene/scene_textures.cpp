@@ -1,0 +1,102 @@
+// The images a scene file names, loaded for the scene builder (see scene_textures.h): image
+// files through the texturing library, procedural checkers rasterised, each timed and counted
+// against the images' memory budget.
+#include "scene_textures.h"
+
+#include <chrono>
+
+#include "environment_map.h"
+#include "tessera/core/error.h"
+#include "tessera/renderer/scene/json_reader.h"
+#include "tessera/renderer/scene/kind_table.h"
+
+namespace tessera::scene_detail {
+
+namespace {
+
+[[noreturn]] void fail(const ImageLoadContext& context, const std::string& path,
+                       const std::string& message) {
+  throw InputError(context.sceneFile + ": " + pathForMessage(path) + ": " + message);
+}
+
+// The image `load(budget)` returns, timed into the context's load seconds and added to its
+// memory. A texturing error becomes an InputError at `filePath`, or at `budgetPath` (with where
+// the budget came from) when the image would exceed the budget.
+template <class Load>
+std::shared_ptr<const tex::Texture> loadImage(const Load& load, const std::string& filePath,
+                                              const std::string& budgetPath,
+                                              const ImageLoadContext& context) {
+  std::shared_ptr<const tex::Texture> image;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    image = load(context.memory.budget());
+  } catch (const tex::TextureMemoryError& e) {
+    fail(context, budgetPath, e.what() + context.memory.explanation());
+  } catch (const tex::TextureError& e) {
+    fail(context, filePath, e.what());
+  }
+  context.loadSeconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  context.memory.add(*image);
+  return image;
+}
+
+// Rasterises a procedural checkerboard into a texture (type "checker").
+std::shared_ptr<const tex::Texture> makeChecker(const CheckerTexture& t, tex::TextureDesc desc) {
+  const int n = t.resolution;
+  tex::checkImageSize(n, n, 3, 0, desc, "the checker");  // before its pixels are allocated
+  std::vector<float> pixels(static_cast<std::size_t>(n) * n * 3);
+  for (int y = 0; y < n; ++y) {
+    for (int x = 0; x < n; ++x) {
+      const int cx = x * t.checks / n, cy = y * t.checks / n;
+      const glm::vec3 c = ((cx + cy) & 1) ? t.color1 : t.color0;
+      float* p = &pixels[(static_cast<std::size_t>(y) * n + x) * 3];
+      p[0] = c.x;
+      p[1] = c.y;
+      p[2] = c.z;
+    }
+  }
+  desc.colorSpace = tex::ColorSpace::Linear;
+  return tex::Texture::fromPixels(n, n, 3, pixels.data(), desc);
+}
+
+}  // namespace
+
+SceneTexture loadDeclaredTexture(const TextureDecl& t, tex::FilterOptions filter,
+                                 const ImageLoadContext& context) {
+  SceneTexture st;
+  st.name = t.name;
+  st.filter = filter;
+  tex::prepareFilter(st.filter);
+  const bool checker = std::holds_alternative<CheckerTexture>(t.source);
+  st.source = checker ? "checker" : std::get<ImageTexture>(t.source).file;
+  const auto load = [&](std::size_t budget) {
+    tex::TextureDesc desc = t.desc;
+    desc.maxBytes = budget;
+    return std::visit(Overloaded{[&](const ImageTexture& image) {
+                                   desc.colorSpace = image.colorSpace;
+                                   return tex::loadTexture(image.file, desc);
+                                 },
+                                 [&](const CheckerTexture& c) { return makeChecker(c, desc); }},
+                      t.source);
+  };
+  st.image = loadImage(load, t.jsonPath + ".file", t.jsonPath + (checker ? ".resolution" : ".file"),
+                       context);
+  return st;
+}
+
+std::shared_ptr<const tex::Texture> loadEnvironmentMap(const std::string& file,
+                                                       const std::string& jsonPath,
+                                                       const ImageLoadContext& context) {
+  const auto load = [&](std::size_t budget) {
+    tex::TextureDesc d;
+    d.colorSpace = tex::ColorSpace::Linear;
+    d.wrapU = tex::WrapMode::Repeat;
+    d.wrapV = tex::WrapMode::Clamp;
+    d.maxBytes = budget;
+    return withoutNegativeRadiance(tex::loadTexture(file, d), file);
+  };
+  return loadImage(load, jsonPath + ".file", jsonPath + ".file", context);
+}
+
+}  // namespace tessera::scene_detail
