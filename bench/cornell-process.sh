@@ -10,14 +10,7 @@
 # Usage: bench/cornell-process.sh [REPEATS]   (default 3)
 #   e.g. CONFIGS="256 16 1;256 16 2" bench/cornell-process.sh 5; TESSERA=path/to/tessera
 set -euo pipefail
-cd "$(dirname "$0")/.."
-REPEATS=${1:-3}
-TESSERA=${TESSERA:-build/bin/tessera}
-ECS=/usr/share/doc/embree3/models/cornell_box.ecs
-OUT=$(mktemp -d)
-trap 'rm -rf "$OUT"' EXIT
-[ -x "$TESSERA" ] || { echo "build first: make build" >&2; exit 2; }
-command -v pathtracer >/dev/null || { echo "pathtracer missing: apt-get install embree-tools" >&2; exit 2; }
+source "$(dirname "$0")/cornell-setup.sh" "$@"
 [ -x /usr/bin/time ] || { echo "/usr/bin/time missing: apt-get install time" >&2; exit 2; }
 
 # One-thread runs are pinned to one core, as in bench/cornell.sh (this VM's cores differ in

@@ -5,14 +5,7 @@
 # 1 -> N thread speed-ups.
 # Usage: bench/cornell.sh [REPEATS]   (default 3; medians are reported)
 set -euo pipefail
-cd "$(dirname "$0")/.."
-REPEATS=${1:-3}
-TESSERA=${TESSERA:-build/bin/tessera}
-ECS=/usr/share/doc/embree3/models/cornell_box.ecs
-OUT=$(mktemp -d)
-trap 'rm -rf "$OUT"' EXIT
-[ -x "$TESSERA" ] || { echo "build first: make build" >&2; exit 2; }
-command -v pathtracer >/dev/null || { echo "pathtracer missing: apt-get install embree-tools" >&2; exit 2; }
+source "$(dirname "$0")/cornell-setup.sh" "$@"
 NPROC=$(nproc)
 PATHS=$((512 * 512 * 64))
 

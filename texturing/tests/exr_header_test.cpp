@@ -9,15 +9,14 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iterator>
 #include <string>
 #include <vector>
 
+#include "refusal_checks.h"
 #include "tessera/texturing/texture.h"
 #include "test_support.h"
 
@@ -26,6 +25,7 @@ namespace {
 
 namespace OIIO = OIIO_NAMESPACE;
 using Bytes = std::vector<unsigned char>;
+using testing::expectRefused;
 using testing::TempDir;
 
 constexpr std::size_t kHeaderStart = 8;  // magic number, version and flags
@@ -103,21 +103,6 @@ Bytes attribute(const std::string& name, const std::string& type, std::int32_t s
 Bytes withAttributeFirst(Bytes exr, const Bytes& inserted) {
   exr.insert(exr.begin() + kHeaderStart, inserted.begin(), inserted.end());
   return exr;
-}
-
-// Expects `load` to throw a TextureError naming `name` and containing `expected`, within 2 s.
-void expectRefused(const std::function<void()>& load, const std::string& name,
-                   const std::string& expected) {
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    load();
-    ADD_FAILURE() << "expected a TextureError";
-  } catch (const TextureError& e) {
-    const std::string message = e.what();
-    EXPECT_EQ(message.rfind(name + ": ", 0), 0u) << message;
-    EXPECT_NE(message.find(expected), std::string::npos) << message;
-  }
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
 }
 
 // Expects both the bytes and a file of them to be refused with `expected`.

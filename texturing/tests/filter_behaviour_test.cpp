@@ -2,7 +2,6 @@
 // levels 0 and 1), the anisotropy clamp, and the degenerate-footprint rules.
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -201,22 +200,8 @@ TEST(DegenerateFootprints, RandomBitPatternsNeverCrashOrReturnNaN) {
   // Seeded garbage: denormals, huge values, NaN payloads, infinities, negative zero...
   auto t = noiseTexture(WrapMode::Mirror, WrapMode::Black, 37, 19);
   std::mt19937 rng(1234);
-  auto garbage = [&]() {
-    switch (rng() % 6) {
-      case 0:
-        return std::bit_cast<float>(static_cast<std::uint32_t>(rng()));
-      case 1:
-        return static_cast<float>(rng() % 2001) / 1000.0f - 1.0f;
-      case 2:
-        return std::ldexp(1.0f, static_cast<int>(rng() % 300) - 150);
-      case 3:
-        return -std::ldexp(1.0f, static_cast<int>(rng() % 300) - 150);
-      case 4:
-        return 0.0f;
-      default:
-        return 1e-3f * static_cast<float>(rng() % 100);
-    }
-  };
+  auto garbage = [&] { return testing::garbageFloat(rng); };
+
   FilterOptions o;
   for (int i = 0; i < 3000; ++i) {
     const Footprint fp{garbage(), garbage(), garbage(), garbage(), garbage(), garbage()};

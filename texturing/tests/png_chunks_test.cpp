@@ -6,11 +6,11 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <iterator>
 
+#include "refusal_checks.h"
 #include "tessera/texturing/texture.h"
 #include "test_support.h"
 
@@ -54,18 +54,7 @@ std::vector<unsigned char> withClaimedTextChunk(std::vector<unsigned char> png,
 }
 
 void expectCorruptChunkError(const std::function<void()>& load, const std::string& name) {
-  const auto start = std::chrono::steady_clock::now();
-  try {
-    load();
-    ADD_FAILURE() << "expected a TextureError";
-  } catch (const TextureError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find(name), std::string::npos) << message;
-    EXPECT_NE(message.find("corrupt PNG: the chunk at byte 33 claims 962658436 bytes"),
-              std::string::npos)
-        << message;
-  }
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+  testing::expectRefused(load, name, "corrupt PNG: the chunk at byte 33 claims 962658436 bytes");
 }
 
 TEST(PngChunks, AChunkLongerThanTheFileIsRefusedAtOnce) {

@@ -298,18 +298,8 @@ TEST(StochasticEwa, DegenerateFootprintsBehaveAsEwa) {
 TEST(StochasticEwa, GarbageInputsNeverReturnNaN) {
   auto t = makeTexture(37, 19, 4, noisePixels8(37, 19, 4, 9));
   std::mt19937 rng(77);
-  auto garbage = [&]() {
-    switch (rng() % 4) {
-      case 0:
-        return std::bit_cast<float>(static_cast<std::uint32_t>(rng()));
-      case 1:
-        return static_cast<float>(rng() % 2001) / 1000.0f - 1.0f;
-      case 2:
-        return std::ldexp(1.0f, static_cast<int>(rng() % 300) - 150);
-      default:
-        return 0.0f;
-    }
-  };
+  auto garbage = [&] { return testing::garbageFloat(rng); };
+
   FilterOptions o = withMode(FilterMode::EwaStochastic);
   for (int i = 0; i < 3000; ++i) {
     Footprint fp{garbage(), garbage(), garbage(), garbage(), garbage(), garbage()};

@@ -1,5 +1,8 @@
-// Helpers shared by the texturing tests: small seeded 8-bit textures and temporary paths.
+// Helpers shared by the texturing tests: small seeded 8-bit textures, temporary paths and
+// seeded garbage floats for the degenerate-input tests.
 #pragma once
+
+#include <bit>
 
 #include <cmath>
 #include <cstdint>
@@ -66,6 +69,25 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// One seeded garbage float: any bit pattern (NaN payloads, infinities, denormals), a value in
+// [-1, 1], a power of two of either sign from 2^-150 to 2^149, zero, or a small positive value.
+inline float garbageFloat(std::mt19937& rng) {
+  switch (rng() % 6) {
+    case 0:
+      return std::bit_cast<float>(static_cast<std::uint32_t>(rng()));
+    case 1:
+      return static_cast<float>(rng() % 2001) / 1000.0f - 1.0f;
+    case 2:
+      return std::ldexp(1.0f, static_cast<int>(rng() % 300) - 150);
+    case 3:
+      return -std::ldexp(1.0f, static_cast<int>(rng() % 300) - 150);
+    case 4:
+      return 0.0f;
+    default:
+      return 1e-3f * static_cast<float>(rng() % 100);
+  }
+}
 
 inline bool finite(const Rgba& c) {
   return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b) && std::isfinite(c.a);
