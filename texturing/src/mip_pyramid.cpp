@@ -85,13 +85,6 @@ FloatLevel downsample(int width, int height, int channels, SourceRow sourceRow) 
   return level;
 }
 
-// A padded alpha (TexelLayout::paddedAlpha) is not the source's: exactly 1 at every level, as
-// lookups read a 3-channel texel, whatever the box filter's weights sum to in float.
-void resetPaddedAlpha(FloatLevel& f, const TexelLayout& layout) {
-  if (!layout.paddedAlpha) return;
-  for (std::size_t i = 3; i < f.values.size(); i += 4) f.values[i] = 1.0f;
-}
-
 MipLevel stored(const FloatLevel& f, const TexelLayout& layout) {
   MipLevel level;
   level.width = f.width;
@@ -116,7 +109,6 @@ void completeMipPyramid(std::vector<MipLevel>& levels, const TexelLayout& layout
     return static_cast<const float*>(scratch);
   });
   for (;;) {
-    resetPaddedAlpha(current, layout);
     levels.push_back(stored(current, layout));
     if (current.width == 1 && current.height == 1) break;
     const std::size_t rowValues = static_cast<std::size_t>(current.width) * channels;

@@ -19,9 +19,8 @@ inline int nextLevelSize(int size) {
 // fractional weights), so the mean colour is preserved exactly. The first new level is computed
 // from the last given level as lookups decode it, each further one from the float values of
 // the one before (not from its rounded storage, so rounding never accumulates); each is stored
-// rounded to `layout`'s type (a padded alpha stored as exactly 1). Colour channels are filtered
-// each on its own, so padding a texture does not change them. Allocates the new levels, two
-// float levels and four rows of doubles.
+// rounded to `layout`'s type. Allocates the new levels, two float levels and four rows of
+// doubles.
 void completeMipPyramid(std::vector<MipLevel>& levels, const TexelLayout& layout);
 
 }  // namespace tessera::tex::detail

@@ -78,21 +78,15 @@ std::uint64_t textureLoadBytes(long long width, long long height, int channels,
                                int fileBytesPerPixel, TexelType type) {
   if (width <= 0 || height <= 0) return 0;
   const auto w = static_cast<std::uint64_t>(width), h = static_cast<std::uint64_t>(height);
-  const bool padded = detail::storesPaddedAlpha(type, channels);
-  const auto c = static_cast<std::uint64_t>(padded ? 4 : std::max(channels, 0));
-  const std::uint64_t valueBytes = static_cast<std::uint64_t>(texelTypeBytes(type));
-  // Every level (each side halved, rounded up to cover .tx levels, down to 1 x 1), of texels of
-  // `texelBytes`.
-  const auto pyramidBytes = [&](std::uint64_t texelBytes) {
-    std::uint64_t pyramid = 0;
-    for (std::uint64_t lw = w, lh = h;; lw = std::max<std::uint64_t>(1, (lw + 1) / 2),
-                       lh = std::max<std::uint64_t>(1, (lh + 1) / 2)) {
-      pyramid = plus(pyramid, times(times(lw, lh), texelBytes));
-      if (lw == 1 && lh == 1) break;
-    }
-    return pyramid;
-  };
-  const std::uint64_t pyramid = pyramidBytes(c * valueBytes);
+  const auto c = static_cast<std::uint64_t>(std::max(channels, 0));
+  const std::uint64_t texelBytes = c * static_cast<std::uint64_t>(texelTypeBytes(type));
+  // Every stored level (each side halved, rounded up to cover .tx levels, down to 1 x 1).
+  std::uint64_t pyramid = 0;
+  for (std::uint64_t lw = w, lh = h;; lw = std::max<std::uint64_t>(1, (lw + 1) / 2),
+                     lh = std::max<std::uint64_t>(1, (lh + 1) / 2)) {
+    pyramid = plus(pyramid, times(times(lw, lh), texelBytes));
+    if (lw == 1 && lh == 1) break;
+  }
   // While reading: the stored levels and the decoder's copy of the file's level 0.
   const std::uint64_t reading =
       plus(pyramid, times(times(w, h), static_cast<std::uint64_t>(std::max(fileBytesPerPixel, 0))));
@@ -104,12 +98,7 @@ std::uint64_t textureLoadBytes(long long width, long long height, int channels,
   const std::uint64_t h2 = std::max<std::uint64_t>(1, (h1 + 1) / 2);
   const std::uint64_t floats = times(plus(times(w1, h1), times(w2, h2)), times(c, 4));
   const std::uint64_t rows = plus(times(times(w1, c), 32), times(times(w, c), 4));
-  const std::uint64_t building = plus(pyramid, plus(floats, rows));
-  if (!padded) return std::max(reading, building);
-  // While padding: the levels as read (at most a pyramid of 3-channel texels) and the padded
-  // copy of level 0.
-  const std::uint64_t padding = plus(pyramidBytes(3 * valueBytes), times(times(w, h), c * 4));
-  return std::max({reading, building, padding});
+  return std::max(reading, plus(pyramid, plus(floats, rows)));
 }
 
 void checkImageSize(long long width, long long height, int channels, int fileBytesPerPixel,
@@ -157,26 +146,6 @@ void checkFinite(const MipLevel& level, TexelType type, int channels, const std:
   }
 }
 
-namespace {
-
-// `level` (3-channel float) with alpha = 1 after every texel's three values.
-MipLevel withPaddedAlpha(const MipLevel& level) {
-  MipLevel padded;
-  padded.width = level.width;
-  padded.height = level.height;
-  const std::size_t texels = static_cast<std::size_t>(level.width) * level.height;
-  padded.data.resize(texels * 4 * sizeof(float) + kLevelPadding);
-  const float one = 1.0f;
-  for (std::size_t i = 0; i < texels; ++i) {
-    std::byte* out = padded.data.data() + i * 4 * sizeof(float);
-    std::memcpy(out, level.data.data() + i * 3 * sizeof(float), 3 * sizeof(float));
-    std::memcpy(out + 3 * sizeof(float), &one, sizeof one);
-  }
-  return padded;
-}
-
-}  // namespace
-
 std::shared_ptr<const Texture> buildTexture(std::vector<MipLevel> levels, TexelType type,
                                             int channels, const TextureDesc& desc,
                                             const std::string& what) {
@@ -199,12 +168,6 @@ std::shared_ptr<const Texture> buildTexture(std::vector<MipLevel> levels, TexelT
         encodeTexels(linear.data(), texels, layout, level.data.data());
       }
     }
-  }
-  if (storesPaddedAlpha(type, channels)) {
-    // One level at a time, largest first: each unpadded level is freed once it is copied.
-    for (MipLevel& level : levels) level = withPaddedAlpha(level);
-    layout.channels = 4;
-    layout.paddedAlpha = true;
   }
   completeMipPyramid(levels, layout);
   auto impl = std::make_unique<Texture::Impl>();
@@ -265,9 +228,6 @@ int Texture::height() const {
   return impl_->height;
 }
 int Texture::channels() const {
-  return impl_->layout.sourceChannels();
-}
-int Texture::storedChannels() const {
   return impl_->layout.channels;
 }
 TexelType Texture::texelType() const {

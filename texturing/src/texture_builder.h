@@ -14,9 +14,7 @@ namespace tessera::tex::detail {
 void checkFinite(const MipLevel& level, TexelType type, int channels, const std::string& what);
 
 // Checks the levels (checkFinite), decodes half/float sRGB to linear (8/16-bit sRGB stays
-// encoded), pads 3-channel float texels with alpha 1 (storesPaddedAlpha, texture_impl.h; the
-// levels as given are freed one by one), completes the pyramid down to 1x1 in `type` and wraps
-// it in a Texture. `levels` hold `channels` values a texel.
+// encoded), completes the pyramid down to 1x1 in `type` and wraps it in a Texture.
 std::shared_ptr<const Texture> buildTexture(std::vector<MipLevel> levels, TexelType type,
                                             int channels, const TextureDesc& desc,
                                             const std::string& what);

@@ -11,22 +11,12 @@ namespace tessera::tex {
 
 namespace detail {
 
-// Whether a source of `channels` channels of `type` is stored with a fourth value, alpha = 1:
-// 3-channel float, so that a lookup reads each texel with one 4-lane load and nothing else
-// (setting alpha in the register adds two operations to every texel's load-to-use chain, which
-// cache-resident lookups wait on), for 4/3 of the memory.
-inline bool storesPaddedAlpha(TexelType type, int channels) {
-  return type == TexelType::Float && channels == 3;
-}
-
 // How a texture's levels are stored (texel_format.h reads them).
 struct TexelLayout {
   TexelType type = TexelType::Float;
-  int channels = 4;                  // values a stored texel holds, 1..4
-  bool paddedAlpha = false;          // channels is 4, the source's 3 and alpha = 1 (see above)
+  int channels = 4;                  // 1..4
   bool srgb = false;                 // 8/16-bit values still sRGB-encoded (decoded at lookup)
   const float* srgbTable = nullptr;  // srgb: linear value of every 8- or 16-bit code
-  int sourceChannels() const { return paddedAlpha ? 3 : channels; }
   std::size_t bytesPerTexel() const {
     return static_cast<std::size_t>(channels) * static_cast<std::size_t>(texelTypeBytes(type));
   }

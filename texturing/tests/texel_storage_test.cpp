@@ -1,7 +1,7 @@
 // Texel storage in the source's precision: the type and channel count each file type gets,
 // level 0 reading exactly what a float conversion of the file gives, the bound MIP-level
-// rounding keeps to, the memory of a pyramid, RGB float's padded alpha, and every filter on
-// every storage format against the same texels stored as float.
+// rounding keeps to, the memory of a pyramid, and every filter on every storage format against
+// the same texels stored as float.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
@@ -224,53 +224,6 @@ std::vector<std::uint8_t> pixelsAs(TexelType type, const std::vector<float>& val
     }
   }
   return bytes;
-}
-
-TEST(TexelStorage, RgbFloatIsStoredWithAlphaOneAndFiltersAsRgba) {
-  // 3-channel float gets a fourth value, alpha = 1 (one 4-lane load a texel): the same colour
-  // at every level as the texels given with alpha 1, and alpha exactly 1 everywhere.
-  const int w = 37, h = 21;
-  const std::vector<float> rgb = noisePixels8(w, h, 3, 5);
-  std::vector<float> rgba;
-  for (std::size_t i = 0; i < rgb.size(); i += 3)
-    rgba.insert(rgba.end(), {rgb[i], rgb[i + 1], rgb[i + 2], 1.0f});
-  const auto t = Texture::fromPixels(w, h, 3, rgb.data(), {});
-  const auto given = Texture::fromPixels(w, h, 4, rgba.data(), {});
-  EXPECT_EQ(t->channels(), 3);
-  EXPECT_EQ(t->storedChannels(), 4);
-  EXPECT_EQ(given->storedChannels(), 4);
-  EXPECT_EQ(t->texelBytes(), pyramidTexels(*t) * 4 * sizeof(float));
-  EXPECT_LE(t->memoryBytes(), textureLoadBytes(w, h, 3, 0));
-  ASSERT_EQ(t->levelCount(), given->levelCount());
-  for (int l = 0; l < t->levelCount(); ++l) {
-    const std::vector<float> a = t->levelRgba(l), b = given->levelRgba(l);
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      if (i % 4 == 3) {
-        ASSERT_EQ(a[i], 1.0f) << "level " << l << " texel " << i / 4;
-      } else {
-        ASSERT_EQ(a[i], b[i]) << "level " << l << " value " << i;
-      }
-    }
-  }
-  // Every filter reads it as the RGBA copy (whose alpha may differ from 1 in the last bits at
-  // MIP levels, so only colour is compared).
-  FootprintSetOptions fo;
-  fo.count = 100;
-  fo.seed = 9;
-  fo.textureWidth = w;
-  fo.textureHeight = h;
-  const std::vector<Footprint> fps = makeFootprints(fo);
-  for (const FilterModeInfo& mode : allFilterModes()) {
-    FilterOptions options;
-    options.mode = mode.mode;
-    prepareFilter(options);
-    for (const Footprint& fp : fps) {
-      const Rgba a = sample(*t, fp, options), b = sample(*given, fp, options);
-      EXPECT_EQ(a.r, b.r) << mode.name;
-      EXPECT_EQ(a.g, b.g) << mode.name;
-      EXPECT_EQ(a.b, b.b) << mode.name;
-    }
-  }
 }
 
 TEST(TexelStorage, EveryFilterOnEveryFormatMatchesTheFloatCopy) {

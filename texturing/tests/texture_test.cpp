@@ -52,8 +52,8 @@ TEST(MipPyramid, NonPowerOfTwoSizesHalveDownToOneByOne) {
   for (int l = 0; l < 6; ++l) {
     EXPECT_EQ(t->level(l).width, expected[l][0]) << "level " << l;
     EXPECT_EQ(t->level(l).height, expected[l][1]) << "level " << l;
-    // RGB float with alpha 1 added, 16 bytes a texel (and a few bytes after the last texel).
-    const std::size_t bytes = std::size_t(expected[l][0]) * expected[l][1] * 4 * sizeof(float);
+    // RGB float as given (and a few bytes of padding after the last texel).
+    const std::size_t bytes = std::size_t(expected[l][0]) * expected[l][1] * 3 * sizeof(float);
     EXPECT_GE(t->level(l).data.size(), bytes);
     EXPECT_LE(t->level(l).data.size(), bytes + 16);
   }

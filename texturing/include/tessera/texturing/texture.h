@@ -103,10 +103,8 @@ struct TextureDesc {
 // stored as `type` needs at most: the larger of reading (the stored level 0 and the decoder's
 // copy of the file's pixels, `fileBytesPerPixel`: all its channels at their stored size; 0 for
 // pixels already in memory) and building the pyramid (every level in `type`, plus the float
-// copies of the two levels being downsampled and the double-precision rows of the pass); for
-// 3-channel float, stored with a fourth value (Texture::storedChannels()), also padding (the
-// levels as read and the padded level 0). Saturates at the largest std::uint64_t instead of
-// wrapping.
+// copies of the two levels being downsampled and the double-precision rows of the pass).
+// Saturates at the largest std::uint64_t instead of wrapping.
 std::uint64_t textureLoadBytes(long long width, long long height, int channels,
                                int fileBytesPerPixel, TexelType type = TexelType::Float);
 
@@ -119,19 +117,18 @@ void checkImageSize(long long width, long long height, int channels, int fileByt
                     TexelType type = TexelType::Float);
 
 // One level of the pyramid as stored: width x height texels, row-major, each the texture's
-// storedChannels() values of its texelType(), interleaved (8/16-bit sRGB data still encoded).
-// Read texels through Texture::texel() or Texture::levelRgba(), which decode them.
+// channels() values of its texelType(), interleaved (8/16-bit sRGB data still encoded). Read
+// texels through Texture::texel() or Texture::levelRgba(), which decode them.
 struct MipLevel {
   int width = 0, height = 0;
-  std::vector<std::byte> data;  // width * height * storedChannels * texelTypeBytes(type) bytes,
-                                // then a few zero bytes of padding
+  std::vector<std::byte> data;  // width * height * channels * texelTypeBytes(type) bytes, then
+                                // a few zero bytes of padding
 };
 
 // An immutable texture: level 0 and its MIP pyramid (levels down to 1x1), each level stored with
-// the source's channel count and texel type, except 3-channel float, stored with alpha = 1 as a
-// fourth value (16 bytes a texel: one 4-lane load a lookup). Every lookup returns linear RGBA: 1
-// channel is grey (v, v, v, 1), 2 channels grey + alpha (v, v, v, a), 3 channels (r, g, b, 1);
-// alpha is always linear. MIP levels are computed from linear float values and then rounded to the
+// the source's channel count and texel type. Every lookup returns linear RGBA: 1 channel is
+// grey (v, v, v, 1), 2 channels grey + alpha (v, v, v, a), 3 channels (r, g, b, 1); alpha is
+// always linear. MIP levels are computed from linear float values and then rounded to the
 // texel type (8/16-bit sRGB: the code whose decoded value is nearest).
 class Texture {
  public:
@@ -148,14 +145,13 @@ class Texture {
                                                    const TextureDesc& desc);
   int width() const;
   int height() const;
-  int channels() const;        // channels of the source image (1..4)
-  int storedChannels() const;  // values a stored texel holds: channels(), 4 for 3-channel float
+  int channels() const;  // channels of the source image, as stored (1..4)
   TexelType texelType() const;
   int levelCount() const;
   const MipLevel& level(int index) const;  // index clamped to [0, levelCount())
   const TextureDesc& desc() const;
   // Bytes of every level's texels as stored: the sum over levels of width * height *
-  // storedChannels() * texelTypeBytes(texelType()).
+  // channels() * texelTypeBytes(texelType()).
   std::size_t texelBytes() const;
   // Memory the texture holds: texelBytes() and its bookkeeping (under 1 KiB).
   std::size_t memoryBytes() const;
