@@ -82,14 +82,14 @@ class PathSampler {
   }
 
   // Uniform in [0, 1).
-  float uniform() {
+  [[gnu::always_inline]] float uniform() {
     if (!sobol_) return sobol::toUnitFloat(next());
     const Point p = nextPoint();
     return sobol::toUnitFloat(sobol::owenScrambleReversed(sobol::dimension0Reversed(p.index),
                                                           static_cast<uint32_t>(p.hash >> 32)));
   }
   // Uniform in [0, 1)^2.
-  glm::vec2 uniform2() {
+  [[gnu::always_inline]] glm::vec2 uniform2() {
     if (!sobol_) {
       const float a = uniform();
       return {a, uniform()};
