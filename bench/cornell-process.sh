@@ -8,7 +8,9 @@
 # Prints per configuration the medians and the ratios tutorial / Tessera (>= 1: Tessera is
 # faster), plus Tessera's render-only seconds (--stats-json) for the share of start-up.
 # Usage: bench/cornell-process.sh [REPEATS]   (default 3)
-#   e.g. CONFIGS="256 16 1;256 16 2" bench/cornell-process.sh 5; TESSERA=path/to/tessera
+#   e.g. CONFIGS="256 16 1;256 16 2" bench/cornell-process.sh 5; TESSERA=path/to/tessera;
+#   TESSERA_ARGS="--sampler independent" (extra render options; the tutorial's estimator draws
+#   independent random numbers, Tessera's default sampler does not)
 set -euo pipefail
 source "$(dirname "$0")/cornell-setup.sh" "$@"
 [ -x /usr/bin/time ] || { echo "/usr/bin/time missing: apt-get install time" >&2; exit 2; }
@@ -30,7 +32,7 @@ timed() {  # $1 = result file, $2 = threads, then the command; appends "wall cpu
 run_tessera() {  # $1 = size, $2 = spp, $3 = threads, $4 = tag
   timed "$OUT/$4.tessera" "$3" "$TESSERA" render scenes/cornell-box.json -o "$OUT/t.exr" \
     --resolution "$1x$1" --spp "$2" --max-depth 8 --threads "$3" --quiet \
-    --stats-json "$OUT/s.json"
+    --stats-json "$OUT/s.json" ${TESSERA_ARGS:-}
   python3 -c "import json; print(json.load(open('$OUT/s.json'))['seconds'])" >>"$OUT/$4.render"
 }
 
