@@ -27,7 +27,8 @@
 import bpy  # noqa: F401
 
 from . import material_props
-from .node_translate import LINEAR_SPACES, SHADERS, Translator
+from .node_shaders import SHADERS
+from .node_translate import LINEAR_SPACES, Translator
 
 GREY = [0.8, 0.8, 0.8]
 SURFACE_TYPES = ("principled", "conductor", "dielectric", "diffuse")
