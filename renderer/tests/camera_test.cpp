@@ -45,5 +45,29 @@ TEST(Camera, ThinLensRaysConvergeOnThePlaneOfFocus) {
   EXPECT_NE(a.origin, b.origin);
 }
 
+// Lens shift moves the window parallel to the image plane: with shift (0.25, 0) on a 2:1 image
+// the centre pixel sees what the unshifted camera sees a quarter of the width to the right (the
+// larger side), and the ray differentials stay one pixel's step.
+TEST(Camera, ShiftMovesTheWindowWithoutTurningTheCamera) {
+  CameraDesc d;
+  d.position = {0, 0, 0};
+  d.lookAt = {0, 0, -1};
+  d.fovYDegrees = 40.0f;
+  d.width = 200;
+  d.height = 100;
+  const Camera plain(d);
+  d.shift = {0.25f, -0.1f};
+  const Camera shifted(d);
+  const Ray a = shifted.generateRay({100.0f, 50.0f}, {0.5f, 0.5f});
+  // x: a quarter of the width (50 pixels) right; y: a tenth of the width (20 pixels) down.
+  const Ray b = plain.generateRay({150.0f, 70.0f}, {0.5f, 0.5f});
+  EXPECT_NEAR(glm::length(a.direction - b.direction), 0.0f, 1e-6f);
+  RayDifferential rdA, rdB;
+  shifted.generateRayDifferential({100.0f, 50.0f}, {0.5f, 0.5f}, 1.0f, rdA);
+  plain.generateRayDifferential({150.0f, 70.0f}, {0.5f, 0.5f}, 1.0f, rdB);
+  EXPECT_NEAR(glm::length(rdA.dDirectionDx - rdB.dDirectionDx), 0.0f, 1e-6f);
+  EXPECT_NEAR(glm::length(rdA.dDirectionDy - rdB.dDirectionDy), 0.0f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace tessera

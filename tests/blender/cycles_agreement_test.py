@@ -33,6 +33,9 @@ MAX_BOUNCES = 8
 LIGHTS = {
     "point": (0.02, lambda: bs.add_light("POINT", "light", 400.0, (2.0, -2.0, 4.0),
                                          shadow_soft_size=0.0)),
+    # Out of the frame (Cycles shows a sphere light to the camera, Tessera its emissive sphere).
+    "point_radius": (0.02, lambda: bs.add_light("POINT", "light", 600.0, (1.5, -6.0, 4.5),
+                                                shadow_soft_size=0.6)),
     "spot": (0.03, lambda: bs.add_light("SPOT", "light", 600.0, (1.0, -2.0, 5.0), (0, 0, 0),
                                         spot_size=math.radians(50.0), spot_blend=0.15,
                                         shadow_soft_size=0.0)),
@@ -44,7 +47,38 @@ LIGHTS = {
     "area_disk": (0.02, lambda: bs.add_light("AREA", "light", 300.0, (-0.5, -1.0, 3.0),
                                              (0.0, 0.0, 0.0), shape="DISK", size=1.2)),
     "world": (0.02, lambda: bs.set_world((0.4, 0.45, 0.5))),
+    # Lens shift (right and down): also compared quadrant by quadrant (QUADRANT_CASES).
+    "sun_shifted_camera": (0.02, lambda: _shifted_sun(0.3, -0.15)),
 }
+# Cases whose 2 x 2 quadrant means are compared too, each against MODEL + 4 x its own standard
+# error (a quadrant holds a quarter of the pixels, so twice the image's): a window shifted the
+# wrong way shows other parts of the floor and cube in each quadrant.
+QUADRANT_CASES = {"sun_shifted_camera"}
+
+
+def _shifted_sun(shift_x, shift_y):
+    bs.add_light("SUN", "light", 2.0, (0.0, 0.0, 5.0), (1.0, 2.0, 0.0), angle=math.radians(2.0))
+    bpy.context.scene.camera.data.shift_x = shift_x
+    bpy.context.scene.camera.data.shift_y = shift_y
+
+
+def quadrant_failures(name, model, tessera_image, cycles_image):
+    """The quadrants of a QUADRANT_CASES image whose mean differs from Cycles' too much."""
+    failed = []
+    h, w = tessera_image.shape[:2]
+    for qy in range(2):
+        for qx in range(2):
+            window = (slice(qy * h // 2, (qy + 1) * h // 2), slice(qx * w // 2, (qx + 1) * w // 2))
+            t, c = tessera_image[window], cycles_image[window]
+            mean_t, mean_c = float(t[..., :3].mean()), float(c[..., :3].mean())
+            relative = (mean_t - mean_c) / mean_c
+            tolerance = model + 4.0 * math.hypot(standard_error(t), standard_error(c)) / mean_c
+            verdict = "ok" if abs(relative) <= tolerance else "FAIL"
+            print(f"{verdict}: {name} quadrant {qx},{qy}: Tessera {mean_t:.4f} Cycles "
+                  f"{mean_c:.4f} ({100 * relative:+.2f} %, tolerance {100 * tolerance:.2f} %)")
+            if verdict != "ok":
+                failed.append(f"{name} quadrant {qx},{qy}")
+    return failed
 
 
 def build_scene(light):
@@ -94,6 +128,8 @@ def main():
               f"standard error {100 * statistical:.2f} %)")
         if verdict != "ok":
             failures.append(name)
+        if name in QUADRANT_CASES:
+            failures += quadrant_failures(name, model, tessera_image, cycles_image)
     with open(report_path, "w", encoding="utf-8") as file:
         json.dump(report, file, indent=1)
     if failures:

@@ -3,6 +3,9 @@
 #
 #   point / spot of power P [W]  -> intensity P / (4 pi) W/sr (Cycles' point light radiates
 #                                   P / (4 pi) per steradian; Blender's glTF importer agrees)
+#   point of radius r > 0        -> an emissive sphere of radius r and radiance P / (4 pi^2 r^2)
+#                                   (Cycles' sphere light: the intensity P / (4 pi) spread over
+#                                   the disc of area pi r^2 it shows from every direction)
 #   sun of strength S [W/m^2]    -> directional irradiance S, angular radius = angle / 2
 #   area of power P, area A      -> an emissive quad / disk of radiance P / (4 A) (Cycles'
 #                                   area light evaluates strength x 1/4 x 1/area)
@@ -42,8 +45,8 @@ def _point_or_spot(obj, light, matrix, ctx):
     position, direction = _axes(matrix)
     intensity = _colour(light) * light.energy / (4.0 * math.pi)
     if light.shadow_soft_size > 0.0:
-        ctx.warn(f"light '{obj.name}': radius {light.shadow_soft_size:g} is not supported, "
-                 "rendered as a point (hard shadows)")
+        ctx.warn(f"light '{obj.name}': a spot light's radius {light.shadow_soft_size:g} is not "
+                 "supported, rendered as a point (hard shadows)")
     desc = {"type": "point", "position": _list(position), "intensity": _list(intensity)}
     if light.type == "SPOT":
         outer = 0.5 * light.spot_size
@@ -60,6 +63,24 @@ def _point_or_spot(obj, light, matrix, ctx):
     return desc
 
 
+def _emissive_material(obj, radiance, scene_materials):
+    name = "light_" + "".join(c if c.isalnum() else "_" for c in obj.name)
+    while name in scene_materials:
+        name += "_"
+    scene_materials[name] = {"type": "emissive", "emission": _list(radiance)}
+    return name
+
+
+def _sphere(obj, light, matrix, scene_materials, shapes):
+    """A point light with a radius: an emissive sphere (the object's scale does not apply,
+    as in Cycles)."""
+    radius = light.shadow_soft_size
+    radiance = _colour(light) * light.energy / (4.0 * math.pi ** 2 * radius ** 2)
+    name = _emissive_material(obj, radiance, scene_materials)
+    shapes.append({"type": "sphere", "material": name,
+                   "transform": {"position": _list(matrix[:3, 3]), "scale": float(radius)}})
+
+
 def _area(obj, light, matrix, ctx, scene_materials, shapes):
     size_x = light.size
     size_y = light.size if light.shape in {"SQUARE", "DISK"} else light.size_y
@@ -74,10 +95,7 @@ def _area(obj, light, matrix, ctx, scene_materials, shapes):
     if getattr(light, "spread", math.pi) < math.pi - 1e-4:
         ctx.warn(f"light '{obj.name}': area light spread is not supported, 180 degrees used")
     radiance = _colour(light) * light.energy / (4.0 * area)
-    name = "light_" + "".join(c if c.isalnum() else "_" for c in obj.name)
-    while name in scene_materials:
-        name += "_"
-    scene_materials[name] = {"type": "emissive", "emission": _list(radiance)}
+    name = _emissive_material(obj, radiance, scene_materials)
     # Built-in quad: unit square; disk: unit radius. Blender sizes are full widths.
     half = 0.5 if round_shape else 1.0
     scale = np.diag([size_x * half, 1.0, size_y * half, 1.0])
@@ -91,7 +109,9 @@ def export_light(obj, matrix, ctx, scene_materials, shapes, light_list):
     light = obj.data
     if light.energy <= 0.0 or max(light.color[:3]) <= 0.0:
         return
-    if light.type in {"POINT", "SPOT"}:
+    if light.type == "POINT" and light.shadow_soft_size > 0.0:
+        _sphere(obj, light, matrix, scene_materials, shapes)
+    elif light.type in {"POINT", "SPOT"}:
         light_list.append(_point_or_spot(obj, light, matrix, ctx))
     elif light.type == "SUN":
         _, direction = _axes(matrix)

@@ -139,8 +139,6 @@ def _camera(scene, depsgraph, ctx, width, height):
     if data.type != "PERSP":
         ctx.warn(f"camera '{camera_object.name}': {data.type.lower()} cameras are not "
                  "supported, rendered as perspective")
-    if abs(data.shift_x) > 1e-6 or abs(data.shift_y) > 1e-6:
-        ctx.warn(f"camera '{camera_object.name}': lens shift is not supported, ignored")
     if data.clip_start > 0.1 + 1e-6:
         ctx.warn(f"camera '{camera_object.name}': clipping is not supported, ignored")
     fit = data.sensor_fit
@@ -160,6 +158,11 @@ def _camera(scene, depsgraph, ctx, width, height):
     forward = -axes[:, 2]
     desc = {"type": "perspective", "resolution": [width, height],
             "fov_y": math.degrees(2.0 * half)}
+    if data.shift_x != 0.0 or data.shift_y != 0.0:
+        # Blender's shift is in units of the fitted side; Tessera's of the larger side.
+        fitted = width if fit == "HORIZONTAL" else height
+        unit = fitted / max(width, height)
+        desc["shift"] = [data.shift_x * unit, data.shift_y * unit]
     focus = 1.0
     if data.dof.use_dof:
         if data.dof.focus_object is not None:

@@ -1,5 +1,6 @@
 #include "tessera/renderer/render/camera.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tessera/core/sampling.h"
@@ -17,6 +18,8 @@ Camera::Camera(const CameraDesc& d)
   tanHalfY_ = std::tan(glm::radians(d.fovYDegrees) * 0.5f);
   tanHalfX_ = tanHalfY_ * width_ / height_;
   pixelSpread_ = 2.0f * tanHalfY_ / height_;
+  // The window's larger side spans 2 tan(half angle) at unit distance.
+  shift_ = d.shift * (2.0f * std::max(tanHalfX_, tanHalfY_));
   focusDistance_ = d.focusDistance > 0.0f ? d.focusDistance : glm::length(d.lookAt - d.position);
 }
 
@@ -24,7 +27,8 @@ Ray Camera::generateRay(const glm::vec2& raster, const glm::vec2& lens) const {
   // Raster -> screen: x in [-1, 1] left to right, y in [-1, 1] bottom to top.
   const float sx = 2.0f * raster.x / width_ - 1.0f;
   const float sy = 1.0f - 2.0f * raster.y / height_;
-  const glm::vec3 dir = glm::normalize(forward_ + sx * tanHalfX_ * right_ + sy * tanHalfY_ * up_);
+  const glm::vec3 dir = glm::normalize(forward_ + (sx * tanHalfX_ + shift_.x) * right_ +
+                                       (sy * tanHalfY_ + shift_.y) * up_);
   Ray ray;
   if (lensRadius_ <= 0.0f) {
     ray.origin = position_;
@@ -47,7 +51,8 @@ Ray Camera::generateRayDifferential(const glm::vec2& raster, const glm::vec2& le
     const glm::vec3 stepX = (2.0f * tanHalfX_ / width_) * right_;
     const glm::vec3 stepY = (-2.0f * tanHalfY_ / height_) * up_;
     const float sx = 2.0f * raster.x / width_ - 1.0f, sy = 1.0f - 2.0f * raster.y / height_;
-    const glm::vec3 d = forward_ + sx * tanHalfX_ * right_ + sy * tanHalfY_ * up_;
+    const glm::vec3 d =
+        forward_ + (sx * tanHalfX_ + shift_.x) * right_ + (sy * tanHalfY_ + shift_.y) * up_;
     Ray ray;
     ray.origin = position_;
     ray.direction = glm::normalize(d);

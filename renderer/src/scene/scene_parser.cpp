@@ -61,6 +61,15 @@ struct Parser {
       c.width = static_cast<int>(r[0]);
       c.height = static_cast<int>(r[1]);
     }
+    if (o.has("shift")) {
+      const auto s = o.getNumbers("shift", 2);
+      for (int i = 0; i < 2; ++i) {
+        if (!(std::abs(s[i]) <= kMaxCameraShift)) {
+          o.fail("shift", "each component must be within ±" + boundText(kMaxCameraShift));
+        }
+      }
+      c.shift = glm::vec2(static_cast<float>(s[0]), static_cast<float>(s[1]));
+    }
     c.aperture = o.getFloat("aperture", 0.0f);
     c.focusDistance = o.getFloat("focus_distance", 0.0f);
     if (c.aperture < 0.0f || c.aperture > kMaxCameraLength)

@@ -32,6 +32,7 @@ class Camera {
  private:
   glm::vec3 position_, forward_, right_, up_;
   float tanHalfY_, tanHalfX_;
+  glm::vec2 shift_;    // image-plane offset of the window at unit distance (lens shift)
   float pixelSpread_;  // image-plane extent of one pixel at unit distance
   float width_, height_;
   float lensRadius_, focusDistance_;

@@ -28,6 +28,9 @@ struct CameraDesc {
   int width = 640, height = 480;
   float aperture = 0.0f;       // lens radius in scene units; 0 = pinhole
   float focusDistance = 0.0f;  // 0 = distance to look_at
+  // Lens shift (Blender's convention): the image window moves by shift x the image's larger
+  // side, parallel to the image plane, without turning the camera (x right, y up).
+  glm::vec2 shift{0.0f};
   // A camera of a glTF file instead of position / look_at / up / fov_y ("gltf", "camera";
   // docs/scene-format.md): resolveGltfSceneParts (gltf_scene_import.h) fills the fields above
   // from it before the build. By name (the camera's or its node's) or by index into the file's

@@ -22,6 +22,10 @@ inline constexpr double kMaxSceneCoordinate = 1e7;
 inline constexpr double kMaxTransformScale = 1e7;
 // Camera lens radius ("aperture") and "focus_distance", in scene units.
 inline constexpr double kMaxCameraLength = 1e7;
+// |component| of the camera's lens "shift", in units of the image's larger side (Blender allows
+// ±10 in its UI; beyond about 1e3 the window is so far off axis that its rays are near-parallel
+// to the image plane).
+inline constexpr double kMaxCameraShift = 100.0;
 // render.threads, as the command line's --threads.
 inline constexpr int kMaxThreads = 4096;
 // Nesting depth of a layer mask's "multiply" chain (the outermost mask is depth 1).
