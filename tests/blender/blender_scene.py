@@ -4,6 +4,7 @@
 
 import os
 import sys
+import types
 
 import addon_utils
 import bpy
@@ -176,25 +177,13 @@ def read_multilayer(path):
 
 
 def configure_cycles(samples, seed, max_bounces):
-    """Cycles as an unbiased path tracer with Tessera's conventions (tests/peer_cycles)."""
+    """Cycles as an unbiased path tracer with Tessera's conventions: the peer test's settings
+    (tests/peer_cycles/render_cycles.py) on the current scene, whose engine stays as it was."""
+    sys.path.insert(0, os.path.join(REPO, "tests", "peer_cycles"))
+    import render_cycles
     scene = bpy.context.scene
-    cycles = scene.cycles
-    cycles.device = "CPU"
-    cycles.samples = samples
-    cycles.seed = seed
-    cycles.use_adaptive_sampling = False
-    cycles.use_denoising = False
-    cycles.sample_clamp_direct = 0.0
-    cycles.sample_clamp_indirect = 0.0
-    cycles.light_sampling_threshold = 0.0
-    cycles.blur_glossy = 0.0
-    cycles.pixel_filter_type = "BOX"
-    cycles.filter_width = 1.0
-    bounces = max(0, max_bounces - 1)
-    for name in ("max_bounces", "diffuse_bounces", "glossy_bounces",
-                 "transmission_bounces"):
-        setattr(cycles, name, bounces)
-    cycles.volume_bounces = 0
-    for layer in scene.view_layers:
-        layer.cycles.use_denoising = False
-    scene.render.film_transparent = False
+    engine = scene.render.engine
+    render_cycles.configure_cycles(
+        scene, types.SimpleNamespace(spp=samples, seed=seed, threads=0), max_bounces)
+    scene.render.engine = engine
+    scene.render.image_settings.color_mode = "RGBA"
