@@ -79,6 +79,7 @@ std::vector<BadScene> badScenes() {
        {"camera.resolution", "32768"}},
       {"resolution_zero", R"({"camera": {"resolution": [0, 10]}})", {"camera.resolution"}},
       {"shift_too_large", R"({"camera": {"shift": [0, 1000]}})", {"camera.shift", "100"}},
+      {"clip_reversed", R"({"camera": {"clip": [5, 1]}})", {"camera.clip", "near < far"}},
       {"shift_one_number", R"({"camera": {"shift": [0.5]}})", {"camera.shift"}},
       {"negative_spp", withCamera(R"("render": {"spp": -3})"), {"render.spp"}},
       {"non_finite_number", withCamera(R"("render": {"spp": 1e999})"), {"1e999", "number"}},

@@ -69,5 +69,25 @@ TEST(Camera, ShiftMovesTheWindowWithoutTurningTheCamera) {
   EXPECT_NEAR(glm::length(rdA.dDirectionDy - rdB.dDirectionDy), 0.0f, 1e-6f);
 }
 
+// Clipping planes lie across the view axis: an off-axis ray starts and ends farther along itself.
+TEST(Camera, ClipPlanesAreDistancesAlongTheViewAxis) {
+  CameraDesc d;
+  d.position = {0, 0, 0};
+  d.lookAt = {0, 0, -1};
+  d.fovYDegrees = 90.0f;
+  d.width = d.height = 100;
+  d.clipNear = 2.0f;
+  d.clipFar = 10.0f;
+  const Camera cam(d);
+  const Ray r = cam.generateRay({100.0f, 50.0f}, {0.5f, 0.5f});  // 45 degrees to the right
+  EXPECT_NEAR(r.origin.z, -2.0f, 1e-5f);
+  EXPECT_NEAR(r.origin.x, 2.0f, 1e-5f);
+  EXPECT_NEAR(r.tMax, 8.0f * std::sqrt(2.0f), 1e-4f);
+  RayDifferential rd;
+  const Ray c = cam.generateRayDifferential({50.0f, 50.0f}, {0.5f, 0.5f}, 1.0f, rd);
+  EXPECT_NEAR(c.origin.z, -2.0f, 1e-6f);
+  EXPECT_NEAR(glm::length(rd.dOriginDx - 2.0f * rd.dDirectionDx), 0.0f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace tessera

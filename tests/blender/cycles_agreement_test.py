@@ -47,19 +47,29 @@ LIGHTS = {
     "area_disk": (0.02, lambda: bs.add_light("AREA", "light", 300.0, (-0.5, -1.0, 3.0),
                                              (0.0, 0.0, 0.0), shape="DISK", size=1.2)),
     "world": (0.02, lambda: bs.set_world((0.4, 0.45, 0.5))),
-    # Lens shift (right and down): also compared quadrant by quadrant (QUADRANT_CASES).
+    # Lens shift (right and down) and clipping: also compared quadrant by quadrant
+    # (QUADRANT_CASES).
     "sun_shifted_camera": (0.02, lambda: _shifted_sun(0.3, -0.15)),
+    # Clip start cuts the floor's near part and the cube's front, clip end the floor's far part.
+    "sun_clipped_camera": (0.02, lambda: _clipped_sun(5.2, 7.5)),
 }
 # Cases whose 2 x 2 quadrant means are compared too, each against MODEL + 4 x its own standard
 # error (a quadrant holds a quarter of the pixels, so twice the image's): a window shifted the
 # wrong way shows other parts of the floor and cube in each quadrant.
-QUADRANT_CASES = {"sun_shifted_camera"}
+QUADRANT_CASES = {"sun_shifted_camera", "sun_clipped_camera"}
 
 
 def _shifted_sun(shift_x, shift_y):
     bs.add_light("SUN", "light", 2.0, (0.0, 0.0, 5.0), (1.0, 2.0, 0.0), angle=math.radians(2.0))
     bpy.context.scene.camera.data.shift_x = shift_x
     bpy.context.scene.camera.data.shift_y = shift_y
+
+
+def _clipped_sun(start, end):
+    bs.add_light("SUN", "light", 2.0, (0.0, 0.0, 5.0), (1.0, 2.0, 0.0), angle=math.radians(2.0))
+    bs.set_world((0.1, 0.12, 0.15))
+    bpy.context.scene.camera.data.clip_start = start
+    bpy.context.scene.camera.data.clip_end = end
 
 
 def quadrant_failures(name, model, tessera_image, cycles_image):

@@ -139,8 +139,6 @@ def _camera(scene, depsgraph, ctx, width, height):
     if data.type != "PERSP":
         ctx.warn(f"camera '{camera_object.name}': {data.type.lower()} cameras are not "
                  "supported, rendered as perspective")
-    if data.clip_start > 0.1 + 1e-6:
-        ctx.warn(f"camera '{camera_object.name}': clipping is not supported, ignored")
     fit = data.sensor_fit
     if fit == "AUTO":
         fit = "HORIZONTAL" if width >= height else "VERTICAL"
@@ -158,6 +156,8 @@ def _camera(scene, depsgraph, ctx, width, height):
     forward = -axes[:, 2]
     desc = {"type": "perspective", "resolution": [width, height],
             "fov_y": math.degrees(2.0 * half)}
+    # Blender clips camera rays at planes along the view axis, as Tessera's `clip` does.
+    desc["clip"] = [float(data.clip_start), float(max(data.clip_end, data.clip_start * 1.0001))]
     if data.shift_x != 0.0 or data.shift_y != 0.0:
         # Blender's shift is in units of the fitted side; Tessera's of the larger side.
         fitted = width if fit == "HORIZONTAL" else height

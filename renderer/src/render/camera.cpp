@@ -11,7 +11,9 @@ Camera::Camera(const CameraDesc& d)
     : position_(d.position),
       width_(static_cast<float>(d.width)),
       height_(static_cast<float>(d.height)),
-      lensRadius_(d.aperture) {
+      lensRadius_(d.aperture),
+      clipNear_(d.clipNear),
+      clipFar_(d.clipFar) {
   forward_ = glm::normalize(d.lookAt - d.position);
   right_ = glm::normalize(glm::cross(forward_, d.up));
   up_ = glm::cross(right_, forward_);
@@ -33,6 +35,7 @@ Ray Camera::generateRay(const glm::vec2& raster, const glm::vec2& lens) const {
   if (lensRadius_ <= 0.0f) {
     ray.origin = position_;
     ray.direction = dir;
+    clip(ray);
     return ray;
   }
   // Thin lens: aim at the point on the plane of focus, start from a point on the lens disk.
@@ -41,7 +44,16 @@ Ray Camera::generateRay(const glm::vec2& raster, const glm::vec2& lens) const {
   const glm::vec2 disk = sampleUniformDisk(lens);
   ray.origin = position_ + lensRadius_ * (disk.x * right_ + disk.y * up_);
   ray.direction = glm::normalize(focus - ray.origin);
+  clip(ray);
   return ray;
+}
+
+void Camera::clip(Ray& ray) const {
+  if (clipNear_ <= 0.0f && std::isinf(clipFar_)) return;
+  // Distances along the view axis become distances along the ray by 1 / cos(angle to it).
+  const float perAxis = 1.0f / std::max(glm::dot(ray.direction, forward_), 1e-6f);
+  ray.origin += ray.direction * (clipNear_ * perAxis);
+  ray.tMax = (clipFar_ - clipNear_) * perAxis;
 }
 
 Ray Camera::generateRayDifferential(const glm::vec2& raster, const glm::vec2& lens, float scale,
@@ -57,9 +69,15 @@ Ray Camera::generateRayDifferential(const glm::vec2& raster, const glm::vec2& le
     ray.origin = position_;
     ray.direction = glm::normalize(d);
     rd.valid = true;
-    rd.dOriginDx = rd.dOriginDy = glm::vec3(0.0f);
     rd.dDirectionDx = (glm::normalize(d + stepX) - ray.direction) * scale;
     rd.dDirectionDy = (glm::normalize(d + stepY) - ray.direction) * scale;
+    const glm::vec3 eye = ray.origin;
+    clip(ray);
+    // A clipped ray starts a distance s along itself: its neighbours' origins differ by about
+    // s times their direction differences (the change of s across a pixel is second order).
+    const float s = glm::length(ray.origin - eye);
+    rd.dOriginDx = rd.dDirectionDx * s;
+    rd.dOriginDy = rd.dDirectionDy * s;
     return ray;
   }
   const Ray ray = generateRay(raster, lens);

@@ -70,6 +70,15 @@ struct Parser {
       }
       c.shift = glm::vec2(static_cast<float>(s[0]), static_cast<float>(s[1]));
     }
+    if (o.has("clip")) {
+      const auto clip = o.getNumbers("clip", 2);
+      if (!(clip[0] >= 0.0 && clip[0] < clip[1] && clip[1] <= kMaxCameraLength)) {
+        o.fail("clip",
+               "must be [near, far] with 0 <= near < far <= " + boundText(kMaxCameraLength));
+      }
+      c.clipNear = static_cast<float>(clip[0]);
+      c.clipFar = static_cast<float>(clip[1]);
+    }
     c.aperture = o.getFloat("aperture", 0.0f);
     c.focusDistance = o.getFloat("focus_distance", 0.0f);
     if (c.aperture < 0.0f || c.aperture > kMaxCameraLength)

@@ -36,6 +36,9 @@ class Camera {
   float pixelSpread_;  // image-plane extent of one pixel at unit distance
   float width_, height_;
   float lensRadius_, focusDistance_;
+  float clipNear_, clipFar_;  // distances along the view axis (CameraDesc::clipNear / clipFar)
+  // Moves a camera ray's origin to the near clipping plane and ends it at the far one.
+  void clip(Ray& ray) const;
 };
 
 }  // namespace tessera

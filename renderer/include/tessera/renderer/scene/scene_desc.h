@@ -5,6 +5,8 @@
 
 #include <glm/glm.hpp>
 
+#include <limits>
+
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -31,6 +33,10 @@ struct CameraDesc {
   // Lens shift (Blender's convention): the image window moves by shift x the image's larger
   // side, parallel to the image plane, without turning the camera (x right, y up).
   glm::vec2 shift{0.0f};
+  // Clipping planes perpendicular to the view axis at these distances from the eye: nothing
+  // nearer than clipNear is seen, camera rays end at clipFar (beyond it: the environment).
+  float clipNear = 0.0f;
+  float clipFar = std::numeric_limits<float>::infinity();
   // A camera of a glTF file instead of position / look_at / up / fov_y ("gltf", "camera";
   // docs/scene-format.md): resolveGltfSceneParts (gltf_scene_import.h) fills the fields above
   // from it before the build. By name (the camera's or its node's) or by index into the file's
