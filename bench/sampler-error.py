@@ -10,11 +10,12 @@
 import argparse
 import json
 import os
-import re
 import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "bench"))
+from textured import rmse  # noqa: E402  (oiiotool --diff, R, G, B)
 SCENES = ["cornell-box", "room", "outdoor", "sky", "materials", "layered", "displacement",
           "filtering/curved", "filtering/glossy", "filtering/grazing-plane", "filtering/mirror",
           "gltf-showcase"]
@@ -37,15 +38,6 @@ def render(args, name, spp, sampler, seed, size):
                         "--resolution", "%dx%d" % size, "--threads", str(args.threads),
                         "--quiet"], check=True)
     return out
-
-
-def rmse(image, reference):
-    result = subprocess.run(["oiiotool", image, "--ch", "R,G,B", reference, "--ch", "R,G,B",
-                             "--diff"], capture_output=True, text=True)
-    m = re.search(r"RMS error = ([0-9.eE+-]+)", result.stdout)
-    if not m:
-        sys.exit("oiiotool --diff: " + result.stdout + result.stderr)
-    return float(m.group(1))
 
 
 def reduced_size(args, width, height):

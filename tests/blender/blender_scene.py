@@ -160,16 +160,22 @@ def render_passes(engine):
     return read_multilayer(path)
 
 
-def read_multilayer(path):
-    """{pass name: array} of a Blender multi-layer EXR (channels Layer.Pass.Channel)."""
+def read_exr(path):
+    """(channel names, (h, w, c) float array) of an EXR file, read with OpenImageIO."""
     import OpenImageIO as oiio
     image = oiio.ImageInput.open(path)
     spec = image.spec()
     pixels = np.asarray(image.read_image(0, 0, 0, spec.nchannels, oiio.FLOAT),
                         dtype=np.float32).reshape(spec.height, spec.width, spec.nchannels)
     image.close()
+    return list(spec.channelnames), pixels
+
+
+def read_multilayer(path):
+    """{pass name: array} of a Blender multi-layer EXR (channels Layer.Pass.Channel)."""
+    channel_names, pixels = read_exr(path)
     passes = {}
-    for index, name in enumerate(spec.channelnames):
+    for index, name in enumerate(channel_names):
         parts = name.split(".")
         pass_name = parts[-2] if len(parts) >= 2 else "Combined"
         passes.setdefault(pass_name, []).append(index)

@@ -124,7 +124,7 @@ def test_render_and_export(tessera, directory):
 
     exr = os.path.join(directory, "exported.exr")
     subprocess.run([tessera, "render", scene_path, "-o", exr, "-q"], check=True)
-    names, pixels = read_exr(exr)
+    names, pixels = bs.read_exr(exr)
     rgb = np.stack([pixels[:, :, names.index(c)] for c in "RGB"], axis=-1)
     same = np.array_equal(rgb.view(np.uint32), stored[..., :3].view(np.uint32))
     if not same:
@@ -134,16 +134,6 @@ def test_render_and_export(tessera, directory):
     # The saved Render Result went through Blender's colour management (last-bit rounding).
     close = np.allclose(rgb, combined[..., :3], rtol=1e-6, atol=1e-7)
     check(close, "the saved Render Result matches to float rounding")
-
-
-def read_exr(path):
-    import OpenImageIO as oiio
-    image = oiio.ImageInput.open(path)
-    spec = image.spec()
-    pixels = np.asarray(image.read_image(0, 0, 0, spec.nchannels, oiio.FLOAT),
-                        dtype=np.float32).reshape(spec.height, spec.width, spec.nchannels)
-    image.close()
-    return list(spec.channelnames), pixels
 
 
 def test_cancel():

@@ -100,10 +100,15 @@ def _diffuse(tr, node):
     return {k: v for k, v in mat.items() if v is not None}
 
 
-def _glossy(tr, node):
+def _microfacet_roughness(tr, node):
+    """A Glossy / Glass node's roughness: 0 for Sharp; other distributions are read as GGX."""
     if node.distribution not in ("GGX", "MULTI_GGX", "SHARP"):
         tr.note(f"{node.name}: {node.distribution} distribution rendered as GGX")
-    roughness = 0.0 if node.distribution == "SHARP" else tr.scalar_input(node.inputs["Roughness"])
+    return 0.0 if node.distribution == "SHARP" else tr.scalar_input(node.inputs["Roughness"])
+
+
+def _glossy(tr, node):
+    roughness = _microfacet_roughness(tr, node)
     mat = {"type": "conductor",
            "base_color": tr.colour_input(node.inputs["Color"], "base_color"),
            "roughness": roughness}
@@ -113,9 +118,7 @@ def _glossy(tr, node):
 
 
 def _glass(tr, node):
-    if node.distribution not in ("GGX", "MULTI_GGX", "SHARP"):
-        tr.note(f"{node.name}: {node.distribution} distribution rendered as GGX")
-    roughness = 0.0 if node.distribution == "SHARP" else tr.scalar_input(node.inputs["Roughness"])
+    roughness = _microfacet_roughness(tr, node)
     mat = {"type": "dielectric",
            "base_color": tr.colour_input(node.inputs["Color"], "base_color"),
            "roughness": roughness,
