@@ -45,6 +45,30 @@ bool LightSampler::sample(const glm::vec3& p, float uSelect, const glm::vec2& u,
   // Step 1: choose a light by power.
   float pmf = 0.0f;
   const int index = selection_.sampleDiscrete(uSelect, &pmf);
+  return sampleChosen(index, pmf, p, u, out);
+}
+
+bool LightSampler::sample(const glm::vec3& p, PathSampler& sampler, LightSample& out) const {
+  float uSelect = 0.0f;
+  if (lights_.size() > 1) {
+    uSelect = sampler.uniform();
+  } else {
+    sampler.skip();
+  }
+  float pmf = 0.0f;
+  const int index = lights_.empty() ? -1 : selection_.sampleDiscrete(uSelect, &pmf);
+  glm::vec2 u(0.0f);
+  if (index >= 0 && lights::drawsPoint(lights_[index])) {
+    u = sampler.uniform2();
+  } else {
+    sampler.skip2();
+  }
+  return sampleChosen(index, pmf, p, u, out);
+}
+
+// Step 2: a point (direction) on the chosen light, its radiance and solid-angle pdf.
+bool LightSampler::sampleChosen(int index, float pmf, const glm::vec3& p, const glm::vec2& u,
+                                LightSample& out) const {
   if (index < 0 || pmf <= 0.0f) return false;
   const LightRecord& l = lights_[index];
   if (!lights::sampleLight(l, environment_.get(), p, u, out)) return false;

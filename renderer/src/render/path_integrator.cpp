@@ -191,8 +191,8 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
     // Hit reconstruction and the next-event light sample of all vertices first: independent
     // short loop iterations, whose dependent loads and square roots the CPU overlaps across
     // vertices; the other steps of scatter are not staged this way (their state is large and
-    // they are long). The light sample takes the vertex's first three random numbers, used or
-    // not.
+    // they are long). The light sample takes the vertex's first two requests (selection and
+    // point), drawn only where a choice needs them.
     for (int j = 0; j < liveCount; ++j) {
       // An escaped path has no vertex and no light sample (scatter reads neither).
       lightFound[j] = false;
@@ -200,9 +200,7 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
       surfaces[j] = makeSurfaceHit(scene_, hits[j]);
       PathSampler& sampler = samplers[live[j]];
       sampler.beginVertex(paths[live[j]].depth);
-      const float uSelect = sampler.uniform();
-      const glm::vec2 u = sampler.uniform2();
-      lightFound[j] = lights_.sample(surfaces[j].position, uSelect, u, lightSamples[j]);
+      lightFound[j] = lights_.sample(surfaces[j].position, sampler, lightSamples[j]);
     }
     for (int j = 0; j < liveCount; ++j) {
       const int i = live[j];
@@ -367,10 +365,10 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
     }
   }
   shadow.contribution *= path.beta;
-  // BSDF sampling: a cosine-lobe direction, weight f cos / pdf = albedo. The lobe number is
-  // drawn, as in the general path, to keep the random sequence the same.
+  // BSDF sampling: a cosine-lobe direction, weight f cos / pdf = albedo. One lobe: its number
+  // is skipped, keeping the random sequence of the general path.
   sampler.seek(VertexDimension::Bsdf);
-  (void)sampler.uniform();
+  sampler.skip();
   const glm::vec2 u = sampler.uniform2();
   if (cosWo <= 0.0f || !scatters) return false;
   const glm::vec3 wiLocal = sampleCosineHemisphere(u);

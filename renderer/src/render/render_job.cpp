@@ -121,7 +121,12 @@ struct TileRenderer {
         samplers[k] = PathSampler(scene.render.sampler, scene.render.seed, pixelIndex,
                                   static_cast<uint32_t>(packet + k), static_cast<uint32_t>(spp));
         const glm::vec2 jitter = samplers[k].uniform2();
-        const glm::vec2 lens = samplers[k].uniform2();
+        glm::vec2 lens(0.5f);
+        if (camera.usesLens()) {
+          lens = samplers[k].uniform2();
+        } else {
+          samplers[k].skip2();
+        }
         const glm::vec2 raster = glm::vec2(x, y) + jitter;
         rds[k] = RayDifferential{};
         cameraRays[k] = needsDifferentials ? camera.generateRayDifferential(

@@ -25,6 +25,8 @@ class Camera {
   // the tangent plane. Returns false when the plane is edge-on to the camera.
   bool approximateDpDxy(const glm::vec3& p, const glm::vec3& n, float scale, glm::vec3& dpdx,
                         glm::vec3& dpdy) const;
+  // Whether generateRay reads its lens point (a thin lens, not a pinhole).
+  bool usesLens() const { return lensRadius_ > 0.0f; }
   // Distance along the camera's forward axis (for the depth AOV).
   float viewDepth(const glm::vec3& p) const { return glm::dot(p - position_, forward_); }
   const glm::vec3& forward() const { return forward_; }

@@ -12,6 +12,7 @@
 #include "tessera/renderer/render/distribution.h"
 #include "tessera/renderer/render/environment_light.h"
 #include "tessera/renderer/render/lights.h"
+#include "tessera/renderer/render/sampler.h"
 #include "tessera/renderer/scene/scene.h"
 
 namespace tessera {
@@ -22,7 +23,11 @@ class LightSampler {
   explicit LightSampler(const Scene& scene);
 
   bool empty() const { return lights_.empty(); }
+  // A light sample towards p from the random numbers uSelect (the light) and u (its point).
   bool sample(const glm::vec3& p, float uSelect, const glm::vec2& u, LightSample& out) const;
+  // The same sample drawing its two requests from `sampler`, each only when it decides
+  // something (several lights to choose from; a light with extent): the others are skipped.
+  bool sample(const glm::vec3& p, PathSampler& sampler, LightSample& out) const;
   // Solid-angle pdf that sample() would produce for hitting emissive triangle `emitter`
   // (a Scene::emitters index) from p, landing at q with geometric normal n.
   float pdfArea(int emitter, const glm::vec3& p, const glm::vec3& q, const glm::vec3& n) const;
@@ -35,6 +40,8 @@ class LightSampler {
                          const glm::vec2& b = glm::vec2(0.0f)) const;
 
  private:
+  bool sampleChosen(int index, float pmf, const glm::vec3& p, const glm::vec2& u,
+                    LightSample& out) const;
   std::vector<LightRecord> lights_;  // declared lights in file order, then the emitters
   int firstEmitter_ = 0;             // lights_ index of Scene::emitters[0]
   Distribution1D selection_;

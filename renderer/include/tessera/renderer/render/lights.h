@@ -69,6 +69,20 @@ inline bool towardsPoint(const glm::vec3& position, const glm::vec3& p, LightSam
   return true;
 }
 
+// Whether sampling the light reads its 2-D random point: not for a point, a spot or a sharp
+// directional light, whose direction and radiance from a shading point are fixed.
+inline bool drawsPoint(const LightRecord& l) {
+  switch (l.kind) {
+    case LightRecordKind::Point:
+    case LightRecordKind::Spot:
+      return false;
+    case LightRecordKind::Directional:
+      return l.cosMax < 1.0f;
+    default:
+      return true;
+  }
+}
+
 inline bool samplePoint(const LightRecord& l, const glm::vec3& p, LightSample& out) {
   float invDistance2 = 0.0f;
   if (!towardsPoint(l.position, p, out, invDistance2)) return false;

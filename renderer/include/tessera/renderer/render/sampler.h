@@ -104,6 +104,27 @@ class PathSampler {
                 sobol::owenScrambleReversed(sobol::dimension1Reversed(p.index), scrambleY))};
   }
 
+  // Skips the next request (a 1-D number or a 2-D pair) without computing it, for a decision
+  // that needs no randomness here (one light to choose from, a point light, a pinhole camera):
+  // padded-sobol only moves on to the next dimension; the independent stream draws and drops
+  // the numbers. Either way every later request gets what it would have got had the skipped
+  // one been drawn, so images do not depend on which numbers a scene happens to use.
+  void skip() {
+    if (sobol_) {
+      ++offset_;
+    } else {
+      next();
+    }
+  }
+  void skip2() {
+    if (sobol_) {
+      ++offset_;
+    } else {
+      next();
+      next();
+    }
+  }
+
   // The path reaches the vertex after `depth` bounces: the next request takes its Light
   // dimension.
   void beginVertex(int depth) {
