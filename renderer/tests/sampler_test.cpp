@@ -153,6 +153,45 @@ TEST(PaddedSobolSampler, PermuteIndexIsAPermutation) {
   }
 }
 
+// The table-driven second dimension and the byte-swap bit reversal equal their definitions:
+// direction numbers v_k = v_{k-1} xor (v_{k-1} << 1) summed over the index's set bits, and
+// bit k moved to bit 31 - k.
+TEST(PaddedSobolSampler, SecondDimensionAndBitReversalMatchTheirDefinitions) {
+  const auto reference = [](uint32_t index) {
+    uint32_t result = 0;
+    for (uint32_t v = 1; index != 0; index >>= 1, v ^= v << 1)
+      if (index & 1u) result ^= v;
+    return result;
+  };
+  const auto reversed = [](uint32_t v) {
+    uint32_t r = 0;
+    for (int k = 0; k < 32; ++k) r |= ((v >> k) & 1u) << (31 - k);
+    return r;
+  };
+  uint32_t x = 12345;
+  for (uint32_t i = 0; i < (1u << 17); ++i) {
+    x = x * 1664525u + 1013904223u;  // large indices too
+    for (const uint32_t index : {i, x}) {
+      ASSERT_EQ(sobol::dimension1Reversed(index), reference(index)) << index;
+      ASSERT_EQ(sobol::reverseBits(index), reversed(index)) << index;
+    }
+  }
+}
+
+// A skipped request moves on exactly as a drawn one: the next request is the same, for both
+// kinds, 1-D and 2-D.
+TEST(PathSamplerSkip, LaterRequestsAreThoseOfTheDrawnSequence) {
+  for (const SamplerKind kind : {SamplerKind::PaddedSobol, SamplerKind::Independent}) {
+    PathSampler drawn(kind, 7, 8, 3, 16), skipped = drawn;
+    (void)drawn.uniform();
+    skipped.skip();
+    (void)drawn.uniform2();
+    skipped.skip2();
+    EXPECT_EQ(drawn.uniform2(), skipped.uniform2());
+    EXPECT_EQ(drawn.uniform(), skipped.uniform());
+  }
+}
+
 // The independent kind is the PCG32 stream of (seed, pixel, sample), untouched by the dimension
 // bookkeeping.
 TEST(IndependentSampler, IsThePlainStream) {

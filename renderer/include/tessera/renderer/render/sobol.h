@@ -12,13 +12,13 @@
 
 namespace tessera::sobol {
 
-// The 32 bits of v in reverse order.
+// The 32 bits of v in reverse order: the byte order reversed by one instruction, then the bits
+// within each byte by three swap steps.
 inline uint32_t reverseBits(uint32_t v) {
+  v = __builtin_bswap32(v);
   v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
   v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
-  v = ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
-  v = ((v >> 8) & 0x00ff00ffu) | ((v & 0x00ff00ffu) << 8);
-  return (v >> 16) | (v << 16);
+  return ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
 }
 
 // Sobol's first dimension, the base-2 van der Corput radical inverse, bit-reversed: the index
@@ -30,10 +30,35 @@ inline uint32_t dimension0Reversed(uint32_t index) {
 // Sobol's second dimension, bit-reversed. Its generator matrix is the upper-triangular Pascal
 // matrix mod 2: direction number k (reversed) is v_k = v_{k-1} xor (v_{k-1} << 1), v_0 = 1
 // (Joe & Kuo's direction numbers for dimension 2; with dimension 0 it makes the (0,2)-sequence
-// in base 2, Niederreiter 1992). One xor per set bit of the index.
+// in base 2, Niederreiter 1992). The result is the xor of v_k over the index's set bits k,
+// linear over GF(2), so it is the xor of one table entry per byte of the index.
+namespace detail {
+struct Dimension1Tables {
+  uint32_t byte[4][256];
+};
+constexpr Dimension1Tables makeDimension1Tables() {
+  Dimension1Tables t{};
+  uint32_t v[32] = {};
+  v[0] = 1;
+  for (int k = 1; k < 32; ++k) v[k] = v[k - 1] ^ (v[k - 1] << 1);
+  for (int j = 0; j < 4; ++j) {
+    for (uint32_t b = 0; b < 256; ++b) {
+      uint32_t r = 0;
+      for (int k = 0; k < 8; ++k) r ^= (b >> k) & 1u ? v[8 * j + k] : 0u;
+      t.byte[j][b] = r;
+    }
+  }
+  return t;
+}
+inline constexpr Dimension1Tables kDimension1 = makeDimension1Tables();
+}  // namespace detail
+
 inline uint32_t dimension1Reversed(uint32_t index) {
-  uint32_t result = 0;
-  for (uint32_t v = 1; index != 0; index >>= 1, v ^= v << 1) result ^= v & (0u - (index & 1u));
+  const auto& t = detail::kDimension1.byte;
+  uint32_t result = t[0][index & 0xffu];
+  if (index >> 8) [[unlikely]] {
+    result ^= t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^ t[3][index >> 24];
+  }
   return result;
 }
 
