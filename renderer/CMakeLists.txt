@@ -32,6 +32,7 @@ add_library(tessera_renderer STATIC
   src/scene/environment_map.cpp
   src/scene/json_duplicate_keys.cpp
   src/scene/scene_parser.cpp
+  src/scene/image_prefetch.cpp
   src/scene/scene_textures.cpp
   src/scene/shape_types.cpp
   src/scene/texture_types.cpp

@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -51,17 +52,25 @@ std::string sceneJson(int width, int height, const std::string& material = "",
          (material.empty() ? "" : R"(, "material": ")" + material + "\"") + "}]" + extra + "}";
 }
 
-// A scene whose quad uses image texture `file` (scene texture `name`).
-std::string texturedScene(const std::vector<std::string>& names, const std::string& file) {
+// A scene whose quad uses image texture `file` (scene texture `name`): scene texture k of
+// `names` reads files[k], or `file` when files is empty.
+std::string texturedScene(const std::vector<std::string>& names, const std::string& file,
+                          const std::vector<std::string>& files = {}) {
   std::string textures, materials;
-  for (const std::string& n : names) {
-    textures += (textures.empty() ? "" : ", ") +
-                ("\"" + n + R"(": {"type": "image", "file": ")" + file + "\"}");
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const std::string& n = names[k];
+    textures += (textures.empty() ? "" : ", ") + ("\"" + n + R"(": {"type": "image", "file": ")" +
+                                                  (files.empty() ? file : files[k]) + "\"}");
     materials += (materials.empty() ? "" : ", ") +
                  ("\"m_" + n + R"(": {"type": "diffuse", "base_color": ")" + n + "\"}");
   }
   return sceneJson(16, 16, "m_" + names.front(),
                    R"(, "textures": {)" + textures + R"(}, "materials": {)" + materials + "}");
+}
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 void expectContains(const std::string& output, const std::vector<std::string>& parts) {
@@ -293,6 +302,38 @@ TEST(ImageLimits, ManyTexturesFailWithTheirTotal) {
   EXPECT_EQ(r.exitCode, 2) << r.output;
   expectContains(r.output, {"s.json: textures.t", "of images loaded before", "for the film"});
   EXPECT_EQ(r.output.find("textures.t0.file"), std::string::npos) << r.output;
+}
+
+// Images are decoded several at a time ahead of the builder (with more than one thread), each
+// within a share of the budget; which image fails, and how, is still what loading them one
+// after another gives, and a scene that fits renders the same image whatever the threads.
+TEST(ImageLimits, DecodingAheadChangesNeitherTheFailureNorTheImage) {
+  TempDir dir;
+  const std::string png = greyPng(dir, 512);
+  std::vector<std::string> names, files;
+  for (const char* k : {"0", "1", "2", "3", "4", "5"}) {
+    names.push_back(std::string("t") + k);
+    files.push_back(std::string("grey") + k + ".png");  // six images, not one six times
+    std::ofstream(dir.file(files.back()), std::ios::binary) << png;
+  }
+  const std::string scene = dir.write("s.json", texturedScene(names, "", files));
+  const auto run = [&](const char* memory, const char* threads, const std::string& out) {
+    return runTesseraLimited(
+        {"render", scene, "--max-memory", memory, "--threads", threads, "-q", "-o", dir.file(out)},
+        kLimits);
+  };
+  const LimitedResult one = run("6M", "1", "a.exr"), two = run("6M", "2", "b.exr");
+  EXPECT_EQ(one.exitCode, 2) << one.output;
+  EXPECT_EQ(two.exitCode, 2) << two.output;
+  EXPECT_EQ(one.output, two.output);
+  // 8 MiB: the images fit one after another, but some loads ahead get a share under the
+  // 2.0 MiB a load needs and are loaded again in their turn; 64 MiB: all are decoded ahead.
+  for (const char* memory : {"8M", "64M"}) {
+    const LimitedResult a = run(memory, "1", "a.exr"), b = run(memory, "2", "b.exr");
+    ASSERT_EQ(a.exitCode, 0) << a.output;
+    ASSERT_EQ(b.exitCode, 0) << b.output;
+    EXPECT_EQ(fileBytes(dir.file("a.exr")), fileBytes(dir.file("b.exr"))) << memory;
+  }
 }
 
 TEST(ImageLimits, EnvironmentMapWithinTheLimit) {

@@ -57,12 +57,19 @@ TextureRef MaterialImporter::imageTexture(const ImportedTexture& t, tex::ColorSp
   desc.colorSpace = colorSpace;
   desc.wrapU = t.wrapU;
   desc.wrapV = t.wrapV;
-  const std::string key = (t.bytes ? "embedded:" + t.name : "file:" + t.path) +
-                          (colorSpace == tex::ColorSpace::Srgb ? "|srgb|" : "|linear|") +
-                          std::to_string(static_cast<int>(t.wrapU)) + "," +
-                          std::to_string(static_cast<int>(t.wrapV));
+  const std::string key = imageKey(t.bytes ? "embedded:" + t.name : "file:" + t.path, desc);
   if (const auto it = textures_.index.find(key); it != textures_.index.end())
     return TextureRef{it->first, it->second};
+  if (collecting_) {
+    ImageRequest r;
+    r.key = key;
+    r.file = t.path;
+    r.bytes = t.bytes.get();
+    r.name = t.name;
+    r.desc = desc;
+    collecting_->push_back(std::move(r));
+    return TextureRef{};
+  }
   if (!t.bytes) {
     TextureDecl decl;
     decl.name = key;
@@ -73,10 +80,10 @@ TextureRef MaterialImporter::imageTexture(const ImportedTexture& t, tex::ColorSp
     return TextureRef{key, textures_.index.at(key)};
   }
   desc.maxBytes = textures_.memory.budget();
-  std::shared_ptr<const tex::Texture> image;
+  std::shared_ptr<const tex::Texture> image = textures_.prefetch.take(key, desc.maxBytes);
   const auto start = std::chrono::steady_clock::now();
   try {
-    image = tex::loadTextureFromMemory(t.bytes->data(), t.bytes->size(), t.name, desc);
+    if (!image) image = tex::loadTextureFromMemory(t.bytes->data(), t.bytes->size(), t.name, desc);
   } catch (const tex::TextureMemoryError& e) {
     fail(jsonPath, e.what() + textures_.memory.explanation());
   } catch (const tex::TextureError& e) {
@@ -104,6 +111,20 @@ OcclusionInput MaterialImporter::importOcclusion(const ImportedMaterial& im,
   o.texture = importTexture(im.occlusionMap, tex::ColorSpace::Linear, where);
   o.strength = std::clamp(im.occlusionStrength, 0.0f, 1.0f);
   return o;
+}
+
+void MaterialImporter::prefetchImages(const std::vector<const ImportedMaterial*>& materials,
+                                      const std::string& shapePath) {
+  std::vector<ImageRequest> requests;
+  collecting_ = &requests;
+  try {
+    for (const ImportedMaterial* im : materials) (void)importMaterial(*im, shapePath);
+  } catch (const std::exception&) {
+    // The import itself reports it, in its turn; the images before it are still decoded.
+  }
+  collecting_ = nullptr;
+  textures_.prefetch.decode(requests, textures_.memory.budget(), textures_.threads,
+                            textures_.scene.textureLoadSeconds);
 }
 
 namespace {
@@ -201,6 +222,7 @@ int MaterialImporter::importMaterial(const ImportedMaterial& im, const std::stri
       m.emissionTexture = importTexture(im.emissionMap, tex::ColorSpace::Srgb, where);
     m.occlusion = importOcclusion(im, shapePath);
     m.usesTextures = m.usesTextures || m.emissionTexture.present() || m.occlusion.texture.present();
+    if (collecting_) return -1;
     textures_.scene.materials.push_back(std::move(m));
     return static_cast<int>(textures_.scene.materials.size()) - 1;
   }
@@ -213,6 +235,7 @@ int MaterialImporter::importMaterial(const ImportedMaterial& im, const std::stri
     m.layers[0].baseColor.value = glm::vec3(1.0f);
     m.usesTextures = true;
   }
+  if (collecting_) return -1;
   textures_.scene.materials.push_back(m);
   return static_cast<int>(textures_.scene.materials.size()) - 1;
 }

@@ -11,6 +11,8 @@
 #include "tessera/geometry/mesh.h"
 #include "tessera/renderer/scene/scene.h"
 
+#include "image_prefetch.h"
+
 namespace tessera::scene_detail {
 
 // A diffuse material of the given base colour (no specular).
@@ -31,13 +33,16 @@ struct TextureMemory {
 };
 
 // The scene textures being built: the Scene, its name -> index map, how to load a declared
-// texture (the builder's own path, with its error messages) and the images' memory budget.
+// texture (the builder's own path, with its error messages), the images' memory budget and
+// the images decoded ahead (with the threads to decode them on).
 struct TextureRegistry {
   Scene& scene;
   std::map<std::string, int>& index;
   TextureMemory& memory;
   std::function<int(const TextureDecl&)> addDeclared;  // loads, registers, returns the index
   tex::FilterOptions defaultFilter;                    // prepared (weight maps built)
+  ImagePrefetch& prefetch;
+  int threads = 1;
 };
 
 // Converts mesh-file materials, appending them to the scene's materials.
@@ -52,6 +57,10 @@ class MaterialImporter {
   // The occlusion map of `im` as a scene texture input (absent when it has none); for `ao`
   // masks reading the mesh file's occlusion under a scene material.
   OcclusionInput importOcclusion(const ImportedMaterial& im, const std::string& shapePath);
+  // Decodes, several at a time, the images that importMaterial() of each of `materials` will
+  // load (and that are not loaded yet), so that it then finds them decoded.
+  void prefetchImages(const std::vector<const ImportedMaterial*>& materials,
+                      const std::string& shapePath);
 
  private:
   [[noreturn]] void fail(const std::string& path, const std::string& message) const;
@@ -67,6 +76,9 @@ class MaterialImporter {
 
   TextureRegistry textures_;
   std::string sceneFile_;
+  // While prefetchImages() runs importMaterial() to learn which images it loads: where
+  // imageTexture() records them instead of loading (and importMaterial() adds no material).
+  std::vector<ImageRequest>* collecting_ = nullptr;
 };
 
 }  // namespace tessera::scene_detail

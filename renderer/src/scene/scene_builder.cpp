@@ -6,6 +6,8 @@
 #include <map>
 #include <optional>
 
+#include <oneapi/tbb/task_arena.h>
+
 #include "tessera/core/error.h"
 #include "tessera/core/memory_budget.h"
 #include "tessera/geometry/control_mesh.h"
@@ -58,6 +60,7 @@ class Builder {
     scene_.camera = desc_.camera;
     scene_.render = desc_.render;
     scene_.output = desc_.output;
+    prefetchDeclaredImages();
     for (const auto& t : desc_.textures) addTexture(t);
     for (const auto& m : desc_.materials) addMaterial(m);
     for (const auto& s : desc_.shapes) addShape(s);
@@ -83,7 +86,24 @@ class Builder {
 
   // Where this scene's images are accounted (their budget, load time and error messages).
   scene_detail::ImageLoadContext images() {
-    return {desc_.fileName, textureMemory_, scene_.textureLoadSeconds};
+    return {desc_.fileName, textureMemory_, scene_.textureLoadSeconds, &prefetch_};
+  }
+
+  // Threads for decoding images ahead (the render's: `render.threads`, 0 = every core).
+  int imageThreads() const {
+    return desc_.render.threads > 0 ? desc_.render.threads
+                                    : static_cast<int>(tbb::this_task_arena::max_concurrency());
+  }
+
+  // The declared image textures, decoded several at a time before addTexture() takes them in
+  // file order.
+  void prefetchDeclaredImages() {
+    std::vector<scene_detail::ImageRequest> requests;
+    for (const auto& t : desc_.textures) {
+      scene_detail::ImageRequest r;
+      if (scene_detail::declaredImageRequest(t, r)) requests.push_back(std::move(r));
+    }
+    prefetch_.decode(requests, textureMemory_.budget(), imageThreads(), scene_.textureLoadSeconds);
   }
 
   int addTexture(const TextureDecl& t) {
@@ -112,7 +132,7 @@ class Builder {
       importer_.emplace(
           scene_detail::TextureRegistry{scene_, textureIndex_, textureMemory_,
                                         [this](const TextureDecl& t) { return addTexture(t); },
-                                        filter},
+                                        filter, prefetch_, imageThreads()},
           desc_.fileName);
     }
     return *importer_;
@@ -334,6 +354,10 @@ class Builder {
     std::vector<int> imported;
     if (!s.material.empty()) return imported;
     imported = overriddenMaterials(s, in);
+    std::vector<const ImportedMaterial*> toImport;
+    for (std::size_t k = 0; k < imported.size(); ++k)
+      if (imported[k] < 0) toImport.push_back(&in[k]);
+    importer().prefetchImages(toImport, s.jsonPath);
     for (std::size_t k = 0; k < imported.size(); ++k) {
       if (imported[k] < 0) imported[k] = importer().importMaterial(in[k], s.jsonPath);
     }
@@ -436,6 +460,7 @@ class Builder {
   Scene scene_;
   std::map<std::string, int> textureIndex_;
   scene_detail::TextureMemory textureMemory_;  // the images' share of the memory limit
+  scene_detail::ImagePrefetch prefetch_;
   std::map<std::string, int> materialIndex_;
   int defaultMaterial_ = -1;
   std::optional<scene_detail::MaterialImporter> importer_;

@@ -22,14 +22,19 @@ namespace {
 // The image `load(budget)` returns, timed into the context's load seconds and added to its
 // memory. A texturing error becomes an InputError at `filePath`, or at `budgetPath` (with where
 // the budget came from) when the image would exceed the budget.
+// An image the context's prefetch decoded under `prefetchKey` (when not empty) is taken
+// instead of loaded.
 template <class Load>
 std::shared_ptr<const tex::Texture> loadImage(const Load& load, const std::string& filePath,
                                               const std::string& budgetPath,
-                                              const ImageLoadContext& context) {
+                                              const ImageLoadContext& context,
+                                              const std::string& prefetchKey = {}) {
   std::shared_ptr<const tex::Texture> image;
+  if (context.prefetch && !prefetchKey.empty())
+    image = context.prefetch->take(prefetchKey, context.memory.budget());
   const auto start = std::chrono::steady_clock::now();
   try {
-    image = load(context.memory.budget());
+    if (!image) image = load(context.memory.budget());
   } catch (const tex::TextureMemoryError& e) {
     fail(context, budgetPath, e.what() + context.memory.explanation());
   } catch (const tex::TextureError& e) {
@@ -60,7 +65,23 @@ std::shared_ptr<const tex::Texture> makeChecker(const CheckerTexture& t, tex::Te
   return tex::Texture::fromPixels(n, n, 3, pixels.data(), desc);
 }
 
+// The description an image texture declaration is loaded with (its budget aside).
+tex::TextureDesc imageDesc(const TextureDecl& t, const ImageTexture& image) {
+  tex::TextureDesc desc = t.desc;
+  desc.colorSpace = image.colorSpace;
+  return desc;
+}
+
 }  // namespace
+
+bool declaredImageRequest(const TextureDecl& t, ImageRequest& out) {
+  const auto* image = std::get_if<ImageTexture>(&t.source);
+  if (!image) return false;
+  out.desc = imageDesc(t, *image);
+  out.file = image->file;
+  out.key = imageKey("file:" + image->file, out.desc);
+  return true;
+}
 
 SceneTexture loadDeclaredTexture(const TextureDecl& t, tex::FilterOptions filter,
                                  const ImageLoadContext& context) {
@@ -74,14 +95,17 @@ SceneTexture loadDeclaredTexture(const TextureDecl& t, tex::FilterOptions filter
     tex::TextureDesc desc = t.desc;
     desc.maxBytes = budget;
     return std::visit(Overloaded{[&](const ImageTexture& image) {
-                                   desc.colorSpace = image.colorSpace;
+                                   desc = imageDesc(t, image);
+                                   desc.maxBytes = budget;
                                    return tex::loadTexture(image.file, desc);
                                  },
                                  [&](const CheckerTexture& c) { return makeChecker(c, desc); }},
                       t.source);
   };
+  ImageRequest request;
+  const std::string key = declaredImageRequest(t, request) ? request.key : std::string();
   st.image = loadImage(load, t.jsonPath + ".file", t.jsonPath + (checker ? ".resolution" : ".file"),
-                       context);
+                       context, key);
   return st;
 }
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "image_prefetch.h"
 #include "material_import.h"
 #include "tessera/renderer/scene/scene.h"
 
@@ -13,12 +14,18 @@ namespace tessera::scene_detail {
 
 // Where a scene's images are accounted: the scene file (error messages start with its name),
 // the images' memory budget and the scene's texture-load seconds, both grown by every image
-// loaded. Not thread-safe: one builder's loads run one after another.
+// loaded, and the images decoded ahead of their turn (null: none). Not thread-safe: one
+// builder's loads run one after another.
 struct ImageLoadContext {
   const std::string& sceneFile;
   TextureMemory& memory;
   double& loadSeconds;
+  ImagePrefetch* prefetch = nullptr;
 };
+
+// The request that decodes a declared image texture ahead (ImagePrefetch); false for a
+// checker, which is made, not read.
+bool declaredImageRequest(const TextureDecl& t, ImageRequest& out);
 
 // The scene texture `t` declares, filtered with `filter` (prepared here: weight maps are built
 // now, never while rendering): an image file loaded, or a checker rasterised, within the
