@@ -56,3 +56,6 @@ tessera_add_test(hardening_signals_test LABELS scene-errors hardening
   LIBS tessera_test_support tessera::cli OpenImageIO::OpenImageIO)
 tessera_add_test(hardening_output_test LABELS scene-errors hardening
   SOURCES hardening_output_test.cpp LIBS tessera_test_support)
+# Render regions: bit-identical to the whole frame, EXR data/display windows, bad regions.
+tessera_add_test(render_region_test LABELS determinism scene-errors SOURCES render_region_test.cpp
+  LIBS tessera_test_support OpenImageIO::OpenImageIO)

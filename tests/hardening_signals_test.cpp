@@ -1,7 +1,8 @@
 // Interrupting a render (labels: scene-errors, hardening): SIGINT and SIGTERM write the
 // samples so far as a valid EXR and exit 130/143, a second signal exits at once without a
 // file, a signal while loading writes nothing, no temporary file is left behind, and a
-// cancelled render keeps whole passes, bit for bit, whatever the thread count. Output paths and
+// cancelled render keeps whole passes, bit for bit, whatever the thread count; a render region
+// interrupted writes the region so far. Output paths and
 // atomic writes are in hardening_output_test.cpp.
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
@@ -41,6 +42,7 @@ struct ExrContents {
   int sppReached = -1, sppRequested = -1, interrupted = -1;
   std::vector<std::string> channels;
   std::vector<float> pixels;
+  int x = -1, y = -1, width = -1, height = -1, frameWidth = -1, frameHeight = -1;
 };
 
 ExrContents readExr(const std::string& path) {
@@ -52,6 +54,12 @@ ExrContents readExr(const std::string& path) {
   c.sppRequested = spec.get_int_attribute("tessera:spp_requested", -1);
   c.interrupted = spec.get_int_attribute("tessera:interrupted", -1);
   c.channels = spec.channelnames;
+  c.x = spec.x;
+  c.y = spec.y;
+  c.width = spec.width;
+  c.height = spec.height;
+  c.frameWidth = spec.full_width;
+  c.frameHeight = spec.full_height;
   c.pixels.resize(spec.image_pixels() * spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, c.pixels.data()))
     c.pixels.clear();
@@ -106,6 +114,33 @@ TEST(RenderInterrupt, SigintWritesTheSamplesSoFar) {
 
 TEST(RenderInterrupt, SigtermWritesTheSamplesSoFar) {
   interruptAndCheck(SIGTERM, 143);
+}
+
+TEST(RenderInterrupt, SigintWithARegionWritesTheRegionSoFar) {
+  TempDir dir;
+  const std::string out = dir.file("out.exr");
+  std::vector<std::string> args = longRender(out);
+  args.insert(args.end(), {"--region", "5,9,61,41"});
+  Child child(args);
+  ASSERT_TRUE(child.waitForOutput("rendering region 5,9,61,41 (56x32) of 64x64", 30))
+      << child.output();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  ASSERT_EQ(::kill(child.pid(), SIGINT), 0);
+  const std::optional<int> status = child.waitForExit(10);
+  ASSERT_TRUE(status.has_value()) << child.output();
+  EXPECT_EQ(*status, 130) << child.output();
+  const ExrContents exr = readExr(out);
+  EXPECT_EQ(exr.interrupted, 1);
+  EXPECT_GT(exr.sppReached, 0);
+  EXPECT_EQ(exr.sppReached % 16, 0);
+  EXPECT_EQ(exr.x, 5);
+  EXPECT_EQ(exr.y, 9);
+  EXPECT_EQ(exr.width, 56);
+  EXPECT_EQ(exr.height, 32);
+  EXPECT_EQ(exr.frameWidth, 64);
+  EXPECT_EQ(exr.frameHeight, 64);
+  EXPECT_TRUE(std::any_of(exr.pixels.begin(), exr.pixels.end(), [](float v) { return v > 0; }));
+  EXPECT_TRUE(tempFilesIn(dir.path()).empty());
 }
 
 TEST(RenderInterrupt, SecondSignalExitsAtOnceWithoutAFile) {

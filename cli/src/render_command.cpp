@@ -18,6 +18,7 @@
 #include "tessera/renderer/io/atomic_output.h"
 #include "tessera/renderer/io/image_output.h"
 #include "tessera/renderer/render/memory_estimate.h"
+#include "tessera/renderer/render/pixel_rect.h"
 #include "tessera/renderer/render/render_job.h"
 #include "tessera/renderer/scene/gltf_scene_import.h"
 #include "tessera/renderer/scene/json_reader.h"
@@ -37,6 +38,7 @@ struct RenderOptions {
   std::string statsJson;
   std::string filter;
   std::optional<SamplerKind> sampler;
+  std::optional<PixelRect> region;  // --region
   std::string lodPng;
   std::string camera;  // --camera: a glTF camera's name or index; empty = the scene's camera
   std::optional<std::string> maxMemory;  // --max-memory, as given
@@ -70,6 +72,8 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
         throw InputError("--resolution: expected WxH, got '" + excerptForMessage(v) + "'");
       o.width = static_cast<int>(parseIntegerOption(a, v.substr(0, x), 1, 32768));
       o.height = static_cast<int>(parseIntegerOption(a, v.substr(x + 1), 1, 32768));
+    } else if (a == "--region") {
+      o.region = parseRegion(value(), "--region");
     } else if (a == "--stats-json") {
       o.statsJson = value();
     } else if (a == "--filter") {
@@ -140,6 +144,13 @@ void applyOverrides(const RenderOptions& o, SceneDesc& d) {
   if (o.width) {
     d.camera.width = *o.width;
     d.camera.height = *o.height;
+  }
+  if (o.region) d.render.region = *o.region;
+  // The region against the final frame (the scene's was checked against its own resolution).
+  if (d.render.region) {
+    checkRegionInFrame(*d.render.region, d.camera.width, d.camera.height,
+                       o.region ? std::string("--region") : d.fileName + ": render.region",
+                       o.width ? "--resolution" : "camera.resolution");
   }
   // A glTF file rendered on its own took its --camera already (gltfViewerScene).
   if (!o.camera.empty() && !isGltfPath(o.scenePath)) selectGltfCamera(d, o.camera);
@@ -254,7 +265,11 @@ void checkRenderMemory(const RenderOptions& o, const SceneDesc& desc, const std:
   }
   images.previewPng = ext == ".png" || o.preview;
   images.lodPng = !o.lodPng.empty();
-  requireRenderMemory(desc, images, o.width ? "--resolution" : "camera.resolution");
+  const char* source = o.region                         ? "--region"
+                       : desc.render.region.has_value() ? "render.region"
+                       : o.width                        ? "--resolution"
+                                                        : "camera.resolution";
+  requireRenderMemory(desc, images, source);
 }
 
 void writeOutputs(const RenderOptions& o, const std::string& out, const Scene& scene,
@@ -304,6 +319,10 @@ void printRenderUsage(std::FILE* out) {
       "  --sampler NAME         random numbers of the paths:\n"
       "%s"
       "  --resolution WxH       image size\n"
+      "  --region X0,Y0,X1,Y1   render only pixels X0 <= x < X1, Y0 <= y < Y1 of the frame\n"
+      "                         (origin top-left; overrides render.region): each exactly as in\n"
+      "                         the whole frame; an EXR keeps the frame as its display window\n"
+      "                         and the region as its data window, a PNG is cropped to it\n"
       "  --camera NAME|INDEX    a camera of the glTF file (the scene's camera \"gltf\", else\n"
       "                         its first glTF mesh): by name, or by index into `cameras`\n"
       "  --max-depth N          maximum surface interactions per path\n"
@@ -356,8 +375,15 @@ int runRenderCommand(const std::vector<std::string>& args) {
   control.started = [&] {
     interrupt.renderingStarted();
     if (!options.quiet) {
-      std::fprintf(stderr, "rendering %dx%d at %d samples per pixel\n", scene.camera.width,
-                   scene.camera.height, scene.render.spp);
+      const PixelRect rect = renderedRect(scene.camera, scene.render);
+      if (scene.render.region) {
+        std::fprintf(stderr, "rendering region %s (%dx%d) of %dx%d at %d samples per pixel\n",
+                     rectText(rect).c_str(), rect.width(), rect.height(), scene.camera.width,
+                     scene.camera.height, scene.render.spp);
+      } else {
+        std::fprintf(stderr, "rendering %dx%d at %d samples per pixel\n", scene.camera.width,
+                     scene.camera.height, scene.render.spp);
+      }
     }
   };
   const Film film = renderScene(scene, stats, control);

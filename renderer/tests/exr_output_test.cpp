@@ -1,5 +1,6 @@
 // EXR round trip (label: unit): the requested layers, channel names, resolution and pixel type
-// read back with OpenEXR; pixel values survive exactly (float) or to half precision.
+// read back with OpenEXR; pixel values survive exactly (float) or to half precision; a film of a
+// render region is the data window inside a display window of the whole frame.
 #include <gtest/gtest.h>
 
 #include <ImfChannelList.h>
@@ -84,6 +85,44 @@ TEST(ExrOutput, ReplacesAnExistingFileAtomically) {
   writeExr(path, makeFilm(2, 2), {"beauty"}, false);
   Imf::InputFile file(path.c_str());
   EXPECT_EQ(file.header().dataWindow().max.x, 1);
+}
+
+TEST(ExrOutput, RegionIsTheDataWindowOfTheFrame) {
+  TempDir dir;
+  for (const bool half : {false, true}) {
+    Film film(PixelRect{3, 2, 8, 5}, 10, 7);  // 5 x 3 pixels of a 10 x 7 frame
+    for (std::size_t i = 0; i < film.beauty.size(); ++i) {
+      film.beauty[i] = glm::vec3(0.25f * i, 0.5f, 1.5f);
+      film.plane(Aov::Depth)[i] = 3.0f + i;
+    }
+    const std::string path = dir.file(half ? "half.exr" : "float.exr");
+    writeExr(path, film, {"beauty", "depth"}, half);
+    Imf::InputFile file(path.c_str());
+    const auto dw = file.header().dataWindow(), display = file.header().displayWindow();
+    EXPECT_EQ(display.min, Imath::V2i(0, 0));
+    EXPECT_EQ(display.max, Imath::V2i(9, 6));
+    EXPECT_EQ(dw.min, Imath::V2i(3, 2));
+    EXPECT_EQ(dw.max, Imath::V2i(7, 4));
+    // Read into a buffer of the whole frame: the region's pixels land where they lie in it.
+    std::vector<float> r(70, -1.0f), depth(70, -1.0f);
+    Imf::FrameBuffer fb;
+    fb.insert("R", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(r.data()), sizeof(float),
+                              10 * sizeof(float)));
+    fb.insert("depth.Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(depth.data()),
+                                    sizeof(float), 10 * sizeof(float)));
+    file.setFrameBuffer(fb);
+    file.readPixels(dw.min.y, dw.max.y);
+    for (int y = 0; y < 7; ++y) {
+      for (int x = 0; x < 10; ++x) {
+        const bool inside = x >= 3 && x < 8 && y >= 2 && y < 5;
+        const std::size_t i = film.index(x - 3, y - 2);
+        const float expectedR = inside ? film.beauty[i].x : -1.0f;
+        const float expectedDepth = inside ? film.plane(Aov::Depth)[i] : -1.0f;
+        EXPECT_NEAR(r[y * 10 + x], expectedR, half ? 1e-2f : 0.0f) << x << "," << y;
+        EXPECT_NEAR(depth[y * 10 + x], expectedDepth, half ? 1e-2f : 0.0f) << x << "," << y;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -66,9 +66,17 @@ void addAttributes(Imf::Header& header, const ImageAttributes& a) {
   header.insert("tessera:spp_requested", Imf::IntAttribute(a.sppRequested));
 }
 
+// The film's rectangle as an EXR box (inclusive corners) in frame coordinates.
+Imath::Box2i exrBox(const PixelRect& r) {
+  return Imath::Box2i(Imath::V2i(r.x0, r.y0), Imath::V2i(r.x1 - 1, r.y1 - 1));
+}
+
 void writeExrFile(OutputFile& out, const std::string& name, const Film& film,
                   const std::vector<Plane>& planes, bool half, const ImageAttributes& attributes) {
-  Imf::Header header(film.width, film.height);
+  // Display window = the whole frame, data window = the pixels the film holds (a render
+  // region's, or the frame again): viewers place a region where it lies in the frame.
+  const Imath::Box2i dataWindow = exrBox(film.dataWindow);
+  Imf::Header header(exrBox(PixelRect::frame(film.frameWidth, film.frameHeight)), dataWindow);
   header.compression() = Imf::ZIP_COMPRESSION;
   addAttributes(header, attributes);
   const Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
@@ -81,13 +89,13 @@ void writeExrFile(OutputFile& out, const std::string& name, const Film& film,
     if (half) {
       std::vector<Imath::half>& h = halves.emplace_back(n);
       for (std::size_t i = 0; i < n; ++i) h[i] = Imath::half(p.data[i * p.stride]);
-      fb.insert(p.name, Imf::Slice(Imf::HALF, reinterpret_cast<char*>(h.data()),
-                                   sizeof(Imath::half), sizeof(Imath::half) * film.width));
+      // Slice::Make: the buffer's first element is the data window's top-left pixel.
+      fb.insert(p.name, Imf::Slice::Make(Imf::HALF, h.data(), dataWindow, sizeof(Imath::half),
+                                         sizeof(Imath::half) * film.width));
     } else {
       const std::size_t xStride = sizeof(float) * p.stride;
       fb.insert(p.name,
-                Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(p.data)),
-                           xStride, xStride * film.width));
+                Imf::Slice::Make(Imf::FLOAT, p.data, dataWindow, xStride, xStride * film.width));
     }
   }
   ExrOutputStream stream(out, name);

@@ -48,7 +48,8 @@ std::uint64_t outputImageBytes(int width, int height, const OutputImages& output
 
 void requireRenderMemory(const SceneDesc& desc, const OutputImages& outputs,
                          const std::string& resolutionSource) {
-  const int w = desc.camera.width, h = desc.camera.height;
+  const PixelRect rect = renderedRect(desc.camera, desc.render);  // only these are stored
+  const int w = rect.width(), h = rect.height();
   const std::uint64_t bytes =
       addBytes(filmMemoryBytes(w, h, desc.render.spp), outputImageBytes(w, h, outputs));
   std::string written;

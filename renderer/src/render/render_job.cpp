@@ -107,9 +107,11 @@ struct TileRenderer {
   float differentialScale;
   bool needsDifferentials;  // false: no texture needs footprints, camera rays skip them
 
-  // Adds samples [first, end) of pixel (x, y) to its sums, in packets of coherent camera rays.
+  // Adds samples [first, end) of frame pixel (x, y) to its sums, in packets of coherent camera
+  // rays. The random numbers are keyed by the pixel's index in the whole frame, so a pixel of a
+  // region render is the same pixel of a render of the whole frame, bit for bit.
   void addSamples(int x, int y, int first, int end, PixelSums& pixel, SampleCounts& counts) const {
-    const uint64_t pixelIndex = static_cast<uint64_t>(y) * film.width + x;
+    const uint64_t pixelIndex = static_cast<uint64_t>(y) * film.frameWidth + x;
     constexpr int kPacket = PathIntegrator::kPacketSize;
     std::array<Ray, kPacket> cameraRays;
     std::array<RayDifferential, kPacket> rds;
@@ -133,8 +135,9 @@ struct TileRenderer {
     }
   }
 
-  // One pass over one tile: samples [pass * kPassSamples, ...) of each of its pixels. Before
-  // a later pass adds its samples, the film gets the means of the passes before it: the film
+  // One pass over one tile of the film (tiles are laid over the film, i.e. the rendered
+  // rectangle, from its top-left pixel): samples [pass * kPassSamples, ...) of each of its pixels.
+  // Before a later pass adds its samples, the film gets the means of the passes before it: the film
   // then holds whole passes in every pixel whenever the render stops between two tiles. (With
   // several passes the final means are stored once all passes are done: storeTile.)
   void renderTilePass(int tile, int tilesX, int pass, SampleCounts& counts) const {
@@ -142,18 +145,19 @@ struct TileRenderer {
     const int x1 = std::min(x0 + kTileSize, film.width), y1 = std::min(y0 + kTileSize, film.height);
     const int first = pass * kPassSamples;
     const int end = std::min(spp, first + kPassSamples);
+    const int frameX = film.dataWindow.x0, frameY = film.dataWindow.y0;  // film (0, 0)
     for (int y = y0; y < y1; ++y) {
       for (int x = x0; x < x1; ++x) {
         const std::size_t i = film.index(x, y);
         if (passes == 1) {
           PixelSums pixel;
-          addSamples(x, y, 0, spp, pixel, counts);
+          addSamples(frameX + x, frameY + y, 0, spp, pixel, counts);
           pixel.store(film, i, spp);
           continue;
         }
         PixelSums& pixel = sums[i];
         if (pass > 0) pixel.store(film, i, first);
-        addSamples(x, y, first, end, pixel, counts);
+        addSamples(frameX + x, frameY + y, first, end, pixel, counts);
       }
     }
   }
@@ -251,13 +255,18 @@ Film renderScene(const Scene& scene, RenderStats& stats, const ProgressCallback&
 }
 
 Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& control) {
-  // The film against the memory limit before the BVH is built (the command line checks the
-  // film and its output images earlier, right after parsing; this covers library callers).
-  requireMemory(filmMemoryBytes(scene.camera.width, scene.camera.height, scene.render.spp),
-                scene.fileName + ": camera.resolution: the film (" +
-                    std::to_string(scene.camera.width) + " x " +
-                    std::to_string(scene.camera.height) + ", the beauty and " +
-                    std::to_string(kAovs.size()) + " AOVs)");
+  // The rendered rectangle, and the film against the memory limit before the BVH is built
+  // (the command line checks both earlier, right after parsing; this covers library callers).
+  const PixelRect rect = renderedRect(scene.camera, scene.render);
+  if (scene.render.region) {
+    checkRegionInFrame(rect, scene.camera.width, scene.camera.height,
+                       scene.fileName + ": render.region", "camera.resolution");
+  }
+  requireMemory(filmMemoryBytes(rect.width(), rect.height(), scene.render.spp),
+                scene.fileName + ": " +
+                    (scene.render.region ? "render.region" : "camera.resolution") + ": the film (" +
+                    std::to_string(rect.width()) + " x " + std::to_string(rect.height()) +
+                    ", the beauty and " + std::to_string(kAovs.size()) + " AOVs)");
   const int threads = scene.render.threads > 0
                           ? scene.render.threads
                           : static_cast<int>(tbb::this_task_arena::max_concurrency());
@@ -278,7 +287,7 @@ Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& co
   settings.shadows = scene.render.shadows;
   settings.differentialScale = differentialScale(scene.render.spp);
   const PathIntegrator integrator(scene, *embree, lights, camera, settings);
-  Film film(scene.camera.width, scene.camera.height);
+  Film film(rect, scene.camera.width, scene.camera.height);
   const int spp = scene.render.spp;
   const int passes = (spp + kPassSamples - 1) / kPassSamples;
   std::vector<PixelSums> sums(passes > 1 ? film.beauty.size() : 0);

@@ -120,11 +120,29 @@ struct Parser {
         o.fail("sampler", "unknown sampler '" + excerptForMessage(name) + "' (expected " +
                               samplerKindNames() + ")");
     }
+    if (o.has("region")) r.region = region(o);
     if (r.spp < 1 || r.spp > 1 << 20) o.fail("spp", "must be in 1..1048576");
     if (r.maxDepth < 1 || r.maxDepth > 1024) o.fail("max_depth", "must be in 1..1024");
     if (r.threads < 0 || r.threads > kMaxThreads)
       o.fail("threads", "must be in 0.." + std::to_string(kMaxThreads) + " (0 = all cores)");
     o.finish();
+    return r;
+  }
+
+  // "region": [x0, y0, x1, y1], integer pixels, half-open, origin top-left; not empty. Whether
+  // it lies inside the frame is checked once the camera is parsed too (parseScene).
+  static PixelRect region(JsonObject& o) {
+    const auto v = o.getNumbers("region", 4);
+    for (double c : v) {
+      if (!(c >= 0 && c <= kMaxResolution) || c != std::floor(c)) {
+        o.fail("region", "expected [x0, y0, x1, y1], each an integer pixel coordinate in 0.." +
+                             std::to_string(kMaxResolution));
+      }
+    }
+    const PixelRect r{static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]),
+                      static_cast<int>(v[3])};
+    if (r.empty())
+      o.fail("region", "the region " + rectText(r) + " is empty (expected x0 < x1 and y0 < y1)");
     return r;
   }
 
@@ -348,6 +366,10 @@ SceneDesc parseScene(const nlohmann::json& json, const std::string& fileName,
                [&](JsonObject o) { s.shapes.push_back(p.shape(std::move(o), s.materials)); });
   p.eachListed(root, "lights", [&](JsonObject o) { s.lights.push_back(p.light(std::move(o))); });
   root.finish();
+  if (s.render.region) {
+    checkRegionInFrame(*s.render.region, s.camera.width, s.camera.height,
+                       fileName + ": render.region", "camera.resolution");
+  }
   int environments = 0;
   for (const auto& l : s.lights)
     environments += std::holds_alternative<EnvironmentLightDesc>(l.kind);

@@ -2,7 +2,9 @@
 //
 // EXR layout: the beauty is the default layer (channels R, G, B, as production renderers and
 // image viewers expect); AOVs are named layers, their channels as render/aov.h names them:
-// albedo.R/G/B, normal.X/Y/Z, depth.Z, mask.layer0.., ao.Y, ...
+// albedo.R/G/B, normal.X/Y/Z, depth.Z, mask.layer0.., ao.Y, ... Every layer's display window is
+// the whole frame and its data window the film's rectangle (Film::dataWindow: the frame, or a
+// render region). PNGs hold the film's rectangle only (a region is cropped).
 #pragma once
 
 #include <string>

@@ -1,5 +1,7 @@
 // The film: per-pixel means of the beauty and the AOVs (render/aov.h), stored as planar float
-// images: the beauty as RGB, each AOV channel as one plane of width x height floats.
+// images: the beauty as RGB, each AOV channel as one plane of width x height floats. A film holds
+// a rectangle of the frame (dataWindow: the whole frame, or a render region): pixel (0, 0) of
+// its planes is frame pixel (dataWindow.x0, dataWindow.y0).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -8,20 +10,34 @@
 #include <vector>
 
 #include "tessera/renderer/render/aov.h"
+#include "tessera/renderer/render/pixel_rect.h"
 
 namespace tessera {
 
 struct Film {
-  int width = 0, height = 0;
+  int width = 0, height = 0;  // of the planes: dataWindow's size
   std::vector<glm::vec3> beauty;
   std::vector<float> aovs;  // kAovFloats planes in table order (AovInfo::offset + channel)
+  // The pixels held, in frame coordinates, and the frame's size (an EXR's data window and
+  // display window).
+  PixelRect dataWindow;
+  int frameWidth = 0, frameHeight = 0;
 
   Film() = default;
-  Film(int w, int h)
-      : width(w),
-        height(h),
-        beauty(static_cast<std::size_t>(w) * h),
-        aovs(static_cast<std::size_t>(kAovFloats) * beauty.size(), 0.0f) {}
+  // The whole frame of w x h pixels.
+  Film(int w, int h) : Film(PixelRect::frame(w, h), w, h) {}
+  // The rectangle `window` of a frame of frameW x frameH pixels.
+  Film(const PixelRect& window, int frameW, int frameH)
+      : width(window.width()),
+        height(window.height()),
+        beauty(static_cast<std::size_t>(width) * height),
+        aovs(static_cast<std::size_t>(kAovFloats) * beauty.size(), 0.0f),
+        dataWindow(window),
+        frameWidth(frameW),
+        frameHeight(frameH) {}
+  // Whether the film holds less than the whole frame.
+  bool cropped() const { return dataWindow != PixelRect::frame(frameWidth, frameHeight); }
+  // Index into the planes of pixel (x, y) of the film (not of the frame).
   std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
 
   // One channel of an AOV (channel 0 of a one-float AOV; layer k of the masks).

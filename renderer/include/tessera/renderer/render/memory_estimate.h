@@ -32,10 +32,12 @@ struct OutputImages {
 // The largest buffer the output step allocates besides the film.
 std::uint64_t outputImageBytes(int width, int height, const OutputImages& outputs);
 
-// Film + the largest output buffer for desc.camera's resolution, against memoryLimit(): throws
+// Film + the largest output buffer for the pixels rendered (desc.render.region, else
+// desc.camera's resolution), against memoryLimit(): throws
 // InputError "<desc.fileName>: <resolutionSource>: rendering W x H pixels (...) needs X, more
 // than the memory limit of Y (set with --max-memory)". `resolutionSource` names where the
-// resolution came from: "camera.resolution", or "--resolution" for the command line.
+// resolution came from: "camera.resolution", or "--resolution" for the command line (or the
+// region's: "render.region", "--region").
 void requireRenderMemory(const SceneDesc& desc, const OutputImages& outputs,
                          const std::string& resolutionSource = "camera.resolution");
 

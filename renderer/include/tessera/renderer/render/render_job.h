@@ -2,6 +2,9 @@
 // accumulated in a fixed order by one task, so the result is independent of thread count.
 // The image is rendered in passes of 16 samples per pixel (one integrator packet) over all
 // tiles; a render stopped through RenderControl::cancel keeps the passes complete so far.
+// With render.region set only that rectangle of the frame is rendered (the film holds it,
+// Film::dataWindow), each of its pixels bit-identical to the same pixel of the whole frame;
+// progress and RenderStats count its pixels only.
 #pragma once
 
 #include <atomic>

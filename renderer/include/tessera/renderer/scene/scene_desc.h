@@ -8,11 +8,13 @@
 #include <limits>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "tessera/geometry/subdivision.h"
+#include "tessera/renderer/render/pixel_rect.h"
 #include "tessera/renderer/render/sampler_kind.h"
 #include "tessera/renderer/scene/light_types.h"
 #include "tessera/renderer/scene/material.h"
@@ -56,6 +58,10 @@ struct RenderSettings {
   int threads = 0;      // 0 = all cores
   bool shadows = true;  // false: look-development mode (shadow rays never blocked)
   SamplerKind sampler = kDefaultSamplerKind;  // "sampler" (render/sampler_kind.h)
+  // "region" / --region: only these pixels of the frame are rendered (each exactly as in a
+  // render of the whole frame); none = the whole frame. Inside the frame (checked by the parser
+  // and again once --resolution has been applied: checkRegionInFrame).
+  std::optional<PixelRect> region;
 };
 
 struct OutputSettings {
@@ -101,6 +107,11 @@ struct LightDecl {
   LightKind kind;  // point, spot, directional or environment (light_types.h)
   std::string jsonPath;
 };
+
+// The pixels a render covers: render.region, else the whole camera.resolution frame.
+inline PixelRect renderedRect(const CameraDesc& camera, const RenderSettings& render) {
+  return render.region ? *render.region : PixelRect::frame(camera.width, camera.height);
+}
 
 struct SceneDesc {
   std::string fileName;  // for messages
