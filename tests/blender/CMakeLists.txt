@@ -22,9 +22,11 @@ set_tests_properties(blender_materials PROPERTIES LABELS blender SKIP_RETURN_COD
 # The render engine and the scene export (run_blender_test.py runs blender and checks the
 # result; it exits 77 itself without blender): passes, resolution, instancing, Combined vs
 # `tessera render` of the exported scene bit for bit, cancel; mean colour against Cycles per
-# light type; the environment map's orientation and Mapping rotation against Cycles; readable
-# reports for a missing binary and for a CLI error.
-foreach(_case engine cycles environment missing-binary cli-error)
+# light type; the environment map's orientation and Mapping rotation against Cycles; render
+# borders with and without crop (size, placement and outside as Cycles', pixels as the whole
+# frame's bit for bit); an animation (per-frame export and images); readable reports for a
+# missing binary and for a CLI error.
+foreach(_case engine cycles environment border animation missing-binary cli-error)
   add_test(NAME blender_${_case}
     COMMAND /usr/bin/env python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_blender_test.py ${_case}
       $<TARGET_FILE:tessera> ${CMAKE_CURRENT_BINARY_DIR}/${_case})

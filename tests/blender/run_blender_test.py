@@ -3,7 +3,8 @@
 # a test script of this directory and checks its exit status and, for the error-report cases,
 # Blender's output. Exits 77 (reported by CTest as skipped) when blender is not installed.
 #
-#   run_blender_test.py engine|cycles|environment|missing-binary|cli-error TESSERA WORKDIR
+#   run_blender_test.py engine|cycles|environment|border|animation|missing-binary|cli-error \
+#       TESSERA WORKDIR
 
 import os
 import shutil
@@ -61,6 +62,8 @@ def main():
         return run(blender_command("cycles_agreement_test.py", tessera, report))[0]
     if test == "environment":
         return run(blender_command("environment_test.py", tessera, "30", workdir))[0]
+    if test in ("border", "animation"):
+        return run(blender_command(f"{test}_test.py", tessera, workdir))[0]
     if test == "missing-binary":
         missing = os.path.join(workdir, "no-such-tessera")
         # Blender's own exit status is 1 after a render that reported an error: the report

@@ -216,7 +216,12 @@ class TesseraRenderEngine(bpy.types.RenderEngine):
         scene = depsgraph.scene
         view_layer = depsgraph.view_layer
         names, pixels = read_exr(exr)
+        # With a render border the EXR holds the region only (its data window), and Blender's
+        # render result is that rectangle too, at offset (0, 0), with crop to border on or off.
         width, height = scene_export.resolution(scene)
+        region = scene_export.render_region(scene)
+        if region is not None:
+            width, height = region[2] - region[0], region[3] - region[1]
         if pixels.shape[:2] != (height, width):
             raise TesseraError(f"image is {pixels.shape[1]}x{pixels.shape[0]}, expected "
                                f"{width}x{height}")

@@ -24,6 +24,10 @@ class TesseraRenderSettings(bpy.types.PropertyGroup):
     samples: IntProperty(name="Samples", default=64, min=1, max=1048576,
                          description="Samples per pixel")
     seed: IntProperty(name="Seed", default=0, min=0, description="Random seed")
+    animated_seed: BoolProperty(
+        name="Animated Seed", default=False,
+        description="Use a different seed for each frame of an animation (as Cycles' Animated "
+                    "Seed): noise changes from frame to frame instead of staying in place")
     max_bounces: IntProperty(name="Max Bounces", default=8, min=1, max=1024,
                              description="Maximum bounces per path (Tessera's max_depth)")
     look_dev: BoolProperty(name="Look Development (no shadows)", default=False,
@@ -62,7 +66,8 @@ class TESSERA_PT_render(bpy.types.Panel):
         settings = context.scene.tessera
         layout = self.layout
         layout.use_property_split = True
-        for name in ("samples", "seed", "max_bounces", "look_dev", "preview_aov"):
+        for name in ("samples", "seed", "animated_seed", "max_bounces", "look_dev",
+                     "preview_aov"):
             layout.prop(settings, name)
         column = layout.column(heading="Tessera Passes")
         for name in ("aov_mask", "aov_ao", "aov_cavity", "aov_mip_level", "aov_anisotropy"):

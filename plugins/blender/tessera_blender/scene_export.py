@@ -188,10 +188,51 @@ class ExportError(Exception):
     """A scene Tessera cannot render (the message is shown in Blender's report)."""
 
 
+def render_seed(scene):
+    """The seed of the current frame: the Seed setting, the same on every frame (as Cycles), or
+    with Animated Seed a different one per frame (the seed plus the frame number times a large
+    odd constant, modulo 2^64; Tessera hashes the seed with each pixel, so any change gives
+    independent noise)."""
+    settings = scene.tessera
+    seed = int(settings.seed)
+    if settings.animated_seed:
+        seed = (seed + (scene.frame_current % (1 << 32)) * 0x9E3779B97F4A7C15) % (1 << 64)
+    return seed
+
+
+def render_region(scene):
+    """Blender's render border as a Tessera `render.region` [x0, y0, x1, y1], or None.
+
+    Blender's own rounding (render_init_from_main): each edge is the border fraction times the
+    frame size (after the percentage) in single precision, truncated to an integer, with y from
+    the bottom. The engine then gets a render result of exactly that rectangle, with crop to
+    border on or off (without crop Blender pastes it into the frame itself, zero outside, as
+    for Cycles). Tessera's rows count from the top, hence y0 = height - ymax.
+    """
+    r = scene.render
+    if not r.use_border:
+        return None
+    width, height = resolution(scene)
+
+    def edge(fraction, size):
+        return int(np.float32(fraction) * np.float32(size))
+
+    x0, x1 = edge(r.border_min_x, width), edge(r.border_max_x, width)
+    y_min, y_max = edge(r.border_min_y, height), edge(r.border_max_y, height)
+    if x1 <= x0 or y_max <= y_min:
+        raise ExportError(f"the render border is empty at {width}x{height} pixels (x {x0}..{x1}, "
+                          f"y {y_min}..{y_max})")
+    return [x0, height - y_max, x1, height - y_min]
+
+
 def _render_settings(scene):
     settings = scene.tessera
-    return {"spp": int(settings.samples), "seed": int(settings.seed),
+    desc = {"spp": int(settings.samples), "seed": render_seed(scene),
             "max_depth": int(settings.max_bounces), "shadows": not settings.look_dev}
+    region = render_region(scene)
+    if region is not None:
+        desc["region"] = region
+    return desc
 
 
 def output_aovs(scene, view_layer):
@@ -318,8 +359,6 @@ def export_scene(depsgraph, directory, output_name="result.exr", prefix=""):
     view_layer = depsgraph.view_layer_eval
     ctx = ExportContext(directory, prefix)
     width, height = resolution(scene)
-    if scene.render.use_border:
-        ctx.warn("render region (border / crop) is not supported: the whole frame is rendered")
     desc = {"camera": _camera(scene, depsgraph, ctx, width, height),
             "render": _render_settings(scene),
             "output": {"path": output_name, "aovs": output_aovs(scene, view_layer)}}
