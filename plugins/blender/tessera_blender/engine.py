@@ -42,8 +42,8 @@ PREVIEW_CHANNELS = {"ao": "ao.Y", "cavity": "cavity.Y", "mask1": "mask.layer1",
                     "mask2": "mask.layer2", "mask3": "mask.layer3", "mask4": "mask.layer4"}
 _PROGRESS = re.compile(r"render:\s*(\d+)%.*eta\s+(\S+)")
 
-# The last CLI run: exit status and, after a cancel, the seconds from SIGINT to the exit
-# (read by the tests).
+# The last CLI run: exit status, the exported scene's path and, after a cancel, the seconds
+# from SIGINT to the exit (read by the tests).
 last_run = {}
 # Tests set this to get the Combined pass as stored in the render result (rows bottom up) in
 # last_run["combined"]: saving the Render Result image goes through Blender's colour
@@ -155,6 +155,7 @@ class TesseraRenderEngine(bpy.types.RenderEngine):
                 file.write("\n")
             exr = os.path.join(directory, "result.exr")
             status = self._run(binary, scene_path, exr)
+            last_run["scene_path"] = scene_path  # kept with TESSERA_BLENDER_KEEP_EXPORT
             if os.path.isfile(exr):
                 self._load(depsgraph, exr)
             elif status != 0 and not should_stop(self):
