@@ -151,6 +151,8 @@ TEST(RenderRegionCli, ExrDataWindowIsTheRegionAndDisplayWindowTheFrame) {
   const std::string json((std::istreambuf_iterator<char>(stats)), {});
   EXPECT_NE(json.find("\"paths\": " + std::to_string(34 * 17 * 2) + ","), std::string::npos)
       << json;
+  EXPECT_NE(json.find("\"region\": [\n    3,\n    5,\n    37,\n    22\n  ]"), std::string::npos)
+      << json;
 }
 
 TEST(RenderRegionCli, FlagOverridesTheScenesRegion) {

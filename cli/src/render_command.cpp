@@ -227,6 +227,7 @@ void writeStats(const std::string& path, const RenderStats& s, uint64_t memoryLi
                       {"instanced_triangles", s.instancedTriangles},
                       {"memory_limit_bytes", memoryLimitBytes},
                       {"peak_rss_bytes", peakResidentBytes()}};
+  if (const auto& r = scene.render.region) j["region"] = {r->x0, r->y0, r->x1, r->y1};
   addTextureStats(j, scene);
   writeFileAtomically(path, j.dump(2) + "\n");
 }
