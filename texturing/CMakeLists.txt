@@ -13,6 +13,8 @@ add_library(tessera_texturing STATIC
   src/filter_mode.cpp
   src/footprint_ellipse.cpp
   src/footprint_lod.cpp
+  src/height_field.cpp
+  src/height_trace.cpp
   src/image_io.cpp
   src/image_io_module.cpp
   src/image_loader.cpp

@@ -1,6 +1,6 @@
 # Texturing tests. Label `filtering`: correctness of textures and filters (all of them); `unit`
 # as well: the plain unit tests (not the accuracy sweep against the brute-force reference nor
-# the `texture compare` tool runs); `package`: install + find_package from an outside project.
+# the `texture compare` tool runs); `parallax`: height fields and their tracing; `package`: install + find_package from an outside project.
 set(_tex_src ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 
 tessera_add_test(texturing_texture_test LABELS filtering unit
@@ -29,6 +29,8 @@ target_include_directories(texturing_weight_map_test PRIVATE ${_tex_src})
 tessera_add_test(texturing_stochastic_ewa_test LABELS filtering unit convergence chi2
   SOURCES stochastic_ewa_test.cpp LIBS tessera::texturing)
 target_include_directories(texturing_stochastic_ewa_test PRIVATE ${_tex_src})
+tessera_add_test(texturing_height_field_test LABELS unit parallax
+  SOURCES height_field_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_compare_tool_test LABELS filtering
   SOURCES compare_tool_test.cpp
   LIBS tessera_texture_compare OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
