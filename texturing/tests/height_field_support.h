@@ -12,17 +12,17 @@
 
 namespace tessera::tex::testing {
 
-// Bricks of 16 x 8 texels in running bond, tops at 0.9 with a gentle seeded bump, mortar grooves
-// two texels wide at 0.2.
-inline std::vector<float> brickHeights(int w, int h, unsigned seed = 7) {
+// Bricks of 16 x 8 texels (times `scale`) in running bond, tops at 0.9 with a gentle seeded bump
+// per texel, mortar grooves 2 (times `scale`) texels wide at 0.2.
+inline std::vector<float> brickHeights(int w, int h, unsigned seed = 7, int scale = 1) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> bump(-0.05f, 0.05f);
   std::vector<float> heights(static_cast<std::size_t>(w) * h);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
-      const int row = y / 8;
-      const int bx = (x + (row % 2) * 8) % 16;
-      const bool mortar = y % 8 < 2 || bx < 2;
+      const int row = y / (8 * scale);
+      const int bx = (x + (row % 2) * 8 * scale) % (16 * scale);
+      const bool mortar = y % (8 * scale) < 2 * scale || bx < 2 * scale;
       heights[static_cast<std::size_t>(y) * w + x] = mortar ? 0.2f : 0.9f + bump(rng);
     }
   }

@@ -1,0 +1,118 @@
+// Height-field tracing for parallax mapping: height texels read per ray and time per ray of the
+// linear search, relief mapping and the max-MIP traversal, on 512 x 512 bricks, noise and a flat
+// field, for view rays at elevations 10..80 degrees above the surface (depth range 0.05 in
+// (u, v), i.e. 25.6 texels). Compared at equal accuracy: the max-MIP traversal is exact on the
+// piecewise-constant surface, and the linear and relief searches get the smallest power-of-two
+// step count (8 .. 8192) with which at least 99% of the rays hit within half a texel (laterally)
+// of the exact hit; that count is the `steps` counter. Single thread.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "height_field_support.h"
+#include "tessera/texturing/height_field.h"
+
+namespace {
+
+using namespace tessera::tex;
+
+constexpr int kSize = 512;
+constexpr int kRays = 4096;
+constexpr double kDepthScale = 0.05;
+
+enum class Field { Bricks, Noise, Flat };
+const char* fieldName(Field f) {
+  return f == Field::Bricks ? "bricks" : f == Field::Noise ? "noise" : "flat";
+}
+
+const HeightField& field(Field f) {
+  static const std::map<Field, HeightField> fields = [] {
+    const auto make = [](const std::vector<float>& h) {
+      return HeightField::fromHeights(kSize, kSize, h.data(), WrapMode::Repeat, WrapMode::Repeat);
+    };
+    return std::map<Field, HeightField>{
+        {Field::Bricks, make(testing::brickHeights(kSize, kSize, 7, 4))},
+        {Field::Noise, make(testing::noiseHeights(kSize, kSize))},
+        {Field::Flat, make(testing::flatHeights(kSize, kSize))}};
+  }();
+  return fields.at(f);
+}
+
+std::vector<HeightRay> rays(double elevation) {
+  std::mt19937 rng(1234);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<HeightRay> out;
+  for (int i = 0; i < kRays; ++i) {
+    const double u = unit(rng), v = unit(rng);
+    out.push_back(testing::viewRay(u, v, elevation, 6.283185307179586 * unit(rng), kDepthScale));
+  }
+  return out;
+}
+
+// Fraction of rays whose hit lies within half a texel (Chebyshev, in (u, v)) of the exact one.
+double accuracy(const HeightField& f, const std::vector<HeightRay>& rs,
+                const HeightTraceOptions& o) {
+  int good = 0;
+  for (const HeightRay& r : rs) {
+    const HeightHit exact = traceHeightField(f, r, {HeightTraceMethod::MaxMip});
+    const HeightHit hit = traceHeightField(f, r, o);
+    const double d = std::max(std::abs(hit.u - exact.u), std::abs(hit.v - exact.v)) * kSize;
+    good += hit.outcome == exact.outcome && d <= 0.5;
+  }
+  return static_cast<double>(good) / static_cast<double>(rs.size());
+}
+
+int equalAccuracySteps(const HeightField& f, const std::vector<HeightRay>& rs,
+                       HeightTraceMethod method) {
+  int steps = 8;
+  while (steps < 8192 && accuracy(f, rs, {method, steps, 8}) < 0.99) steps *= 2;
+  return steps;
+}
+
+void traceBenchmark(benchmark::State& state, Field which, HeightTraceMethod method,
+                    double elevation) {
+  const HeightField& f = field(which);
+  const std::vector<HeightRay> rs = rays(elevation);
+  HeightTraceOptions options{method, 32, 8};
+  if (method != HeightTraceMethod::MaxMip) options.steps = equalAccuracySteps(f, rs, method);
+  long long fetches = 0;
+  for (const HeightRay& r : rs) fetches += traceHeightField(f, r, options).fetches;
+  double sink = 0;
+  for (auto _ : state) {
+    for (const HeightRay& r : rs) sink += traceHeightField(f, r, options).t;
+    benchmark::DoNotOptimize(sink);
+  }
+  state.SetItemsProcessed(state.iterations() * kRays);
+  state.counters["fetches/ray"] = static_cast<double>(fetches) / kRays;
+  state.counters["steps"] = method == HeightTraceMethod::MaxMip ? 0 : options.steps;
+  state.counters["accuracy"] = accuracy(f, rs, options);
+  state.counters["time/ray"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kRays,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void registerAll() {
+  for (Field which : {Field::Bricks, Field::Noise, Field::Flat}) {
+    for (double elevation : {10.0, 20.0, 40.0, 60.0, 80.0}) {
+      for (HeightTraceMethod method :
+           {HeightTraceMethod::Linear, HeightTraceMethod::Relief, HeightTraceMethod::MaxMip}) {
+        const std::string name = std::string("parallax/") + fieldName(which) + "/" +
+                                 heightTraceMethodName(method) + "/" +
+                                 std::to_string(static_cast<int>(elevation)) + "deg";
+        benchmark::RegisterBenchmark(name.c_str(), traceBenchmark, which, method, elevation)
+            ->Unit(benchmark::kMillisecond);
+      }
+    }
+  }
+}
+
+const bool kRegistered = (registerAll(), true);
+
+}  // namespace
+
+BENCHMARK_MAIN();
