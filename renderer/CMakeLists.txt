@@ -18,6 +18,7 @@ add_library(tessera_renderer STATIC
   src/render/memory_estimate.cpp
   src/render/path_integrator.cpp
   src/render/render_job.cpp
+  src/render/parallax.cpp
   src/render/shading.cpp
   src/render/surface_hit.cpp
   src/scene/json_reader.cpp

@@ -235,7 +235,7 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
 ShadedSurface PathIntegrator::shade(const Material& material, const SurfaceHit& hit,
                                     const glm::vec3& nsFacing, const glm::vec3& ng,
                                     const SurfaceDifferentials* sd, PathSampler& sampler,
-                                    uint32_t& rays) const {
+                                    uint32_t& rays, const glm::vec3& wo) const {
   if (const auto& constant = constantBsdfs_[hit.material])
     return shadeConstant(*constant, hit.vertexColor, nsFacing);
   EmbreeQuery query(embree_, rays);
@@ -249,7 +249,7 @@ ShadedSurface PathIntegrator::shade(const Material& material, const SurfaceHit& 
     random.u1 = sampler.uniform();
     random.present = true;
   }
-  const ShadingContext ctx{scene_, hit, nsFacing, ng, sd, &query, &sampler, random};
+  const ShadingContext ctx{scene_, hit, nsFacing, ng, sd, &query, &sampler, random, wo};
   return shadeSurface(material, ctx);
 }
 
@@ -281,7 +281,8 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
   bool haveDifferentials =
       material.usesTextures && surfaceDifferentials(ray, path.rd, path.followRay, hit, sd);
   const ShadedSurface shaded =
-      shade(material, hit, nsFacing, ng, haveDifferentials ? &sd : nullptr, sampler, result.rays);
+      shade(material, hit, nsFacing, ng, haveDifferentials ? &sd : nullptr, sampler, result.rays,
+            material.parallax.field ? wo : glm::vec3(0.0f));
   const Frame frame = Frame::fromNormal(shaded.normal);
   const glm::vec3 woLocal = frame.toLocal(wo);
   if (path.depth == 0) recordFirstHit(hit, shaded, ray, haveDifferentials ? &sd : nullptr, result);
@@ -290,6 +291,11 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
   if (path.depth == settings_.maxDepth || material.kind == MaterialKind::Emissive) return false;
   if (!mat::isPurelySpecular(shaded.bsdf)) {
     if (light) directLight(hit, shaded.bsdf, frame, woLocal, *light, shadow);
+    // A parallax-mapped surface shadows itself: its height field, towards the light.
+    if (shadow.test && parallaxShadowed(shaded.parallax, light->direction)) {
+      shadow.test = false;
+      shadow.contribution = glm::vec3(0.0f);
+    }
     shadow.contribution *= path.beta;
   }
   // Continue the path by sampling the BSDF.

@@ -46,7 +46,7 @@ mat::Bsdf inputValues(const SurfaceInputs& s) {
 class SurfaceShader {
  public:
   explicit SurfaceShader(const ShadingContext& ctx)
-      : ctx_(ctx), tri_(hitTriangle(ctx.scene, ctx.hit)) {
+      : ctx_(ctx), tri_(hitTriangle(ctx.scene, ctx.hit)), base_(ctx.normal) {
     footprintsAt(ctx.hit.uv, ctx.hit.uv1, ctx.differentials, footprint_, footprint1_);
     footprint_.random = footprint1_.random = ctx.textureRandom;
   }
@@ -59,6 +59,7 @@ class SurfaceShader {
       out.masks[0] = 1.0f;
       return out;
     }
+    if (m.parallax.field) parallax(m.parallax, out);
     if (m.layers.size() == 1) {  // a single surface: nothing to blend
       out.bsdf = parameters(m.layers[0], true);
       out.bsdf.energyCompensation = m.energyCompensation;
@@ -85,7 +86,7 @@ class SurfaceShader {
     out.ambientOcclusion = readings.ambientOcclusion;
     out.cavity = readings.cavity;
     const mat::BlendedSurface blended =
-        mat::blendLayers({layers.data(), static_cast<std::size_t>(n)}, ctx_.normal);
+        mat::blendLayers({layers.data(), static_cast<std::size_t>(n)}, base_);
     out.bsdf = blended.bsdf;
     out.normal = blended.normal;
     if (glm::dot(out.normal, ctx_.geometricNormal) <= 0.0f)
@@ -94,6 +95,29 @@ class SurfaceShader {
   }
 
  private:
+  // Parallax occlusion mapping: the view ray traced through the height field moves the
+  // footprint of the parallax texture's UV set to the offset point (its derivatives carried
+  // along unchanged), so that every lookup of the material reads there, and the height field's
+  // normal becomes the base of every layer's normal and bump maps.
+  void parallax(const ParallaxInput& p, ShadedSurface& out) {
+    const TextureRef& r = p.texture;
+    if (!tri_.hasUvs(r.uvSet)) return;
+    ParallaxFrame frame;
+    surfaceTangents(r, frame.dpdu, frame.dpdv);
+    frame.normal = ctx_.normal;
+    frame.depth = p.depth;
+    const tex::Footprint at = r.footprint(footprint_, footprint1_);
+    ParallaxResult result;
+    if (!traceParallax(p, frame, {at.u, at.v}, ctx_.wo, result)) return;
+    glm::vec2 offset = result.offset;  // back to the UV set's own coordinates
+    if (!r.transform.identity) offset = glm::inverse(r.transform.linear) * offset;
+    tex::Footprint& fp = r.uvSet == 1 ? footprint1_ : footprint_;
+    fp.u += offset.x;
+    fp.v += offset.y;
+    base_ = result.normal;
+    out.parallax = result.point;
+  }
+
   // The texture's filtered value at its UV set's footprint, transformed.
   glm::vec4 texel(const TextureRef& r) const {
     return lookup(ctx_.scene, r.index, r.footprint(footprint_, footprint1_));
@@ -182,8 +206,8 @@ class SurfaceShader {
   }
 
   glm::vec3 shadingNormal(const SurfaceInputs& s) const {
-    if (s.normalMap.texture.index < 0 && s.bump.texture.index < 0) return ctx_.normal;
-    glm::vec3 n = ctx_.normal;
+    if (s.normalMap.texture.index < 0 && s.bump.texture.index < 0) return base_;
+    glm::vec3 n = base_;
     if (s.normalMap.texture.index >= 0 && tri_.hasUvs(s.normalMap.texture.uvSet)) {
       const glm::vec3 rgb(texel(s.normalMap.texture));
       const auto convention = s.normalMap.directX ? mat::NormalMapConvention::DirectX
@@ -195,7 +219,7 @@ class SurfaceShader {
     }
     if (s.bump.texture.index >= 0 && tri_.hasUvs(s.bump.texture.uvSet)) n = bumped(s.bump, n);
     const bool finite = std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z);
-    return finite && glm::dot(n, n) > 0.0f ? glm::normalize(n) : ctx_.normal;
+    return finite && glm::dot(n, n) > 0.0f ? glm::normalize(n) : base_;
   }
 
   // Bump mapping: height differences over about half the footprint (pbrt-v4's choice of
@@ -249,6 +273,7 @@ class SurfaceShader {
 
   const ShadingContext& ctx_;
   HitTriangle tri_;            // the hit triangle's corners in world space
+  glm::vec3 base_;             // the normal the maps perturb: shading or height-field normal
   tex::Footprint footprint_;   // of UV set 0
   tex::Footprint footprint1_;  // of UV set 1
 };

@@ -29,6 +29,7 @@ class MaterialParser : public MaskParseContext {
     m.energyCompensation = o.getBool("energy_compensation", true);
     textureInputs(o, m);
     if (type == "emissive") {
+      if (m.parallax.texture.present()) o.fail("parallax", "an emissive material has no surface");
       m.kind = MaterialKind::Emissive;
       m.layers.emplace_back();
       m.layers[0].baseColor.value = glm::vec3(0.0f);
@@ -247,7 +248,24 @@ class MaterialParser : public MaskParseContext {
           t.fail("strength", "must be in [0, 1]");
       });
     }
-    m.usesTextures = m.emissionTexture.present() || m.occlusion.texture.present();
+    if (o.has("parallax")) parallax(o, m.parallax);
+    m.usesTextures = m.emissionTexture.present() || m.occlusion.texture.present() ||
+                     m.parallax.texture.present();
+  }
+
+  // {"texture", "channel", "depth", "method", "steps"} (docs/scene-format.md).
+  void parallax(JsonObject& o, ParallaxInput& p) const {
+    if (!o.raw("parallax").is_object())
+      o.fail("parallax", "expected an object {\"texture\", \"depth\", ...}");
+    p.texture = textureInput(o, "parallax", [&](JsonObject& t) {
+      p.channel = channel(t, "channel");
+      p.depth = t.getFloat("depth", 0.02);
+      if (!(p.depth > 0.0f && std::isfinite(p.depth))) t.fail("depth", "must be > 0");
+      const std::string method = t.getChoice("method", "maxmip", {"maxmip", "linear", "relief"});
+      tex::heightTraceMethodFromName(method.c_str(), p.method);
+      p.steps = t.getInt("steps", 32);
+      if (p.steps < 1 || p.steps > 4096) t.fail("steps", "must be in [1, 4096]");
+    });
   }
 
   static void noteUses(const SurfaceInputs& s, Material& m) {

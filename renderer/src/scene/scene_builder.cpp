@@ -97,9 +97,24 @@ class Builder {
     if (ref.present()) ref.index = textureIndex_.at(ref.name);
   }
 
+  // The parallax height field of a texture channel, built once for all materials reading it.
+  std::shared_ptr<const tex::HeightField> heightField(const ParallaxInput& p) {
+    auto& field = heightFields_[{p.texture.index, p.channel}];
+    if (!field) {
+      const tex::Texture& image = *scene_.textures[p.texture.index].image;
+      // Level 0 as RGBA floats while building, then the pyramid: about 4/3 floats a texel.
+      requireMemory(static_cast<std::uint64_t>(image.width()) * image.height() * 24,
+                    "the parallax height field of texture '" + p.texture.name + "'");
+      field =
+          std::make_shared<const tex::HeightField>(tex::HeightField::fromTexture(image, p.channel));
+    }
+    return field;
+  }
+
   void addMaterial(const Material& declared) {
     Material m = declared;  // a deep copy, masks' multiply chains too: its own texture indices
     forEachTexture(m, [&](TextureRef& r) { resolve(r); });
+    if (m.parallax.texture.index >= 0) m.parallax.field = heightField(m.parallax);
     materialIndex_[m.name] = static_cast<int>(scene_.materials.size());
     scene_.materials.push_back(std::move(m));
   }
@@ -437,6 +452,7 @@ class Builder {
   std::map<std::string, int> textureIndex_;
   scene_detail::TextureMemory textureMemory_;  // the images' share of the memory limit
   std::map<std::string, int> materialIndex_;
+  std::map<std::pair<int, int>, std::shared_ptr<const tex::HeightField>> heightFields_;
   int defaultMaterial_ = -1;
   std::optional<scene_detail::MaterialImporter> importer_;
 };

@@ -102,7 +102,7 @@ class PathIntegrator {
                    PathResult& result) const;
   ShadedSurface shade(const Material& material, const SurfaceHit& hit, const glm::vec3& nsFacing,
                       const glm::vec3& ng, const SurfaceDifferentials* sd, PathSampler& sampler,
-                      uint32_t& rays) const;
+                      uint32_t& rays, const glm::vec3& wo) const;
   bool surfaceDifferentials(const Ray& ray, const RayDifferential& rd, bool followRay,
                             const SurfaceHit& hit, SurfaceDifferentials& sd) const;
   void directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf, const Frame& frame,

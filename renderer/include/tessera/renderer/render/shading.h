@@ -11,6 +11,7 @@
 #include "tessera/materials/ambient_occlusion.h"
 #include "tessera/materials/bsdf.h"
 #include "tessera/renderer/render/differentials.h"
+#include "tessera/renderer/render/parallax.h"
 #include "tessera/renderer/render/sampler.h"
 #include "tessera/renderer/render/surface_hit.h"
 #include "tessera/renderer/scene/scene.h"
@@ -28,6 +29,8 @@ struct ShadingContext {
   // Random numbers of the vertex's stochastic texture lookups (every lookup of the material
   // with the hit's footprints gets them; absent: stochastic filters return their expectation).
   tex::LookupRandom textureRandom{};
+  // Towards the viewer (unit); zero: no parallax mapping at this hit.
+  glm::vec3 wo{0.0f};
 };
 
 struct ShadedSurface {
@@ -38,6 +41,9 @@ struct ShadedSurface {
   // bottom to top, a mask's multiply chain before the mask), if any (scene/layer_mask.h).
   float ambientOcclusion = 1.0f;
   float cavity = 0.0f;
+  // The offset point of a parallax-mapped material, for the self-shadow test of next-event
+  // directions (input null otherwise).
+  ParallaxPoint parallax;
 };
 
 ShadedSurface shadeSurface(const Material& material, const ShadingContext& ctx);

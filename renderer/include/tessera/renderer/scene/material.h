@@ -6,12 +6,14 @@
 #include <glm/glm.hpp>
 
 #include <concepts>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 #include "tessera/renderer/scene/layer_mask.h"
 #include "tessera/renderer/scene/texture_ref.h"
+#include "tessera/texturing/height_field.h"
 
 namespace tessera {
 
@@ -71,6 +73,21 @@ struct SurfaceInputs {
   MaskInput mask;  // layers only
 };
 
+// Parallax occlusion mapping (docs/texturing.md, "Parallax"): the surface is the top of a height
+// field `depth` scene units deep (texture value 1 at the surface, 0 at the bottom), traced in
+// texture space at every hit; every texture lookup of the material reads the offset point, the
+// shading normal is the height field's, and next-event shadow rays test its self-shadowing.
+// Silhouettes are not changed (the mesh's outline stays).
+struct ParallaxInput {
+  TextureRef texture;  // empty: no parallax
+  int channel = 0;
+  float depth = 0.02f;  // scene units
+  tex::HeightTraceMethod method = tex::HeightTraceMethod::MaxMip;
+  int steps = 32;  // linear and relief: samples over the depth range
+  // Built by the scene builder from the resolved texture.
+  std::shared_ptr<const tex::HeightField> field;
+};
+
 enum class MaterialKind { Diffuse, Principled, Emissive, Layered };
 
 // How a surface's coverage (alpha) decides whether a ray hits it (glTF alphaMode):
@@ -99,6 +116,8 @@ struct Material {
   TextureRef emissionTexture;  // sRGB, multiplies `emission` (the radiance is emission x texel)
   OcclusionInput occlusion;    // baked occlusion (AOV and masks only)
   bool energyCompensation = true;
+  // The height field every layer's lookups are offset by.
+  ParallaxInput parallax;
   AlphaInput alpha;  // coverage; applied by the ray tracer's hit filter (render/alpha.h)
   // glTF doubleSided, carried for information: both sides of every surface are rendered and
   // shaded alike, as in Blender Cycles (docs/gltf.md).
@@ -133,8 +152,8 @@ void forEachTexture(Surface& s, Fn&& fn) {
   forEachTexture(s.mask, fn);
 }
 
-// Every texture slot of every layer, bottom layer first, then the material's alpha, emission
-// and occlusion textures.
+// Every texture slot of every layer, bottom layer first, then the material's alpha, emission,
+// occlusion and parallax textures.
 template <class M, class Fn>
 requires std::same_as<std::remove_const_t<M>, Material>
 void forEachTexture(M& material, Fn&& fn) {
@@ -142,6 +161,7 @@ void forEachTexture(M& material, Fn&& fn) {
   fn(material.alpha.alpha.texture);
   fn(material.emissionTexture);
   fn(material.occlusion.texture);
+  fn(material.parallax.texture);
 }
 
 }  // namespace tessera
