@@ -4,6 +4,8 @@ tessera_add_test(renderer_unit_test LABELS unit
     shading_test.cpp lambert_vertex_test.cpp aov_test.cpp spot_light_test.cpp scene_kinds_test.cpp
     sampler_test.cpp
   LIBS tessera_test_support)
+tessera_add_test(parallax_render_test LABELS unit parallax SOURCES parallax_test.cpp
+  LIBS tessera_test_support)
 tessera_add_test(differentials_test LABELS filtering unit SOURCES differentials_test.cpp
   LIBS tessera_test_support)
 tessera_add_test(materials_render_test LABELS furnace unit SOURCES materials_render_test.cpp
