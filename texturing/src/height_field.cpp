@@ -37,6 +37,22 @@ long long texelFloor(double x) {
   return static_cast<long long>(std::floor(std::clamp(x, -1.0e15, 1.0e15)));
 }
 
+// The bilinear interpolation of w x h heights at texel coordinates (x, y) (texel centres at
+// half-integers), with the wrap modes; Black reads 0 outside.
+double bilinearAt(const float* heights, int w, int h, WrapMode wrapU, WrapMode wrapV, double x,
+                  double y) {
+  const double fx = x - 0.5, fy = y - 0.5;
+  const long long x0 = texelFloor(fx), y0 = texelFloor(fy);
+  const double ax = fx - static_cast<double>(x0), ay = fy - static_cast<double>(y0);
+  const auto at = [&](long long tx, long long ty) {
+    const int ix = wrapIndex(tx, w, wrapU), iy = wrapIndex(ty, h, wrapV);
+    return ix < 0 || iy < 0 ? 0.0
+                            : static_cast<double>(heights[static_cast<std::size_t>(iy) * w + ix]);
+  };
+  return (1 - ay) * ((1 - ax) * at(x0, y0) + ax * at(x0 + 1, y0)) +
+         ay * ((1 - ax) * at(x0, y0 + 1) + ax * at(x0 + 1, y0 + 1));
+}
+
 }  // namespace
 
 const char* heightTraceMethodName(HeightTraceMethod method) {
@@ -88,15 +104,34 @@ HeightField HeightField::fromHeights(int width, int height, const float* heights
   return field;
 }
 
-HeightField HeightField::fromTexture(const Texture& texture, int channel) {
+HeightField HeightField::fromTexture(const Texture& texture, int channel, int upsample) {
   if (channel < 0 || channel > 3) {
     throw TextureError("height field: channel " + std::to_string(channel) + " outside 0..3");
+  }
+  if (upsample < 1 || upsample > 16 ||
+      static_cast<long long>(texture.width()) * upsample > kMaxTextureSide ||
+      static_cast<long long>(texture.height()) * upsample > kMaxTextureSide) {
+    throw TextureError("height field: upsampling factor " + std::to_string(upsample) +
+                       " outside 1..16 or beyond the largest texture");
   }
   const std::vector<float> rgba = texture.levelRgba(0);
   std::vector<float> heights(rgba.size() / 4);
   for (std::size_t i = 0; i < heights.size(); ++i) heights[i] = rgba[4 * i + channel];
-  return fromHeights(texture.width(), texture.height(), heights.data(), texture.desc().wrapU,
-                     texture.desc().wrapV);
+  const TextureDesc& desc = texture.desc();
+  if (upsample == 1) {
+    return fromHeights(texture.width(), texture.height(), heights.data(), desc.wrapU, desc.wrapV);
+  }
+  // Each texel of the finer grid: the bilinear height at its centre.
+  const int w = texture.width() * upsample, h = texture.height() * upsample;
+  std::vector<float> fine(static_cast<std::size_t>(w) * h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      fine[static_cast<std::size_t>(y) * w + x] = static_cast<float>(
+          bilinearAt(heights.data(), texture.width(), texture.height(), desc.wrapU, desc.wrapV,
+                     (x + 0.5) / upsample, (y + 0.5) / upsample));
+    }
+  }
+  return fromHeights(w, h, fine.data(), desc.wrapU, desc.wrapV);
 }
 
 // Level k + 1 texel (x, y) = max of level k texels 2x, 2x + 1 (those inside level k) by
@@ -135,22 +170,14 @@ void HeightField::gradient(float u, float v, float& dhdu, float& dhdv) const {
   dhdu = 0.0f;
   dhdv = 0.0f;
   if (levels_.empty() || !std::isfinite(u) || !std::isfinite(v)) return;
-  // Bilinear height at texel coordinates (x, y), texel centres at half-integers.
-  const auto bilinear = [&](double x, double y) {
-    const double fx = x - 0.5, fy = y - 0.5;
-    const long long x0 = texelFloor(fx), y0 = texelFloor(fy);
-    const double ax = fx - static_cast<double>(x0), ay = fy - static_cast<double>(y0);
-    const auto h = [&](long long tx, long long ty) {
-      const int ix = wrapIndex(tx, width_, wrapU_), iy = wrapIndex(ty, height_, wrapV_);
-      return ix < 0 || iy < 0 ? 0.0 : static_cast<double>(texel(0, ix, iy));
-    };
-    return (1 - ay) * ((1 - ax) * h(x0, y0) + ax * h(x0 + 1, y0)) +
-           ay * ((1 - ax) * h(x0, y0 + 1) + ax * h(x0 + 1, y0 + 1));
-  };
+  const std::vector<float>& h = levels_[0].heights;
   const double x = static_cast<double>(u) * width_, y = static_cast<double>(v) * height_;
+  const auto at = [&](double px, double py) {
+    return bilinearAt(h.data(), width_, height_, wrapU_, wrapV_, px, py);
+  };
   // Central differences one texel apart, converted from per-texel to per-unit-(u, v).
-  dhdu = static_cast<float>((bilinear(x + 0.5, y) - bilinear(x - 0.5, y)) * width_);
-  dhdv = static_cast<float>((bilinear(x, y + 0.5) - bilinear(x, y - 0.5)) * height_);
+  dhdu = static_cast<float>((at(x + 0.5, y) - at(x - 0.5, y)) * width_);
+  dhdv = static_cast<float>((at(x, y + 0.5) - at(x, y - 0.5)) * height_);
 }
 
 }  // namespace tessera::tex

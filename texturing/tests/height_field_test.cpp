@@ -85,6 +85,28 @@ TEST(HeightField, FromTextureReadsTheChannelAndWrap) {
   EXPECT_THROW(HeightField::fromTexture(*tex, 4), TextureError);
 }
 
+TEST(HeightField, UpsamplingFollowsTheBilinearHeight) {
+  const std::vector<float> heights = {0.0f, 1.0f, 0.5f, 0.25f};
+  const auto tex = Texture::fromPixels(2, 2, 1, heights.data(), {});
+  const HeightField coarse = HeightField::fromTexture(*tex, 0);
+  const HeightField fine = HeightField::fromTexture(*tex, 0, 4);
+  ASSERT_EQ(fine.width(), 8);
+  ASSERT_EQ(fine.height(), 8);
+  // Fine texel centres at ((x + 0.5) / 4) coarse texels: the bilinear height of the repeated
+  // 2 x 2 field; the fine texel (1, 1) sits at coarse (0.375, 0.375), a quarter of the way from
+  // the centre of texel (0, 0) towards the wrapped texel (-1, -1) = (1, 1).
+  const double w = 0.125;  // weight of the neighbour
+  EXPECT_NEAR(fine.texel(0, 1, 1),
+              (1 - w) * (1 - w) * 0.0 + w * (1 - w) * (1.0 + 0.5) + w * w * 0.25, 1e-6);
+  // (0.625, 0.625): as far from texel (0, 0)'s centre towards texel (1, 1), the same mix.
+  EXPECT_NEAR(fine.texel(0, 2, 2), fine.texel(0, 1, 1), 1e-6);
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < 8; ++x)
+      EXPECT_LE(fine.texel(0, x, y), coarse.texel(coarse.levelCount() - 1, 0, 0));
+  EXPECT_THROW(HeightField::fromTexture(*tex, 0, 0), TextureError);
+  EXPECT_THROW(HeightField::fromTexture(*tex, 0, 17), TextureError);
+}
+
 // The max-MIP traversal is exact on the piecewise-constant surface: it never hits later than
 // the reference (it never misses what the reference finds, thin walls included), its hit is a
 // genuine point of the surface, and it is earlier only on the few rays where the reference's

@@ -308,6 +308,10 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
   path.specular = bs.delta;
   path.bsdfPdf = bs.pdf;
   const glm::vec3 wi = frame.toWorld(bs.wi);  // unit: orthonormal frame, unit bs.wi
+  // A BSDF direction into a parallax-mapped surface's own height field would hit the field
+  // itself, which has no geometry to continue from: the path ends there (no sky through it;
+  // the light its walls would reflect is lost).
+  if (parallaxShadowed(shaded.parallax, wi)) return false;
   // Differentials through a perfectly specular bounce (Igehy 1999); any other lobe hands the
   // footprint over to the camera approximation for the rest of the path.
   if (bs.delta && path.followRay && !haveDifferentials)

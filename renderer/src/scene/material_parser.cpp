@@ -253,7 +253,7 @@ class MaterialParser : public MaskParseContext {
                      m.parallax.texture.present();
   }
 
-  // {"texture", "channel", "depth", "method", "steps"} (docs/scene-format.md).
+  // {"texture", "channel", "depth", "method", "steps", "upsample"} (docs/scene-format.md).
   void parallax(JsonObject& o, ParallaxInput& p) const {
     if (!o.raw("parallax").is_object())
       o.fail("parallax", "expected an object {\"texture\", \"depth\", ...}");
@@ -265,6 +265,8 @@ class MaterialParser : public MaskParseContext {
       tex::heightTraceMethodFromName(method.c_str(), p.method);
       p.steps = t.getInt("steps", 32);
       if (p.steps < 1 || p.steps > 4096) t.fail("steps", "must be in [1, 4096]");
+      p.upsample = t.getInt("upsample", 1);
+      if (p.upsample < 1 || p.upsample > 16) t.fail("upsample", "must be in [1, 16]");
     });
   }
 

@@ -99,14 +99,17 @@ class Builder {
 
   // The parallax height field of a texture channel, built once for all materials reading it.
   std::shared_ptr<const tex::HeightField> heightField(const ParallaxInput& p) {
-    auto& field = heightFields_[{p.texture.index, p.channel}];
+    auto& field = heightFields_[{p.texture.index, p.channel * 64 + p.upsample}];
     if (!field) {
       const tex::Texture& image = *scene_.textures[p.texture.index].image;
-      // Level 0 as RGBA floats while building, then the pyramid: about 4/3 floats a texel.
-      requireMemory(static_cast<std::uint64_t>(image.width()) * image.height() * 24,
+      // Level 0 as RGBA floats while building (16 bytes a texel), then the upsampled level 0
+      // and its pyramid (about 4/3 floats a fine texel, twice while it is being built).
+      const std::uint64_t texels = static_cast<std::uint64_t>(image.width()) * image.height();
+      const std::uint64_t fine = texels * static_cast<std::uint64_t>(p.upsample * p.upsample);
+      requireMemory(texels * 20 + fine * 12,
                     "the parallax height field of texture '" + p.texture.name + "'");
-      field =
-          std::make_shared<const tex::HeightField>(tex::HeightField::fromTexture(image, p.channel));
+      field = std::make_shared<const tex::HeightField>(
+          tex::HeightField::fromTexture(image, p.channel, p.upsample));
     }
     return field;
   }

@@ -24,10 +24,11 @@
 // functions may be called from any number of threads at once. Allocation: only construction
 // allocates (level 0 plus the pyramid as floats: about 4/3 * 4 bytes a texel); tracing,
 // shadowing and sampling never allocate. Degenerate input: construction throws TextureError
-// for an empty size, a channel outside [0, 4), non-finite heights or a missing pointer; heights
-// outside [0, 1] are clamped into it. A ray with a non-finite component, or one that cannot
-// reach the surface (ddepth <= 0 and starting above it), returns HeightOutcome::Miss with no
-// fetch; a ray starting inside the field (below the surface) is a hit at its origin.
+// for an empty size, a channel outside [0, 4), an upsampling factor outside [1, 16], non-finite
+// heights or a missing pointer; heights outside [0, 1] are clamped into it. A ray with a non-finite
+// component, or one that cannot reach the surface (ddepth <= 0 and starting above it), returns
+// HeightOutcome::Miss with no fetch; a ray starting inside the field (below the surface) is a hit
+// at its origin.
 #pragma once
 
 #include <vector>
@@ -51,7 +52,10 @@ class HeightField {
                                  WrapMode wrapV);
   // Heights from one channel (0 = red or grey, 1 green, 2 blue, 3 alpha, after texture.h's
   // expansion to linear RGBA) of the texture's level 0, with the texture's wrap modes.
-  static HeightField fromTexture(const Texture& texture, int channel);
+  // `upsample` > 1 (at most 16, and the result within kMaxTextureSide) makes the field that many
+  // times finer along each axis, each fine texel the bilinear height at its centre: the
+  // piecewise-constant surface then follows the bilinear one within 1 / upsample texel.
+  static HeightField fromTexture(const Texture& texture, int channel, int upsample = 1);
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -83,7 +83,8 @@ struct ParallaxInput {
   int channel = 0;
   float depth = 0.02f;  // scene units
   tex::HeightTraceMethod method = tex::HeightTraceMethod::MaxMip;
-  int steps = 32;  // linear and relief: samples over the depth range
+  int steps = 32;    // linear and relief: samples over the depth range
+  int upsample = 1;  // the height field this many times finer than the texture (bilinear)
   // Built by the scene builder from the resolved texture.
   std::shared_ptr<const tex::HeightField> field;
 };
