@@ -96,7 +96,8 @@ TEST(TextureSlots, OrderIsBaseRoughnessMetallicSpecularMapsThenTheMaskChain) {
                  "d": {"type": "checker"}, "e": {"type": "checker"}, "f": {"type": "checker"},
                  "g": {"type": "checker"}, "h": {"type": "checker"}, "i": {"type": "checker"},
                  "j": {"type": "checker"}, "k": {"type": "checker"}},
-    "materials": {"m": {"type": "layered", "emission_texture": "a", "occlusion": "b", "layers": [
+    "materials": {"m": {"type": "layered", "emission_texture": "a", "occlusion": "b",
+                        "parallax": {"texture": "c"}, "layers": [
       {"type": "diffuse"},
       {"base_color": "a", "roughness": "b", "metallic": "c", "specular": "d", "normal_map": "e",
        "bump_map": {"texture": "f"}, "specular_tint": "i", "clearcoat": "j",
@@ -109,8 +110,8 @@ TEST(TextureSlots, OrderIsBaseRoughnessMetallicSpecularMapsThenTheMaskChain) {
   forEachTexture(m, [&](const TextureRef& r) { order += r.present() ? r.name : "-"; });
   // Per layer: base, roughness, metallic, specular, normal, bump, specular tint, transmission
   // (glTF only), clear coat, clear-coat roughness, then the mask chain; then the material's
-  // alpha (absent here), emission and occlusion textures.
-  EXPECT_EQ(order, "----------abcdefi-jkgh-ab");
+  // alpha (absent here), emission, occlusion and parallax textures.
+  EXPECT_EQ(order, "----------abcdefi-jkgh-abc");
   EXPECT_TRUE(m.usesTextures);
   EXPECT_TRUE(m.usesCurvature);  // the cavity mask, second in the chain
 }
