@@ -233,7 +233,7 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
 ShadedSurface PathIntegrator::shade(const Material& material, const SurfaceHit& hit,
                                     const glm::vec3& nsFacing, const glm::vec3& ng,
                                     const SurfaceDifferentials* sd, PathSampler& sampler,
-                                    uint32_t& rays) const {
+                                    uint32_t& rays, const glm::vec3& wo) const {
   if (const auto& constant = constantBsdfs_[hit.material])
     return shadeConstant(*constant, hit.vertexColor, nsFacing);
   EmbreeQuery query(embree_, rays);
@@ -247,7 +247,7 @@ ShadedSurface PathIntegrator::shade(const Material& material, const SurfaceHit& 
     random.u1 = sampler.uniform();
     random.present = true;
   }
-  const ShadingContext ctx{scene_, hit, nsFacing, ng, sd, &query, &sampler, random};
+  const ShadingContext ctx{scene_, hit, nsFacing, ng, sd, &query, &sampler, random, wo};
   return shadeSurface(material, ctx);
 }
 
@@ -279,7 +279,8 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
   bool haveDifferentials =
       material.usesTextures && surfaceDifferentials(ray, path.rd, path.followRay, hit, sd);
   const ShadedSurface shaded =
-      shade(material, hit, nsFacing, ng, haveDifferentials ? &sd : nullptr, sampler, result.rays);
+      shade(material, hit, nsFacing, ng, haveDifferentials ? &sd : nullptr, sampler, result.rays,
+            material.parallax.field ? wo : glm::vec3(0.0f));
   const Frame frame = Frame::fromNormal(shaded.normal);
   const glm::vec3 woLocal = frame.toLocal(wo);
   if (path.depth == 0) recordFirstHit(hit, shaded, ray, haveDifferentials ? &sd : nullptr, result);
@@ -288,6 +289,11 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
   if (path.depth == settings_.maxDepth || material.kind == MaterialKind::Emissive) return false;
   if (!mat::isPurelySpecular(shaded.bsdf)) {
     if (light) directLight(hit, shaded.bsdf, frame, woLocal, *light, shadow);
+    // A parallax-mapped surface shadows itself: its height field, towards the light.
+    if (shadow.test && parallaxShadowed(shaded.parallax, light->direction)) {
+      shadow.test = false;
+      shadow.contribution = glm::vec3(0.0f);
+    }
     shadow.contribution *= path.beta;
   }
   // Continue the path by sampling the BSDF.
@@ -300,6 +306,10 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
   path.specular = bs.delta;
   path.bsdfPdf = bs.pdf;
   const glm::vec3 wi = frame.toWorld(bs.wi);  // unit: orthonormal frame, unit bs.wi
+  // A BSDF direction into a parallax-mapped surface's own height field would hit the field
+  // itself, which has no geometry to continue from: the path ends there (no sky through it;
+  // the light its walls would reflect is lost).
+  if (parallaxShadowed(shaded.parallax, wi)) return false;
   // Differentials through a perfectly specular bounce (Igehy 1999); any other lobe hands the
   // footprint over to the camera approximation for the rest of the path.
   if (bs.delta && path.followRay && !haveDifferentials)

@@ -117,9 +117,27 @@ class Builder {
     if (ref.present()) ref.index = textureIndex_.at(ref.name);
   }
 
+  // The parallax height field of a texture channel, built once for all materials reading it.
+  std::shared_ptr<const tex::HeightField> heightField(const ParallaxInput& p) {
+    auto& field = heightFields_[{p.texture.index, p.channel * 64 + p.upsample}];
+    if (!field) {
+      const tex::Texture& image = *scene_.textures[p.texture.index].image;
+      // Level 0 as RGBA floats while building (16 bytes a texel), then the upsampled level 0
+      // and its pyramid (about 4/3 floats a fine texel, twice while it is being built).
+      const std::uint64_t texels = static_cast<std::uint64_t>(image.width()) * image.height();
+      const std::uint64_t fine = texels * static_cast<std::uint64_t>(p.upsample * p.upsample);
+      requireMemory(texels * 20 + fine * 12,
+                    "the parallax height field of texture '" + p.texture.name + "'");
+      field = std::make_shared<const tex::HeightField>(
+          tex::HeightField::fromTexture(image, p.channel, p.upsample));
+    }
+    return field;
+  }
+
   void addMaterial(const Material& declared) {
     Material m = declared;  // a deep copy, masks' multiply chains too: its own texture indices
     forEachTexture(m, [&](TextureRef& r) { resolve(r); });
+    if (m.parallax.texture.index >= 0) m.parallax.field = heightField(m.parallax);
     materialIndex_[m.name] = static_cast<int>(scene_.materials.size());
     scene_.materials.push_back(std::move(m));
   }
@@ -462,6 +480,7 @@ class Builder {
   scene_detail::TextureMemory textureMemory_;  // the images' share of the memory limit
   scene_detail::ImagePrefetch prefetch_;
   std::map<std::string, int> materialIndex_;
+  std::map<std::pair<int, int>, std::shared_ptr<const tex::HeightField>> heightFields_;
   int defaultMaterial_ = -1;
   std::optional<scene_detail::MaterialImporter> importer_;
 };
