@@ -1,7 +1,8 @@
 # Unit tests of tessera::renderer (several render small scenes through tests/support).
 tessera_add_test(renderer_unit_test LABELS unit
   SOURCES exr_output_test.cpp scene_parser_test.cpp distribution_test.cpp camera_test.cpp
-    shading_test.cpp lambert_vertex_test.cpp aov_test.cpp spot_light_test.cpp scene_kinds_test.cpp
+    shading_test.cpp lambert_vertex_test.cpp aov_test.cpp spot_light_test.cpp spot_disk_test.cpp
+    scene_kinds_test.cpp
     sampler_test.cpp
   LIBS tessera_test_support)
 tessera_add_test(differentials_test LABELS filtering unit SOURCES differentials_test.cpp

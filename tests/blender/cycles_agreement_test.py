@@ -2,15 +2,19 @@
 # scene (a floor and a cube, Lambertian grey 0.8) lit in turn by each light type — point, spot,
 # sun, rectangular and disk area lights, a uniform world — rendered by the Tessera engine and by
 # Cycles (box filter one pixel wide, no denoising, no clamping, no adaptive sampling, max
-# bounces = Tessera's max_depth - 1). The mean colours must agree within
+# bounces = Tessera's max_depth - 1); the spot also with a radius. The mean colours must agree
+# within
 #
 #     tolerance = MODEL + 4 sqrt(se_tessera^2 + se_cycles^2)      (relative to the mean)
 #
 # where se is each image mean's standard error, estimated from the variance of horizontally
 # adjacent pixel differences (var(a - b) / 2 per pixel, an over-estimate where the image has
 # gradients, so the bound is conservative) divided by the pixel count, and MODEL is 2 % for the
-# light models that coincide and 3 % for the spot light, whose edge falloff differs (Cycles: a
-# smoothstep over the blend region; Tessera: glTF's squared linear ramp).
+# light models that coincide and 3 % for the spot lights, whose falloff differs (Cycles: the
+# cosine to the axis times a smoothstep over the blend region; Tessera: glTF's squared linear
+# ramp). Each case is compared block by block too (4 x 4 blocks, block_comparison): every
+# surface is Lambertian in both, so there the BSDF models coincide and each block must agree
+# within model x its Cycles mean + 4 x the standard error of the difference of its means.
 #
 #   blender -b --factory-startup --python-exit-code 1 --python cycles_agreement_test.py --
 #       TESSERA OUT.json
@@ -39,6 +43,11 @@ LIGHTS = {
     "spot": (0.03, lambda: bs.add_light("SPOT", "light", 600.0, (1.0, -2.0, 5.0), (0, 0, 0),
                                         spot_size=math.radians(50.0), spot_blend=0.15,
                                         shadow_soft_size=0.0)),
+    # A spot with a radius: Tessera's spot disc (radius 0.5, facing the shading point, as in
+    # Cycles); out of the frame like the point light with a radius.
+    "spot_radius": (0.03, lambda: bs.add_light("SPOT", "light", 600.0, (1.0, -2.0, 5.0),
+                                               (0, 0, 0), spot_size=math.radians(50.0),
+                                               spot_blend=0.15, shadow_soft_size=0.5)),
     "sun": (0.02, lambda: bs.add_light("SUN", "light", 2.0, (0.0, 0.0, 5.0), (1.0, 2.0, 0.0),
                                        angle=math.radians(2.0))),
     "area_rect": (0.02, lambda: bs.add_light("AREA", "light", 300.0, (0.5, -1.0, 3.0),
@@ -57,6 +66,12 @@ LIGHTS = {
 # error (a quadrant holds a quarter of the pixels, so twice the image's): a window shifted the
 # wrong way shows other parts of the floor and cube in each quadrant.
 QUADRANT_CASES = {"sun_shifted_camera", "sun_clipped_camera"}
+# Every case is also compared block by block (BLOCKS x BLOCKS blocks of 16 x 12 pixels): the
+# floor and cube are Lambertian in both renderers, so the BSDF models coincide everywhere and
+# each block must agree within its own model allowance + 4 of its standard errors
+# (block_comparison). The allowance is the case's MODEL except where BLOCK_MODEL states more.
+BLOCKS = 4
+BLOCK_MODEL = {}
 
 
 def _shifted_sun(shift_x, shift_y):
@@ -91,6 +106,54 @@ def quadrant_failures(name, model, tessera_image, cycles_image):
     return failed
 
 
+def block_comparison(name, model, tessera_image, cycles_image):
+    """Per-block means (BLOCKS x BLOCKS) of one case: the failing blocks and the worst block.
+
+    A block passes when |Tessera - Cycles| <= model x Cycles + 4 x the standard error of the
+    difference (each image's block standard error from its own adjacent-pixel differences),
+    absolute rather than relative so that a black block (the sky of the lights without a
+    world) passes only when both are black. The worst block is the one with the largest
+    |difference| / its tolerance.
+    """
+    failed = []
+    worst = None
+    h, w = tessera_image.shape[:2]
+    for by in range(BLOCKS):
+        for bx in range(BLOCKS):
+            window = (slice(by * h // BLOCKS, (by + 1) * h // BLOCKS),
+                      slice(bx * w // BLOCKS, (bx + 1) * w // BLOCKS))
+            t, c = tessera_image[window], cycles_image[window]
+            mean_t, mean_c = float(t[..., :3].mean()), float(c[..., :3].mean())
+            statistical = math.hypot(standard_error(t), standard_error(c))
+            tolerance = model * mean_c + 4.0 * statistical + 1e-6
+            ratio = abs(mean_t - mean_c) / tolerance
+            if worst is None or ratio > worst["ratio"]:
+                worst = {"block": [bx, by], "tessera_mean": mean_t, "cycles_mean": mean_c,
+                         "relative_difference": (mean_t - mean_c) / mean_c if mean_c > 0 else 0.0,
+                         "standard_error": statistical / mean_c if mean_c > 0 else 0.0,
+                         "tolerance": tolerance / mean_c if mean_c > 0 else 0.0, "ratio": ratio}
+            if ratio > 1.0:
+                failed.append(f"{name} block {bx},{by}")
+                print(f"FAIL: {name} block {bx},{by}: Tessera {mean_t:.4f} Cycles {mean_c:.4f} "
+                      f"(tolerance {tolerance:.4f})")
+    print(f"{'ok' if not failed else 'FAIL'}: {name} worst of {BLOCKS}x{BLOCKS} blocks "
+          f"{worst['block']}: Tessera {worst['tessera_mean']:.4f} Cycles "
+          f"{worst['cycles_mean']:.4f} ({100 * worst['relative_difference']:+.2f} %, tolerance "
+          f"{100 * worst['tolerance']:.2f} %, standard error "
+          f"{100 * worst['standard_error']:.2f} %)")
+    return failed, worst
+
+
+def check_spot_radius_export(directory):
+    """The spot_radius case exports a Tessera spot with the Blender light's radius."""
+    path = os.path.join(directory, "spot_radius.json")
+    bpy.ops.export_scene.tessera(filepath=path)
+    with open(path, encoding="utf-8") as file:
+        lights = json.load(file)["lights"]
+    if [(light["type"], light.get("radius")) for light in lights] != [("spot", 0.5)]:
+        raise AssertionError(f"spot_radius: exported lights {lights}")
+
+
 def build_scene(light):
     bs.clear_scene()
     bpy.context.scene.world = None
@@ -123,6 +186,8 @@ def main():
         build_scene(light)
         tessera_image = bs.render_passes("TESSERA")["Combined"]
         cycles_image = bs.render_passes("CYCLES")["Combined"]
+        if name == "spot_radius":
+            check_spot_radius_export(os.path.dirname(os.path.abspath(report_path)))
         mean_t = float(tessera_image[..., :3].mean())
         mean_c = float(cycles_image[..., :3].mean())
         relative = (mean_t - mean_c) / mean_c
@@ -140,10 +205,13 @@ def main():
             failures.append(name)
         if name in QUADRANT_CASES:
             failures += quadrant_failures(name, model, tessera_image, cycles_image)
+        block_failures, report[name]["worst_block"] = block_comparison(
+            name, BLOCK_MODEL.get(name, model), tessera_image, cycles_image)
+        failures += block_failures
     with open(report_path, "w", encoding="utf-8") as file:
         json.dump(report, file, indent=1)
     if failures:
-        raise AssertionError("mean colour differs from Cycles: " + ", ".join(failures))
+        raise AssertionError("differs from Cycles: " + ", ".join(failures))
     print("cycles_agreement_test: all light types agree")
 
 

@@ -6,6 +6,8 @@
 #   point of radius r > 0        -> an emissive sphere of radius r and radiance P / (4 pi^2 r^2)
 #                                   (Cycles' sphere light: the intensity P / (4 pi) spread over
 #                                   the disc of area pi r^2 it shows from every direction)
+#   spot of radius r > 0         -> a spot of that radius: the same disc, facing the shading
+#                                   point, times the cone falloff
 #   sun of strength S [W/m^2]    -> directional irradiance S, angular radius = angle / 2
 #   area of power P, area A      -> an emissive quad / disk of radiance P / (4 A) (Cycles'
 #                                   area light evaluates strength x 1/4 x 1/area)
@@ -44,9 +46,6 @@ def _axes(matrix):
 def _point_or_spot(obj, light, matrix, ctx):
     position, direction = _axes(matrix)
     intensity = _colour(light) * light.energy / (4.0 * math.pi)
-    if light.shadow_soft_size > 0.0:
-        ctx.warn(f"light '{obj.name}': a spot light's radius {light.shadow_soft_size:g} is not "
-                 "supported, rendered as a point (hard shadows)")
     desc = {"type": "point", "position": _list(position), "intensity": _list(intensity)}
     if light.type == "SPOT":
         outer = 0.5 * light.spot_size
@@ -60,6 +59,11 @@ def _point_or_spot(obj, light, matrix, ctx):
         desc.update({"type": "spot", "direction": _list(direction),
                      "outer_cone_angle_deg": math.degrees(outer),
                      "inner_cone_angle_deg": math.degrees(inner)})
+        if light.shadow_soft_size > 0.0:
+            # Cycles' spot with a size: a disc of that radius facing the shading point (the
+            # object's scale does not apply), radiance P / (4 pi^2 r^2) x the falloff; Tessera's
+            # spot radius is the same disc with radiance intensity / (pi r^2).
+            desc["radius"] = float(light.shadow_soft_size)
     return desc
 
 

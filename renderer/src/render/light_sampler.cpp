@@ -26,6 +26,8 @@ LightSampler::LightSampler(const Scene& scene) {
                d.kind);
   }
   firstEmitter_ = static_cast<int>(lights_.size());
+  for (int i = 0; i < firstEmitter_; ++i)
+    if (lights_[i].kind == LightRecordKind::SpotDisk) spotDisks_.push_back(i);
   // Selection weights use the emission factor's power even for textured emitters: the sample's
   // radiance is evaluated exactly (factor x texel), so any positive selection probability keeps
   // the estimator unbiased; only its variance depends on how well power matches.
@@ -36,7 +38,10 @@ LightSampler::LightSampler(const Scene& scene) {
   for (float w : weights) maxWeight = std::max(maxWeight, w);
   for (float& w : weights) w = std::max(w, 1e-6f * maxWeight);
   selection_ = Distribution1D(std::move(weights));
-  if (selection_.total() <= 0.0f) lights_.clear();
+  if (selection_.total() <= 0.0f) {
+    lights_.clear();
+    spotDisks_.clear();
+  }
 }
 
 bool LightSampler::sample(const glm::vec3& p, float uSelect, const glm::vec2& u,
@@ -74,6 +79,21 @@ float LightSampler::pdfArea(int emitter, const glm::vec3& p, const glm::vec3& q,
 float LightSampler::pdfEnvironment(const glm::vec3& direction) const {
   if (environmentIndex_ < 0 || lights_.empty()) return 0.0f;
   return selection_.pmf(environmentIndex_) * environment_->pdf(direction);
+}
+
+bool LightSampler::hitSpotDisk(const glm::vec3& origin, const glm::vec3& direction, float tMax,
+                               glm::vec3& radiance, float& pdf) const {
+  bool found = false;
+  for (const int index : spotDisks_) {
+    float t = 0.0f, discPdf = 0.0f;
+    glm::vec3 le(0.0f);
+    if (!lights::hitSpotDisk(lights_[index], origin, direction, tMax, t, le, discPdf)) continue;
+    tMax = t;  // the nearest disc
+    radiance = le;
+    pdf = selection_.pmf(index) * discPdf;
+    found = true;
+  }
+  return found;
 }
 
 glm::vec3 LightSampler::areaRadiance(int emitter, const glm::vec3& n, const glm::vec3& wo,

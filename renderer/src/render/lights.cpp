@@ -29,6 +29,15 @@ LightEntry makeLight(const SpotLight& d, float) {
   const float cosOuter = std::cos(glm::radians(d.outerConeDegrees));
   e.weight =
       2.0f * kPi * ((1.0f - cosInner) + (cosInner - cosOuter) / 3.0f) * luminance(d.intensity);
+  // The disc of area π r² spreads the intensity: radiance intensity / (π r²), the same flux.
+  // A disc too small for its area in float stays a point.
+  const float area = kPi * d.radius * d.radius;
+  if (area >= 1e-24f) {
+    e.record.kind = LightRecordKind::SpotDisk;
+    e.record.radius = d.radius;
+    e.record.area = area;
+    e.record.power = d.intensity / area;
+  }
   return e;
 }
 

@@ -194,6 +194,10 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
     // they are long). The light sample takes the vertex's first three random numbers, used or
     // not.
     for (int j = 0; j < liveCount; ++j) {
+      if (lights_.hasSpotDisks()) {
+        const float tMax = found[j] ? hits[j].t : std::numeric_limits<float>::infinity();
+        addSpotDiskEmission(paths[live[j]], tMax, results[live[j]]);
+      }
       // An escaped path has no vertex and no light sample (scatter reads neither).
       lightFound[j] = false;
       if (!found[j]) continue;
@@ -331,6 +335,15 @@ void PathIntegrator::addEmission(const PathState& path, const SurfaceHit& hit, c
           ? 1.0f
           : powerHeuristic(path.bsdfPdf, lights_.pdfArea(hit.emitter, path.previous, hit.position,
                                                          hit.geometricNormal));
+  result.radiance += path.beta * le * w;
+}
+
+void PathIntegrator::addSpotDiskEmission(const PathState& path, float tMax,
+                                         PathResult& result) const {
+  glm::vec3 le(0.0f);
+  float lightPdf = 0.0f;
+  if (!lights_.hitSpotDisk(path.ray.origin, path.ray.direction, tMax, le, lightPdf)) return;
+  const float w = path.specular ? 1.0f : powerHeuristic(path.bsdfPdf, lightPdf);
   result.radiance += path.beta * le * w;
 }
 

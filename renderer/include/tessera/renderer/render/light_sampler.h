@@ -27,6 +27,14 @@ class LightSampler {
   // (a Scene::emitters index) from p, landing at q with geometric normal n.
   float pdfArea(int emitter, const glm::vec3& p, const glm::vec3& q, const glm::vec3& n) const;
   float pdfEnvironment(const glm::vec3& direction) const;
+  // Spot lights with a radius (discs facing the receiver) are not in the Embree scene: each
+  // path segment asks here whether it hits one. hitSpotDisk gives the nearest disc a ray from
+  // `origin` along the unit `direction` meets before tMax: the radiance it sends back along the
+  // ray and the solid-angle pdf (selection included) with which sample() would have chosen
+  // that direction from `origin`; false when the ray meets none.
+  bool hasSpotDisks() const { return !spotDisks_.empty(); }
+  bool hitSpotDisk(const glm::vec3& origin, const glm::vec3& direction, float tMax,
+                   glm::vec3& radiance, float& pdf) const;
   const EnvironmentLight* environment() const { return environment_.get(); }
   // Emitted radiance of an area light seen from direction wo (zero on its back side) at the
   // point of barycentrics b (of vertices 1 and 2) of its triangle, where an emission texture
@@ -40,6 +48,7 @@ class LightSampler {
   Distribution1D selection_;
   std::unique_ptr<EnvironmentLight> environment_;
   int environmentIndex_ = -1;
+  std::vector<int> spotDisks_;  // lights_ indices of the SpotDisk records
 
   // Emitters whose material has an emission texture: the texture (UV set, transform) and the
   // triangle's vertex UVs of that set. Looked up without a footprint (the finest level).

@@ -6,12 +6,14 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
 #include "tessera/core/frame.h"
 #include "tessera/core/math.h"
+#include "tessera/core/sampling.h"
 #include "tessera/renderer/render/environment_light.h"
 #include "tessera/renderer/scene/light_types.h"
 #include "tessera/renderer/scene/scene.h"
@@ -26,16 +28,18 @@ struct LightSample {
   bool delta = false;         // point light / sharp directional: no MIS
 };
 
-enum class LightRecordKind : uint8_t { Point, Spot, Directional, Environment, Triangle };
+// SpotDisk: a spot light with a radius (scene/light_types.h), a disc facing the shading point.
+enum class LightRecordKind : uint8_t { Point, Spot, Directional, Environment, Triangle, SpotDisk };
 
 // One light as the sampler stores it; which fields matter depends on the kind.
 struct LightRecord {
   LightRecordKind kind = LightRecordKind::Point;
-  glm::vec3 position{0.0f};   // point, spot
+  glm::vec3 position{0.0f};   // point, spot, spot disc (its centre)
   glm::vec3 direction{0.0f};  // directional: towards the light; spot: where it points
-  glm::vec3 power{0.0f};      // intensity, radiance or emission
+  glm::vec3 power{0.0f};      // intensity, radiance (spot disc: on the axis) or emission
   glm::vec3 p0{0.0f}, e1{0.0f}, e2{0.0f}, normal{0.0f};  // triangle
-  float area = 0.0f;                                     // triangle
+  float area = 0.0f;                                     // triangle, spot disc
+  float radius = 0.0f;                                   // spot disc
   float cosMax = 1.0f;                                   // directional cone
   float spotScale = 0.0f, spotOffset = 0.0f;  // spot falloff: clamp(cos θ · scale + offset)²
 };
@@ -88,6 +92,63 @@ inline bool sampleSpot(const LightRecord& l, const glm::vec3& p, LightSample& ou
   out.radiance = l.power * (invDistance2 * (a * a));
   out.pdf = 1.0f;
   out.delta = true;
+  return true;
+}
+
+// The spot falloff of a spot disc towards the unit direction `emitted` (from the disc point
+// to the receiver), as sampleSpot evaluates it: clamp(cos θ · scale + offset, 0, 1)².
+inline float spotDiscFalloff(const LightRecord& l, const glm::vec3& emitted) {
+  const float a =
+      std::clamp(glm::dot(emitted, l.direction) * l.spotScale + l.spotOffset, 0.0f, 1.0f);
+  return a * a;
+}
+
+// A uniform point on the spot's disc, which faces p (Cycles 3.4 samples its spot and point
+// lights with a size so). The falloff is evaluated along the direction from the chosen disc
+// point to p, as Cycles does; the solid-angle pdf is d² / (cos_light · area) with
+// cos_light = |p − centre| / d (the disc lies in the plane through the centre normal to it).
+inline bool sampleSpotDisk(const LightRecord& l, const glm::vec3& p, const glm::vec2& u,
+                           LightSample& out) {
+  const glm::vec3 towardsP = p - l.position;
+  const float centreDistance = glm::length(towardsP);
+  if (!(centreDistance > 0.0f)) return false;
+  const glm::vec3 n = towardsP * (1.0f / centreDistance);
+  const Frame f = Frame::fromNormal(n);
+  const glm::vec2 disc = sampleUniformDisk(u) * l.radius;
+  const glm::vec3 q = l.position + f.toWorld({disc.x, disc.y, 0.0f});
+  const glm::vec3 d = q - p;
+  const float dist2 = glm::dot(d, d);
+  if (!(dist2 > 0.0f)) return false;
+  const float dist = std::sqrt(dist2);
+  out.direction = d * (1.0f / dist);
+  const float falloff = spotDiscFalloff(l, -out.direction);
+  if (falloff <= 0.0f) return false;
+  const float cosLight = centreDistance / dist;
+  out.distance = dist;
+  out.radiance = l.power * falloff;
+  out.pdf = dist2 / (cosLight * l.area);
+  out.delta = false;
+  return true;
+}
+
+// A ray from `origin` along the unit `direction` against a spot disc (facing the origin):
+// whether it hits it before tMax, and then the distance, the radiance the disc sends back along
+// the ray and sampleSpotDisk's solid-angle pdf of that direction (selection not included).
+inline bool hitSpotDisk(const LightRecord& l, const glm::vec3& origin, const glm::vec3& direction,
+                        float tMax, float& t, glm::vec3& radiance, float& pdf) {
+  const glm::vec3 towardsOrigin = origin - l.position;
+  const float centreDistance = glm::length(towardsOrigin);
+  if (!(centreDistance > 0.0f)) return false;
+  const float cosLight = -glm::dot(direction, towardsOrigin) / centreDistance;
+  if (!(cosLight > 0.0f)) return false;
+  t = centreDistance / cosLight;
+  if (!(t < tMax)) return false;
+  const glm::vec3 offset = origin + t * direction - l.position;
+  if (glm::dot(offset, offset) > l.radius * l.radius) return false;
+  const float falloff = spotDiscFalloff(l, -direction);
+  if (falloff <= 0.0f) return false;
+  radiance = l.power * falloff;
+  pdf = t * t / (cosLight * l.area);
   return true;
 }
 
@@ -163,6 +224,8 @@ inline bool sampleTriangle(const LightRecord& l, const glm::vec3& p, const glm::
       return out.pdf > 0.0f;
     case LightRecordKind::Triangle:
       return sampleTriangle(l, p, u, out);
+    case LightRecordKind::SpotDisk:
+      return sampleSpotDisk(l, p, u, out);
   }
   return false;
 }

@@ -1,7 +1,7 @@
 // Unidirectional path tracer: next-event estimation at every non-specular vertex, combined
 // with BSDF sampling by multiple importance sampling (Veach 1997, power heuristic, β = 2) for
-// area and environment lights; Russian roulette after three bounces; at most max_depth
-// bounces per path (pbrt-v4 convention). Light paths then have up to max_depth + 1 segments,
+// area, environment and spot-disc lights; Russian roulette after three bounces; at most
+// max_depth bounces per path (pbrt-v4 convention). Light paths then have up to max_depth + 1 segments,
 // as in the Embree tutorial's path tracer with --max-path-length max_depth.
 // Texture lookups get footprints from ray differentials (render/differentials.h).
 #pragma once
@@ -100,6 +100,10 @@ class PathIntegrator {
   // Emission of an area light the path hit, MIS-weighted against light sampling.
   void addEmission(const PathState& path, const SurfaceHit& hit, const glm::vec3& wo,
                    PathResult& result) const;
+  // Emission of a spot disc (a spot light with a radius) the path's segment meets before tMax
+  // (its surface hit, or infinity), MIS-weighted against light sampling: the discs are not in
+  // the Embree scene, so every segment is tested against them when the scene has any.
+  void addSpotDiskEmission(const PathState& path, float tMax, PathResult& result) const;
   ShadedSurface shade(const Material& material, const SurfaceHit& hit, const glm::vec3& nsFacing,
                       const glm::vec3& ng, const SurfaceDifferentials* sd, PathSampler& sampler,
                       uint32_t& rays) const;

@@ -27,7 +27,11 @@ struct PointLight {
 
 // "spot": a point light restricted to a cone, with KHR_lights_punctual's angular falloff:
 // attenuation = clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1)², θ measured from
-// `direction`; full intensity inside the inner cone, zero outside the outer one.
+// `direction`; full intensity inside the inner cone, zero outside the outer one. With a radius
+// r > 0 the light is a disc of radius r centred at `position` that always faces the shading
+// point (Cycles' spot light with a size), of radiance intensity / (pi r^2) times the falloff of
+// the direction from the disc point to the shading point: next-event estimation samples the
+// disc, BSDF rays hit it, and the two are combined by MIS; r = 0 is the point spot.
 struct SpotLight {
   static constexpr std::string_view kType = "spot";
   glm::vec3 position{0.0f};                // "position", required
@@ -35,6 +39,7 @@ struct SpotLight {
   glm::vec3 intensity{0.0f};               // "intensity", required: W/sr on the axis (>= 0)
   float innerConeDegrees = 0.0f;           // "inner_cone_angle_deg", 0 <= inner < outer
   float outerConeDegrees = 45.0f;          // "outer_cone_angle_deg", in (0, 90]
+  float radius = 0.0f;  // "radius", >= 0: the disc's radius (0 = a point), at most 1e7
 
   static SpotLight parse(JsonObject& o, const ParseContext& context);
   const glm::vec3* location() const { return &position; }
