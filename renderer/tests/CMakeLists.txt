@@ -2,6 +2,7 @@
 tessera_add_test(renderer_unit_test LABELS unit
   SOURCES exr_output_test.cpp scene_parser_test.cpp distribution_test.cpp camera_test.cpp
     shading_test.cpp lambert_vertex_test.cpp aov_test.cpp spot_light_test.cpp spot_disk_test.cpp
+    texture_transform_test.cpp
     scene_kinds_test.cpp
     sampler_test.cpp
   LIBS tessera_test_support)

@@ -142,6 +142,25 @@ def render_tests(args, ctx, emission_mat, layered_mat, disp_shape):
     links.new(tex.outputs["Color"], diffuse.inputs["Color"])
     sky = {"type": "environment", "radiance": [0.5, 0.5, 0.5]}
     compare(args, ctx, "diffuse_checker", mat, (0.5, 0.5, 0.5), [sky])
+
+    # The same through a Mapping node (Point: offset, Z rotation 30 degrees, non-uniform scale)
+    # fed by a UV Map node: the exported texture transform must put the checker where Cycles
+    # does, block by block.
+    mat, nodes, links = new_material("Diffuse mapped checker")
+    diffuse = replace_surface(mat, "ShaderNodeBsdfDiffuse")
+    tex = tex_node(nodes, image("diffuse_mapped", checker(8, 64, (0.9, 0.5, 0.1),
+                                                          (0.2, 0.4, 0.7))),
+                   interpolation="Closest")
+    mapping = nodes.new("ShaderNodeMapping")
+    mapping.inputs["Location"].default_value = (0.15, -0.1, 0.0)
+    mapping.inputs["Rotation"].default_value = (0.0, 0.0, math.radians(30.0))
+    mapping.inputs["Scale"].default_value = (1.5, 0.75, 1.0)
+    uv = nodes.new("ShaderNodeUVMap")
+    uv.uv_map = "UVMap"
+    links.new(uv.outputs["UV"], mapping.inputs["Vector"])
+    links.new(mapping.outputs["Vector"], tex.inputs["Vector"])
+    links.new(tex.outputs["Color"], diffuse.inputs["Color"])
+    compare(args, ctx, "diffuse_mapped", mat, (0.5, 0.5, 0.5), [sky])
     compare(args, ctx, "emission", emission_mat, (0.0, 0.0, 0.0), [])
 
     # Two Diffuse BSDFs mixed by a texture: Tessera's layered material blends base colours,

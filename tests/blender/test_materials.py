@@ -303,6 +303,17 @@ def test_specular_tint_and_mix(ctx):
           and materials.uses_vertex_color(mat), "mix shader: factors -> masks")
 
 
+def _close(a, b, tolerance=1e-6):
+    """Numbers, lists and dicts of numbers equal within tolerance."""
+    if isinstance(b, dict):
+        return isinstance(a, dict) and a.keys() == b.keys() and all(
+            _close(a[k], b[k], tolerance) for k in b)
+    if isinstance(b, list):
+        return isinstance(a, list) and len(a) == len(b) and all(
+            _close(x, y, tolerance) for x, y in zip(a, b))
+    return isinstance(a, (int, float)) and abs(a - b) <= tolerance
+
+
 def test_mapping_and_operators(ctx):
     mat, nodes, links = new_material("Mapping")
     tex = tex_node(nodes, image("mapped", checker(2, 8, (1, 1, 1), (0, 0, 0))))
@@ -316,12 +327,34 @@ def test_mapping_and_operators(ctx):
     before = len(ctx.warnings)
     out = materials.export_material(mat, ctx)
     new = ctx.warnings[before:]
-    check("uv_set" not in out["base_color"] and len(new) == 1 and "Mapping" in new[0],
-          f"mapping: first UV map, one warning: no texture transform ({new})")
+    # Point, scale 2: Blender looks up (2u, 2v); Tessera's v is 1 - Blender's, so
+    # v' = 1 - 2 (1 - v) = 2 v - 1.
+    check("uv_set" not in out["base_color"] and not new
+          and _close(out["base_color"].get("transform"),
+                     {"offset": [0.0, -1.0], "rotation": 0.0, "scale": [2.0, 2.0]}),
+          f"mapping: Point scale 2 -> transform offset (0, -1), scale 2 ({out['base_color']}, "
+          f"{new})")
+    # Texture type (the inverse map), uniform scale 2 and Z rotation 0.5: scale 1/2, rotation
+    # -0.5; an X rotation is warned.
+    mapping.vector_type = "TEXTURE"
+    mapping.inputs["Location"].default_value = (0.25, 0.5, 0.0)
+    mapping.inputs["Rotation"].default_value = (0.1, 0.0, 0.5)
+    before = len(ctx.warnings)
+    out = materials.export_material(mat, ctx)
+    new = ctx.warnings[before:]
+    transform = out["base_color"].get("transform", {})
+    check(_close(transform.get("scale"), [0.5, 0.5]) and _close(transform.get("rotation"), -0.5)
+          and len(new) == 1 and "X/Y rotation" in new[0],
+          f"mapping: Texture type -> the inverse scale and rotation, X rotation warned "
+          f"({transform}, {new})")
+    mapping.vector_type = "POINT"
+    mapping.inputs["Location"].default_value = (0.0, 0.0, 0.0)
+    mapping.inputs["Rotation"].default_value = (0.0, 0.0, 0.0)
     mapping.inputs["Scale"].default_value = (1.0, 1.0, 1.0)
     before = len(ctx.warnings)
-    materials.export_material(mat, ctx)
-    check(len(ctx.warnings) == before, "mapping: an identity Mapping is silent")
+    out = materials.export_material(mat, ctx)
+    check(len(ctx.warnings) == before and "transform" not in out["base_color"],
+          "mapping: an identity Mapping is silent and exports no transform")
 
     with bpy.context.temp_override(material=mat):
         for _ in range(7):

@@ -8,7 +8,10 @@
 # A Value is a constant, an image channel or the vertex colour; `colour_input`, `scalar_input`
 # and `number_input` turn it into the Tessera forms of docs/scene-format.md ("materials").
 # Everything unsupported is reported through Translator.note (the caller gathers the notes of
-# one material into one warning).
+# one material into one warning). Mapping nodes between a UV source and an Image Texture become
+# the texture reference's "transform" (uv_mapping.py).
+
+from . import uv_mapping
 
 # The input names and defaults are Blender 3.4's Principled BSDF (Specular 0.5 = F0 0.04).
 SPECULAR_TO_F0 = 0.08
@@ -115,32 +118,36 @@ class Translator:
         wrap = WRAP.get(node.extension, "repeat")
         return self.ctx.texture(image, color_space=color_space, wrap=wrap, filter=texture_filter)
 
-    def uv_set(self, node):
-        """The UV set of an Image Texture node's Vector input (None = the default set)."""
+    def uv_source(self, node):
+        """The UV set of an Image Texture node's Vector input (None = the default set) and
+        the Mapping nodes on the way, nearest the image first."""
         source = self.linked_socket(node.inputs["Vector"])
+        mappings = []
         while source is not None:
             src = source.node
             if src.bl_idname == "ShaderNodeUVMap":
-                return self.ctx.uv_set(src.uv_map) if src.uv_map else None
+                return (self.ctx.uv_set(src.uv_map) if src.uv_map else None), mappings
             if src.bl_idname == "ShaderNodeTexCoord" and source.name == "UV":
-                return None
+                return None, mappings
             if src.bl_idname == "ShaderNodeMapping":
                 if not _mapping_is_identity(src):
-                    self.note(f"Mapping node '{src.name}': Tessera scene textures have no "
-                              "texture transform, ignored")
+                    mappings.append(src)
                 source = self.linked_socket(src.inputs["Vector"])
                 continue
             self.note(f"image node '{node.name}': vector from '{src.name}' not supported, "
                       "the UV map is used")
-            return None
-        return None
+            return None, mappings
+        return None, mappings
 
     def texture_ref(self, value, color_space=None):
-        """{"texture": name, "uv_set"?} for a texture Value."""
+        """{"texture": name, "uv_set"?, "transform"?} for a texture Value."""
         ref = {"texture": self.texture_name(value.node, color_space)}
-        uv = self.uv_set(value.node)
+        uv, mappings = self.uv_source(value.node)
         if uv:
             ref["uv_set"] = uv
+        transform = uv_mapping.compose(mappings, self.note) if mappings else None
+        if transform is not None:
+            ref["transform"] = transform
         return ref
 
     # ---- Value -> Tessera input -----------------------------------------------------------

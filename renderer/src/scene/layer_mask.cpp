@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <string>
+#include <vector>
 
 #include "tessera/renderer/render/sampler.h"
 #include "tessera/renderer/render/shading.h"
@@ -24,6 +27,30 @@ int parseUvSet(JsonObject& o) {
   return set;
 }
 
+namespace {
+
+glm::vec2 transformPair(JsonObject& t, const std::string& key, const glm::vec2& fallback) {
+  if (!t.has(key)) return fallback;
+  const std::vector<double> v = t.getNumbers(key, 2);
+  if (std::abs(v[0]) > kMaxUvTransformValue || std::abs(v[1]) > kMaxUvTransformValue)
+    t.fail(key, "components must be within ±1e6");
+  return {static_cast<float>(v[0]), static_cast<float>(v[1])};
+}
+
+}  // namespace
+
+void parseTextureUv(JsonObject& o, TextureRef& r) {
+  r.uvSet = parseUvSet(o);
+  if (!o.has("transform")) return;
+  JsonObject t = o.getObject("transform");
+  const glm::vec2 offset = transformPair(t, "offset", glm::vec2(0.0f));
+  const float rotation = t.getFloat("rotation", 0.0f);
+  if (std::abs(rotation) > kMaxUvTransformValue) t.fail("rotation", "must be within ±1e6");
+  const glm::vec2 scale = transformPair(t, "scale", glm::vec2(1.0f));
+  t.finish();
+  r.transform = UvTransform::fromGltf(offset, rotation, scale);
+}
+
 float MaskHit::interpolatedCurvature() const {
   if (curvature->empty()) return 0.0f;
   const std::vector<float>& c = *curvature;
@@ -42,7 +69,7 @@ TextureMask TextureMask::parse(JsonObject& o, const MaskParseContext& ctx) {
   TextureMask m;
   m.texture = ctx.texture(o, "texture");
   m.channel = ctx.channel(o, "channel");
-  m.texture.uvSet = parseUvSet(o);
+  parseTextureUv(o, m.texture);
   return m;
 }
 float TextureMask::evaluate(const MaskHit& hit, MaskReadings&) const {
@@ -64,7 +91,7 @@ AmbientOcclusionMask AmbientOcclusionMask::parse(JsonObject& o, const MaskParseC
     m.source = Source::Texture;
     m.texture = ctx.texture(o, "texture");
     m.channel = ctx.channel(o, "channel");
-    m.texture.uvSet = parseUvSet(o);
+    parseTextureUv(o, m.texture);
   } else if (source == "mesh") {
     m.source = Source::Mesh;
   }

@@ -86,7 +86,7 @@ class MaterialParser : public MaskParseContext {
     } else if (v.is_object()) {
       JsonObject t = o.getObject(key);
       c.texture = textureName(t, "texture", t.requireString("texture"));
-      c.texture.uvSet = parseUvSet(t);
+      parseTextureUv(t, c.texture);
       c.value = t.getVec3("scale", glm::vec3(1.0f));
       t.finish();
     } else {
@@ -113,7 +113,7 @@ class MaterialParser : public MaskParseContext {
     if (v.is_object()) {
       JsonObject t = o.getObject(key);
       s.texture = textureName(t, "texture", t.requireString("texture"));
-      s.texture.uvSet = parseUvSet(t);
+      parseTextureUv(t, s.texture);
       s.channel = channel(t, "channel");
       s.value = t.getFloat("scale", 1.0);
       s.invert = t.getBool("invert", false);
@@ -135,7 +135,7 @@ class MaterialParser : public MaskParseContext {
       } else {
         JsonObject n = o.getObject("normal_map");
         s.normalMap.texture = textureName(n, "texture", n.requireString("texture"));
-        s.normalMap.texture.uvSet = parseUvSet(n);
+        parseTextureUv(n, s.normalMap.texture);
         s.normalMap.directX =
             n.getChoice("convention", "opengl", {"opengl", "directx"}) == "directx";
         s.normalMap.strength = n.getFloat("strength", 1.0);
@@ -145,7 +145,7 @@ class MaterialParser : public MaskParseContext {
     if (o.has("bump_map")) {
       JsonObject b = o.getObject("bump_map");
       s.bump.texture = textureName(b, "texture", b.requireString("texture"));
-      s.bump.texture.uvSet = parseUvSet(b);
+      parseTextureUv(b, s.bump.texture);
       s.bump.channel = channel(b, "channel");
       s.bump.strength = b.getFloat("strength", 0.01);
       b.finish();
@@ -229,7 +229,7 @@ class MaterialParser : public MaskParseContext {
     if (o.raw(key).is_string()) return textureName(o, key, o.requireString(key));
     JsonObject t = o.getObject(key);
     TextureRef r = textureName(t, "texture", t.requireString("texture"));
-    r.uvSet = parseUvSet(t);
+    parseTextureUv(t, r);
     more(t);
     t.finish();
     return r;

@@ -191,6 +191,11 @@ bool readsFileOcclusion(const MaskInput& mask);
 
 // The optional "uv_set" key of a texture input: 0 (default) or 1.
 int parseUvSet(JsonObject& o);
+// A texture input's UV keys into r: "uv_set" and the optional "transform" {"offset": [u, v],
+// "rotation": radians, "scale": [su, sv]} (KHR_texture_transform's T · R · S, UvTransform);
+// each value within ±kMaxUvTransformValue.
+inline constexpr double kMaxUvTransformValue = 1e6;
+void parseTextureUv(JsonObject& o, TextureRef& r);
 
 // fn(TextureRef&) for the texture of every source down the chain that has one, outer first.
 template <class Mask, class Fn>
