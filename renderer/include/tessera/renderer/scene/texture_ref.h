@@ -1,7 +1,7 @@
 // A material's reference to a scene texture: the name the scene file gives, the index into
 // Scene::textures the scene builder resolves it to, the UV set it reads and the affine
-// transform of those UVs (glTF KHR_texture_transform), which applies to the lookup point and to
-// its footprint alike.
+// transform of those UVs (glTF KHR_texture_transform, or a scene texture object's "transform"),
+// which applies to the lookup point and to its footprint alike.
 #pragma once
 
 #include <glm/glm.hpp>
