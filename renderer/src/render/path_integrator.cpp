@@ -193,11 +193,15 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
     // vertices; the other steps of scatter are not staged this way (their state is large and
     // they are long). The light sample takes the vertex's first three random numbers, used or
     // not.
-    for (int j = 0; j < liveCount; ++j) {
-      if (lights_.hasSpotDisks()) {
+    // Spot discs are not in the Embree scene: each segment is tested against them here, in a
+    // loop of its own so that scenes without any keep the staged loop below as it is.
+    if (lights_.hasSpotDisks()) {
+      for (int j = 0; j < liveCount; ++j) {
         const float tMax = found[j] ? hits[j].t : std::numeric_limits<float>::infinity();
         addSpotDiskEmission(paths[live[j]], tMax, results[live[j]]);
       }
+    }
+    for (int j = 0; j < liveCount; ++j) {
       // An escaped path has no vertex and no light sample (scatter reads neither).
       lightFound[j] = false;
       if (!found[j]) continue;
