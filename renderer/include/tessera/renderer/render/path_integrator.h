@@ -1,8 +1,8 @@
 // Unidirectional path tracer: next-event estimation at every non-specular vertex, combined
 // with BSDF sampling by multiple importance sampling (Veach 1997, power heuristic, β = 2) for
 // area, environment and spot-disc lights; Russian roulette after three bounces; at most
-// max_depth bounces per path (pbrt-v4 convention). Light paths then have up to max_depth + 1 segments,
-// as in the Embree tutorial's path tracer with --max-path-length max_depth.
+// max_depth bounces per path (pbrt-v4 convention). Light paths then have up to max_depth + 1
+// segments, as in the Embree tutorial's path tracer with --max-path-length max_depth.
 // Texture lookups get footprints from ray differentials (render/differentials.h).
 #pragma once
 
