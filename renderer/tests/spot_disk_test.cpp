@@ -20,7 +20,7 @@ namespace {
 
 // A spot 1 above the plane y = 0 aimed obliquely, with a disc of radius 0.6: the falloff varies
 // across the disc seen from the receivers used below.
-SpotLight discSpot(float radius = 0.6f) {
+SpotLight discSpot(float radius = 0.6f, SpotFalloff falloff = SpotFalloff::Gltf) {
   SpotLight s;
   s.position = glm::vec3(0.0f, 1.0f, 0.0f);
   s.direction = glm::normalize(glm::vec3(0.8f, -1.0f, 0.0f));
@@ -28,6 +28,7 @@ SpotLight discSpot(float radius = 0.6f) {
   s.innerConeDegrees = 20.0f;
   s.outerConeDegrees = 60.0f;
   s.radius = radius;
+  s.falloff = falloff;
   return s;
 }
 
@@ -86,18 +87,20 @@ Estimate irradianceByBsdfSampling(const LightSampler& lights, const glm::vec3& p
 }
 
 TEST(SpotDisk, LightAndBsdfSamplingAgree) {
-  const LightSampler lights(sceneWith(discSpot()));
-  ASSERT_TRUE(lights.hasSpotDisks());
-  // Receivers on the axis's side, across the blend region and near the disc.
-  for (const glm::vec3 p : {glm::vec3(0.8f, 0.0f, 0.0f), glm::vec3(0.2f, 0.0f, 0.3f),
-                            glm::vec3(2.0f, 0.0f, -0.5f), glm::vec3(0.5f, 0.6f, 0.0f)}) {
-    const int n = 400000;
-    const Estimate nee = irradianceByLightSampling(lights, p, n, 7);
-    const Estimate bsdf = irradianceByBsdfSampling(lights, p, n, 8);
-    ASSERT_GT(nee.mean, 0.0);
-    const double tolerance = 4.0 * std::hypot(nee.standardError, bsdf.standardError);
-    EXPECT_NEAR(nee.mean, bsdf.mean, tolerance)
-        << p.x << "," << p.y << "," << p.z << ": NEE " << nee.mean << " BSDF " << bsdf.mean;
+  for (const SpotFalloff falloff : {SpotFalloff::Gltf, SpotFalloff::Cycles}) {
+    const LightSampler lights(sceneWith(discSpot(0.6f, falloff)));
+    ASSERT_TRUE(lights.hasSpotDisks());
+    // Receivers on the axis's side, across the blend region and near the disc.
+    for (const glm::vec3 p : {glm::vec3(0.8f, 0.0f, 0.0f), glm::vec3(0.2f, 0.0f, 0.3f),
+                              glm::vec3(2.0f, 0.0f, -0.5f), glm::vec3(0.5f, 0.6f, 0.0f)}) {
+      const int n = 400000;
+      const Estimate nee = irradianceByLightSampling(lights, p, n, 7);
+      const Estimate bsdf = irradianceByBsdfSampling(lights, p, n, 8);
+      ASSERT_GT(nee.mean, 0.0);
+      const double tolerance = 4.0 * std::hypot(nee.standardError, bsdf.standardError);
+      EXPECT_NEAR(nee.mean, bsdf.mean, tolerance)
+          << p.x << "," << p.y << "," << p.z << ": NEE " << nee.mean << " BSDF " << bsdf.mean;
+    }
   }
 }
 

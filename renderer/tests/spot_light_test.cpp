@@ -77,6 +77,25 @@ TEST(SpotLight, BetweenTheConesTheFalloffIsKhrLightsPunctual) {
   }
 }
 
+// "falloff": "cycles": Cycles 3.4's spot attenuation, cos θ times a smoothstep over the blend
+// range (cos inner − cos outer), written out independently.
+TEST(SpotLight, TheCyclesFalloffIsCosineTimesSmoothstep) {
+  SpotLight spot = downwardSpot();
+  spot.falloff = SpotFalloff::Cycles;
+  const LightSampler lights(sceneWithSpot(spot));
+  const double cosOuter = std::cos(30.0 * kPi / 180.0), cosInner = std::cos(15.0 * kPi / 180.0);
+  for (const float deg : {0.0f, 10.0f, 15.0f, 18.0f, 22.5f, 27.0f, 29.5f}) {
+    const float r = 2.0f * std::tan(deg * kPi / 180.0f);
+    LightSample ls;
+    ASSERT_TRUE(lights.sample(glm::vec3(0.0f, 0.0f, r), 0.5f, glm::vec2(0.5f), ls)) << deg;
+    const double cosTheta = std::cos(deg * kPi / 180.0);
+    const double t = std::clamp((cosTheta - cosOuter) / (cosInner - cosOuter), 0.0, 1.0);
+    const double expected =
+        spot.intensity.x / (4.0 + double(r) * r) * cosTheta * t * t * (3.0 - 2.0 * t);
+    EXPECT_NEAR(ls.radiance.x, expected, 1e-5 * spot.intensity.x) << deg;
+  }
+}
+
 // A spot 2 above a diffuse plane of albedo rho, seen straight down from 4 above. A delta light
 // over a single plane (no indirect light) makes each sample's value f(r) = rho/π · I cos/d² ·
 // falloff at the point r off the axis it hits, so a pixel's mean lies between f at the pixel's

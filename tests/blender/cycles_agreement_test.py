@@ -9,10 +9,9 @@
 #
 # where se is each image mean's standard error, estimated from the variance of horizontally
 # adjacent pixel differences (var(a - b) / 2 per pixel, an over-estimate where the image has
-# gradients, so the bound is conservative) divided by the pixel count, and MODEL is 2 % for the
-# light models that coincide and 3 % for the spot lights, whose falloff differs (Cycles: the
-# cosine to the axis times a smoothstep over the blend region; Tessera: glTF's squared linear
-# ramp). Each case is compared block by block too (4 x 4 blocks, block_comparison): every
+# gradients, so the bound is conservative) divided by the pixel count, and MODEL is 2 % (the
+# light models coincide: the spots are exported with Tessera's "cycles" falloff, Cycles' cosine
+# to the axis times a smoothstep over the blend region). Each case is compared block by block too (4 x 4 blocks, block_comparison): every
 # surface is Lambertian in both, so there the BSDF models coincide and each block must agree
 # within model x its Cycles mean + 4 x the standard error of the difference of its means.
 #
@@ -40,12 +39,12 @@ LIGHTS = {
     # Out of the frame (Cycles shows a sphere light to the camera, Tessera its emissive sphere).
     "point_radius": (0.02, lambda: bs.add_light("POINT", "light", 600.0, (1.5, -6.0, 4.5),
                                                 shadow_soft_size=0.6)),
-    "spot": (0.03, lambda: bs.add_light("SPOT", "light", 600.0, (1.0, -2.0, 5.0), (0, 0, 0),
+    "spot": (0.02, lambda: bs.add_light("SPOT", "light", 600.0, (1.0, -2.0, 5.0), (0, 0, 0),
                                         spot_size=math.radians(50.0), spot_blend=0.15,
                                         shadow_soft_size=0.0)),
     # A spot with a radius: Tessera's spot disc (radius 0.5, facing the shading point, as in
     # Cycles); out of the frame like the point light with a radius.
-    "spot_radius": (0.03, lambda: bs.add_light("SPOT", "light", 600.0, (1.0, -2.0, 5.0),
+    "spot_radius": (0.02, lambda: bs.add_light("SPOT", "light", 600.0, (1.0, -2.0, 5.0),
                                                (0, 0, 0), spot_size=math.radians(50.0),
                                                spot_blend=0.15, shadow_soft_size=0.5)),
     "sun": (0.02, lambda: bs.add_light("SUN", "light", 2.0, (0.0, 0.0, 5.0), (1.0, 2.0, 0.0),

@@ -52,13 +52,14 @@ def _point_or_spot(obj, light, matrix, ctx):
         if outer > math.radians(90.0):
             ctx.warn(f"light '{obj.name}': spot cone wider than 180 degrees, clamped")
             outer = math.radians(90.0)
-        # Cycles fades over the cosine range (1 - cos outer) x blend inside the edge.
+        # Cycles fades over the cosine range (1 - cos outer) x blend inside the edge, by its own
+        # falloff (cos theta x a smoothstep), which Tessera's "cycles" falloff reproduces.
         cos_outer = math.cos(outer)
         cos_inner = min(1.0, cos_outer + (1.0 - cos_outer) * light.spot_blend)
         inner = min(math.acos(cos_inner), outer * 0.9999)
         desc.update({"type": "spot", "direction": _list(direction),
                      "outer_cone_angle_deg": math.degrees(outer),
-                     "inner_cone_angle_deg": math.degrees(inner)})
+                     "inner_cone_angle_deg": math.degrees(inner), "falloff": "cycles"})
         if light.shadow_soft_size > 0.0:
             # Cycles' spot with a size: a disc of that radius facing the shading point (the
             # object's scale does not apply), radiance P / (4 pi^2 r^2) x the falloff; Tessera's

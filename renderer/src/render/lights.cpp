@@ -24,7 +24,10 @@ LightEntry makeLight(const SpotLight& d, float) {
   e.record.power = d.intensity;
   e.record.spotScale = d.angleScale();
   e.record.spotOffset = d.angleOffset();
-  // Flux: I · 2π ∫ falloff d(cos θ) = I · 2π ((1 − cos inner) + (cos inner − cos outer) / 3).
+  e.record.cyclesFalloff = d.falloff == SpotFalloff::Cycles;
+  // Flux: I · 2π ∫ falloff d(cos θ) = I · 2π ((1 − cos inner) + (cos inner − cos outer) / 3)
+  // for glTF's falloff (also the selection weight for Cycles', which it is near: only the
+  // estimator's variance depends on it).
   const float cosInner = std::cos(glm::radians(d.innerConeDegrees));
   const float cosOuter = std::cos(glm::radians(d.outerConeDegrees));
   e.weight =

@@ -43,6 +43,8 @@ SpotLight SpotLight::parse(JsonObject& o, const ParseContext&) {
     o.fail("outer_cone_angle_deg", "must be in (0, 90]");
   if (!(l.innerConeDegrees >= 0.0f && l.innerConeDegrees < l.outerConeDegrees))
     o.fail("inner_cone_angle_deg", "must be >= 0 and less than outer_cone_angle_deg");
+  l.falloff = o.getChoice("falloff", "gltf", {"gltf", "cycles"}) == "cycles" ? SpotFalloff::Cycles
+                                                                             : SpotFalloff::Gltf;
   l.radius = o.getFloat("radius", l.radius);
   if (!(l.radius >= 0.0f && l.radius <= kMaxSceneCoordinate))
     o.fail("radius", "must be >= 0 and at most 1e7");

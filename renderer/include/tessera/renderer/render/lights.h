@@ -42,6 +42,7 @@ struct LightRecord {
   float radius = 0.0f;                                   // spot disc
   float cosMax = 1.0f;                                   // directional cone
   float spotScale = 0.0f, spotOffset = 0.0f;  // spot falloff: clamp(cos θ · scale + offset)²
+  bool cyclesFalloff = false;                 // spot: cos θ · smoothstep of that clamp instead
 };
 
 // A record and its power estimate (relative selection weight; the scene radius sizes
@@ -82,25 +83,31 @@ inline bool samplePoint(const LightRecord& l, const glm::vec3& p, LightSample& o
   return true;
 }
 
-// A point light times KHR_lights_punctual's angular falloff; false outside the outer cone.
+// A spot's angular falloff (SpotLight::falloff) at cos θ from its axis, given
+// a = clamp(cos θ · scale + offset, 0, 1): glTF's a² or Cycles' cos θ · a² (3 − 2a).
+inline float spotFalloff(const LightRecord& l, float cosTheta, float a) {
+  return l.cyclesFalloff ? cosTheta * (a * a * (3.0f - 2.0f * a)) : a * a;
+}
+
+// A point light times its spot falloff; false outside the outer cone.
 inline bool sampleSpot(const LightRecord& l, const glm::vec3& p, LightSample& out) {
   float invDistance2 = 0.0f;
   if (!towardsPoint(l.position, p, out, invDistance2)) return false;
   const float cosTheta = -glm::dot(out.direction, l.direction);
   const float a = std::clamp(cosTheta * l.spotScale + l.spotOffset, 0.0f, 1.0f);
   if (a <= 0.0f) return false;
-  out.radiance = l.power * (invDistance2 * (a * a));
+  out.radiance = l.power * (invDistance2 * spotFalloff(l, cosTheta, a));
   out.pdf = 1.0f;
   out.delta = true;
   return true;
 }
 
 // The spot falloff of a spot disc towards the unit direction `emitted` (from the disc point
-// to the receiver), as sampleSpot evaluates it: clamp(cos θ · scale + offset, 0, 1)².
+// to the receiver), as sampleSpot evaluates it.
 inline float spotDiscFalloff(const LightRecord& l, const glm::vec3& emitted) {
-  const float a =
-      std::clamp(glm::dot(emitted, l.direction) * l.spotScale + l.spotOffset, 0.0f, 1.0f);
-  return a * a;
+  const float cosTheta = glm::dot(emitted, l.direction);
+  const float a = std::clamp(cosTheta * l.spotScale + l.spotOffset, 0.0f, 1.0f);
+  return spotFalloff(l, cosTheta, a);
 }
 
 // A uniform point on the spot's disc, which faces p (Cycles 3.4 samples its spot and point

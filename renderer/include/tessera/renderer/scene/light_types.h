@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -32,13 +33,21 @@ struct PointLight {
 // point (Cycles' spot light with a size), of radiance intensity / (pi r^2) times the falloff of
 // the direction from the disc point to the shading point: next-event estimation samples the
 // disc, BSDF rays hit it, and the two are combined by MIS; r = 0 is the point spot.
+//
+// "falloff": "gltf" (default, above) or "cycles": Blender Cycles 3.4's spot attenuation,
+// cos θ · smoothstep(t), t = clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1),
+// smoothstep(t) = t² (3 − 2t) (Cycles' spot_attenuation, its blend range being
+// cos inner − cos outer).
+enum class SpotFalloff : uint8_t { Gltf, Cycles };
+
 struct SpotLight {
   static constexpr std::string_view kType = "spot";
-  glm::vec3 position{0.0f};                // "position", required
-  glm::vec3 direction{0.0f, -1.0f, 0.0f};  // "direction", required: where the light points (unit)
-  glm::vec3 intensity{0.0f};               // "intensity", required: W/sr on the axis (>= 0)
-  float innerConeDegrees = 0.0f;           // "inner_cone_angle_deg", 0 <= inner < outer
-  float outerConeDegrees = 45.0f;          // "outer_cone_angle_deg", in (0, 90]
+  glm::vec3 position{0.0f};                 // "position", required
+  glm::vec3 direction{0.0f, -1.0f, 0.0f};   // "direction", required: where the light points (unit)
+  glm::vec3 intensity{0.0f};                // "intensity", required: W/sr on the axis (>= 0)
+  float innerConeDegrees = 0.0f;            // "inner_cone_angle_deg", 0 <= inner < outer
+  float outerConeDegrees = 45.0f;           // "outer_cone_angle_deg", in (0, 90]
+  SpotFalloff falloff = SpotFalloff::Gltf;  // "falloff"
   float radius = 0.0f;  // "radius", >= 0: the disc's radius (0 = a point), at most 1e7
 
   static SpotLight parse(JsonObject& o, const ParseContext& context);
