@@ -24,11 +24,23 @@ LightEntry makeLight(const SpotLight& d, float) {
   e.record.power = d.intensity;
   e.record.spotScale = d.angleScale();
   e.record.spotOffset = d.angleOffset();
-  // Flux: I · 2π ∫ falloff d(cos θ) = I · 2π ((1 − cos inner) + (cos inner − cos outer) / 3).
+  e.record.cyclesFalloff = d.falloff == SpotFalloff::Cycles;
+  // Flux: I · 2π ∫ falloff d(cos θ) = I · 2π ((1 − cos inner) + (cos inner − cos outer) / 3)
+  // for glTF's falloff (also the selection weight for Cycles', which it is near: only the
+  // estimator's variance depends on it).
   const float cosInner = std::cos(glm::radians(d.innerConeDegrees));
   const float cosOuter = std::cos(glm::radians(d.outerConeDegrees));
   e.weight =
       2.0f * kPi * ((1.0f - cosInner) + (cosInner - cosOuter) / 3.0f) * luminance(d.intensity);
+  // The disc of area π r² spreads the intensity: radiance intensity / (π r²), the same flux.
+  // A disc too small for its area in float stays a point.
+  const float area = kPi * d.radius * d.radius;
+  if (area >= 1e-24f) {
+    e.record.kind = LightRecordKind::SpotDisk;
+    e.record.radius = d.radius;
+    e.record.area = area;
+    e.record.power = d.intensity / area;
+  }
   return e;
 }
 

@@ -193,6 +193,14 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
     // vertices; the other steps of scatter are not staged this way (their state is large and
     // they are long). The light sample takes the vertex's first two requests (selection and
     // point), drawn only where a choice needs them.
+    // Spot discs are not in the Embree scene: each segment is tested against them here, in a
+    // loop of its own so that scenes without any keep the staged loop below as it is.
+    if (lights_.hasSpotDisks()) {
+      for (int j = 0; j < liveCount; ++j) {
+        const float tMax = found[j] ? hits[j].t : std::numeric_limits<float>::infinity();
+        addSpotDiskEmission(paths[live[j]], tMax, results[live[j]]);
+      }
+    }
     for (int j = 0; j < liveCount; ++j) {
       // An escaped path has no vertex and no light sample (scatter reads neither).
       lightFound[j] = false;
@@ -339,6 +347,15 @@ void PathIntegrator::addEmission(const PathState& path, const SurfaceHit& hit, c
           ? 1.0f
           : powerHeuristic(path.bsdfPdf, lights_.pdfArea(hit.emitter, path.previous, hit.position,
                                                          hit.geometricNormal));
+  result.radiance += path.beta * le * w;
+}
+
+void PathIntegrator::addSpotDiskEmission(const PathState& path, float tMax,
+                                         PathResult& result) const {
+  glm::vec3 le(0.0f);
+  float lightPdf = 0.0f;
+  if (!lights_.hitSpotDisk(path.ray.origin, path.ray.direction, tMax, le, lightPdf)) return;
+  const float w = path.specular ? 1.0f : powerHeuristic(path.bsdfPdf, lightPdf);
   result.radiance += path.beta * le * w;
 }
 
