@@ -29,12 +29,6 @@ BALL_X = {1: -1.0, 2: 0.25, 3: 1.5}  # keyframed on every frame: no interpolatio
 POWER = {1: 200.0, 2: 450.0, 3: 800.0}
 
 
-def check(condition, message):
-    if not condition:
-        raise AssertionError(message)
-    print("ok:", message)
-
-
 def build_scene():
     bs.clear_scene()
     bs.set_resolution(64, 40)
@@ -121,42 +115,42 @@ def main():
     bs.enable_addon(tessera)
     build_scene()
     frames = render_animation(directory)
-    check(sorted(frames) == list(FRAMES), f"the engine rendered frames {sorted(frames)}")
+    bs.check(sorted(frames) == list(FRAMES), f"the engine rendered frames {sorted(frames)}")
     images = {}
     seeds = set()
     for frame in FRAMES:
         stored, scene_path = frames[frame]
         path = os.path.join(directory, "frame_%04d.exr" % frame)
-        check(os.path.isfile(path), f"frame {frame}: {os.path.basename(path)} written")
+        bs.check(os.path.isfile(path), f"frame {frame}: {os.path.basename(path)} written")
         _, saved = bs.read_exr(path)
-        check(np.allclose(saved[..., :3], stored[..., :3], rtol=1e-6, atol=1e-7),
-              f"frame {frame}: the file holds the frame's Combined pass")
+        bs.check(np.allclose(saved[..., :3], stored[..., :3], rtol=1e-6, atol=1e-7),
+                 f"frame {frame}: the file holds the frame's Combined pass")
         x, intensity, seed = exported_ball_and_power(scene_path)
         seeds.add(seed)
-        check(abs(x - BALL_X[frame]) < 1e-6, f"frame {frame}: the ball exported at x = {x:.3f}")
+        bs.check(abs(x - BALL_X[frame]) < 1e-6, f"frame {frame}: the ball exported at x = {x:.3f}")
         expected = POWER[frame] / (4.0 * math.pi)
-        check(abs(intensity - expected) < 1e-4 * expected,
-              f"frame {frame}: the light exported with the frame's power ({intensity:.3f} W/sr)")
+        bs.check(abs(intensity - expected) < 1e-4 * expected,
+                 f"frame {frame}: the light exported with the frame's power ({intensity:.3f} W/sr)")
         rgb = render_rgb(tessera, scene_path, os.path.join(directory, f"kept-{frame}.exr"))
-        check(same_bits(rgb, stored[..., :3]),
-              f"frame {frame}: Combined equals `tessera render` of its exported scene")
+        bs.check(same_bits(rgb, stored[..., :3]),
+                 f"frame {frame}: Combined equals `tessera render` of its exported scene")
         bpy.context.scene.frame_set(frame)
         exported = os.path.join(directory, f"export-{frame}.json")
         bpy.ops.export_scene.tessera(filepath=exported)
         rgb = render_rgb(tessera, exported, os.path.join(directory, f"export-{frame}.exr"))
-        check(same_bits(rgb, stored[..., :3]),
-              f"frame {frame}: Combined equals `tessera render` of File > Export at the frame")
+        bs.check(same_bits(rgb, stored[..., :3]),
+                 f"frame {frame}: Combined equals `tessera render` of File > Export at the frame")
         images[frame] = stored
         shutil.rmtree(os.path.dirname(scene_path), ignore_errors=True)
-    check(len(seeds) == 1, "the seed is the same on every frame (Animated Seed off)")
-    check(not same_bits(images[1], images[3]), "the frames differ")
+    bs.check(len(seeds) == 1, "the seed is the same on every frame (Animated Seed off)")
+    bs.check(not same_bits(images[1], images[3]), "the frames differ")
     bpy.context.scene.tessera.animated_seed = True
     from tessera_blender import scene_export
     animated = set()
     for frame in FRAMES:
         bpy.context.scene.frame_set(frame)
         animated.add(scene_export.render_seed(bpy.context.scene))
-    check(len(animated) == 3, "with Animated Seed each frame has its own seed")
+    bs.check(len(animated) == 3, "with Animated Seed each frame has its own seed")
     print("animation_test: all checks passed")
 
 

@@ -13,6 +13,13 @@ import numpy as np
 REPO = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
 
+def check(condition, message):
+    """Fails the test with `message` unless `condition` holds; prints it when it does."""
+    if not condition:
+        raise AssertionError(message)
+    print("ok:", message)
+
+
 def enable_addon(binary):
     """Enable tessera_blender from plugins/blender and point it at `binary`."""
     sys.path.insert(0, os.path.join(REPO, "plugins", "blender"))

@@ -25,12 +25,6 @@ BORDERS = [("ragged", (0.213, 0.771, 0.1, 0.457)),
            ("one-pixel-wide", (0.5, 0.511, 0.3, 0.9))]
 
 
-def check(condition, message):
-    if not condition:
-        raise AssertionError(message)
-    print("ok:", message)
-
-
 def build_scene():
     bs.clear_scene()
     bs.set_resolution(130, 82, percentage=75)  # 97 x 61: odd sizes, not multiples of 16
@@ -98,28 +92,28 @@ def check_border(name, border, full_stored, tessera, directory):
     expected = full_stored[rows, cols]
     print(f"{name}: Cycles puts the border at rows {rows.start}..{rows.stop - 1}, columns "
           f"{cols.start}..{cols.stop - 1} of the frame")
-    check(cycles_cropped.shape[:2] == expected.shape[:2], f"{name}: Cycles' crop is that size")
+    bs.check(cycles_cropped.shape[:2] == expected.shape[:2], f"{name}: Cycles' crop is that size")
     for crop in (True, False):
         label = f"{name}, crop {'on' if crop else 'off'}"
         set_border(border, crop)
         passes, stored = render_tessera()
         combined = passes["Combined"]
         reference = cycles_cropped if crop else cycles_uncropped
-        check(combined.shape == reference.shape,
-              f"{label}: the result is {combined.shape[1]}x{combined.shape[0]} as Cycles'")
-        check("Depth" in passes and passes["Depth"].shape[:2] == combined.shape[:2],
-              f"{label}: the Depth pass has the result's size")
-        check(same_bits(stored[..., :3], expected[..., :3]),
-              f"{label}: the border's pixels equal the whole-frame Tessera render bit for bit")
+        bs.check(combined.shape == reference.shape,
+                 f"{label}: the result is {combined.shape[1]}x{combined.shape[0]} as Cycles'")
+        bs.check("Depth" in passes and passes["Depth"].shape[:2] == combined.shape[:2],
+                 f"{label}: the Depth pass has the result's size")
+        bs.check(same_bits(stored[..., :3], expected[..., :3]),
+                 f"{label}: the border's pixels equal the whole-frame Tessera render bit for bit")
         inside = combined if crop else combined[rows, cols]
-        check(np.allclose(inside[..., :3], expected[..., :3], rtol=1e-6, atol=1e-7),
-              f"{label}: the saved result holds them where Cycles puts them")
+        bs.check(np.allclose(inside[..., :3], expected[..., :3], rtol=1e-6, atol=1e-7),
+                 f"{label}: the saved result holds them where Cycles puts them")
         if not crop:
             outside = np.ones(combined.shape[:2], bool)
             outside[rows, cols] = False
-            check(np.array_equal(combined[outside], cycles_uncropped[outside]) and
-                  not combined[outside].any(),
-                  f"{label}: outside the border the result is zero, as Cycles'")
+            bs.check(np.array_equal(combined[outside], cycles_uncropped[outside]) and
+                     not combined[outside].any(),
+                     f"{label}: outside the border the result is zero, as Cycles'")
     # File > Export writes the same region: `tessera render` of it equals the border's pixels.
     scene_path = os.path.join(directory, f"border-{name}.json")
     bpy.ops.export_scene.tessera(filepath=scene_path)
@@ -127,13 +121,13 @@ def check_border(name, border, full_stored, tessera, directory):
     subprocess.run([tessera, "render", scene_path, "-o", exr, "-q"], check=True)
     import OpenImageIO as oiio
     spec = oiio.ImageInput.open(exr).spec()
-    check((spec.x, spec.y, spec.width, spec.height, spec.full_width, spec.full_height) ==
-          (cols.start, rows.start, cols.stop - cols.start, rows.stop - rows.start, 97, 61),
-          f"{name}: the exported scene's EXR has the border as data window in the 97x61 frame")
+    bs.check((spec.x, spec.y, spec.width, spec.height, spec.full_width, spec.full_height) ==
+             (cols.start, rows.start, cols.stop - cols.start, rows.stop - rows.start, 97, 61),
+             f"{name}: the exported scene's EXR has the border as data window in the 97x61 frame")
     names, pixels = bs.read_exr(exr)
     rgb = np.stack([pixels[:, :, names.index(c)] for c in "RGB"], axis=-1)
-    check(same_bits(rgb, expected[..., :3]),
-          f"{name}: `tessera render` of the exported scene equals the border's pixels")
+    bs.check(same_bits(rgb, expected[..., :3]),
+             f"{name}: `tessera render` of the exported scene equals the border's pixels")
 
 
 def main():
@@ -143,7 +137,7 @@ def main():
     build_scene()
     set_border(None, False)
     full, full_stored = render_tessera()
-    check(full["Combined"].shape == (61, 97, 4), "the whole frame is 97x61")
+    bs.check(full["Combined"].shape == (61, 97, 4), "the whole frame is 97x61")
     for name, border in BORDERS:
         check_border(name, border, full_stored, tessera, directory)
     print("border_test: all checks passed")

@@ -11,7 +11,8 @@
 # adjacent pixel differences (var(a - b) / 2 per pixel, an over-estimate where the image has
 # gradients, so the bound is conservative) divided by the pixel count, and MODEL is 2 % (the
 # light models coincide: the spots are exported with Tessera's "cycles" falloff, Cycles' cosine
-# to the axis times a smoothstep over the blend region). Each case is compared block by block too (4 x 4 blocks, block_comparison): every
+# to the axis times a smoothstep over the blend region). Each case is compared block by block
+# too (4 x 4 blocks, block_comparison): every
 # surface is Lambertian in both, so there the BSDF models coincide and each block must agree
 # within model x its Cycles mean + 4 x the standard error of the difference of its means.
 #

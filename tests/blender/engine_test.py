@@ -79,12 +79,6 @@ def build_scene():
     settings.aov_ao = True
 
 
-def check(condition, message):
-    if not condition:
-        raise AssertionError(message)
-    print("ok:", message)
-
-
 def glb_document(path):
     with open(path, "rb") as file:
         data = file.read()
@@ -99,28 +93,28 @@ def test_render_and_export(tessera, directory):
     engine.keep_combined = False
     stored = engine.last_run["combined"][::-1]  # top row first, as the EXR
     for name in ("Combined", "Depth", "Normal", "DiffCol", "AO Mask"):
-        check(name in passes, f"pass {name} present")
+        bs.check(name in passes, f"pass {name} present")
     combined = passes["Combined"]
-    check(combined.shape == (32, 48, 4), f"Combined is 48x32 (got {combined.shape})")
-    check(float(combined[..., :3].mean()) > 0.01, "the image is not black")
+    bs.check(combined.shape == (32, 48, 4), f"Combined is 48x32 (got {combined.shape})")
+    bs.check(float(combined[..., :3].mean()) > 0.01, "the image is not black")
 
     scene_path = os.path.join(directory, "exported.json")
     bpy.ops.export_scene.tessera(filepath=scene_path)
     with open(scene_path, encoding="utf-8") as file:
         desc = json.load(file)
     kinds = sorted(light["type"] for light in desc["lights"])
-    check(kinds == ["directional", "environment", "point", "spot"], f"lights {kinds}")
-    check(sum(s["type"] in ("quad", "disk") for s in desc["shapes"]) == 2,
-          "two emissive area-light shapes")
-    check(desc["camera"]["aperture"] > 0.0, "depth of field exported")
+    bs.check(kinds == ["directional", "environment", "point", "spot"], f"lights {kinds}")
+    bs.check(sum(s["type"] in ("quad", "disk") for s in desc["shapes"]) == 2,
+             "two emissive area-light shapes")
+    bs.check(desc["camera"]["aperture"] > 0.0, "depth of field exported")
     cube_shapes = [s for s in desc["shapes"] if s.get("file", "").endswith("cube.glb")]
-    check(len(cube_shapes) == 1, "one shape for the three linked duplicates")
+    bs.check(len(cube_shapes) == 1, "one shape for the three linked duplicates")
     document = glb_document(os.path.join(directory, cube_shapes[0]["file"]))
-    check(len(document["nodes"]) == 3, "the cube mesh is placed by three nodes")
+    bs.check(len(document["nodes"]) == 3, "the cube mesh is placed by three nodes")
     attributes = document["meshes"][0]["primitives"][0]["attributes"]
     for name in ("POSITION", "NORMAL", "TEXCOORD_0", "TEXCOORD_1", "COLOR_0"):
-        check(name in attributes, f"cube attribute {name}")
-    check(len(document["meshes"][0]["primitives"]) == 2, "two material slots, two primitives")
+        bs.check(name in attributes, f"cube attribute {name}")
+    bs.check(len(document["meshes"][0]["primitives"]) == 2, "two material slots, two primitives")
 
     exr = os.path.join(directory, "exported.exr")
     subprocess.run([tessera, "render", scene_path, "-o", exr, "-q"], check=True)
@@ -129,11 +123,11 @@ def test_render_and_export(tessera, directory):
     same = np.array_equal(rgb.view(np.uint32), stored[..., :3].view(np.uint32))
     if not same:
         print("max |difference|", float(np.abs(rgb - stored[..., :3]).max()))
-    check(same, "Combined (as stored in the render result) equals `tessera render` of the "
-          "exported scene bit for bit")
+    bs.check(same, "Combined (as stored in the render result) equals `tessera render` of the "
+             "exported scene bit for bit")
     # The saved Render Result went through Blender's colour management (last-bit rounding).
     close = np.allclose(rgb, combined[..., :3], rtol=1e-6, atol=1e-7)
-    check(close, "the saved Render Result matches to float rounding")
+    bs.check(close, "the saved Render Result matches to float rounding")
 
 
 def test_cancel():
@@ -150,10 +144,10 @@ def test_cancel():
     finally:
         engine.should_stop = original
     run = engine.last_run
-    check("cancel_seconds" in run, "the render was cancelled")
-    check(run["cancel_seconds"] < 1.0,
-          f"the CLI stopped {run['cancel_seconds']:.2f} s after SIGINT (< 1 s)")
-    check(run["status"] == 130, f"the CLI exited 130 (got {run['status']})")
+    bs.check("cancel_seconds" in run, "the render was cancelled")
+    bs.check(run["cancel_seconds"] < 1.0,
+             f"the CLI stopped {run['cancel_seconds']:.2f} s after SIGINT (< 1 s)")
+    bs.check(run["status"] == 130, f"the CLI exited 130 (got {run['status']})")
 
 
 def main():
