@@ -40,18 +40,20 @@ def clear_scene():
             collection.remove(item)
 
 
+def peer_cycles():
+    """The Cycles peer test's module (tests/peer_cycles/render_cycles.py): its Cycles settings
+    and its Lambert material are the ones these tests compare against."""
+    path = os.path.join(REPO, "tests", "peer_cycles")
+    if path not in sys.path:
+        sys.path.insert(0, path)
+    import render_cycles
+    return render_cycles
+
+
 def diffuse_material(name, colour):
-    """A Diffuse BSDF (roughness 0: Lambert) material; Tessera's grey-diffuse fallback path
-    reads the same colour through the materials module."""
-    material = bpy.data.materials.new(name)
-    material.use_nodes = True
-    nodes = material.node_tree.nodes
-    nodes.clear()
-    diffuse = nodes.new("ShaderNodeBsdfDiffuse")
-    diffuse.inputs["Color"].default_value = (*colour, 1.0)
-    diffuse.inputs["Roughness"].default_value = 0.0
-    output = nodes.new("ShaderNodeOutputMaterial")
-    material.node_tree.links.new(diffuse.outputs["BSDF"], output.inputs["Surface"])
+    """A Diffuse BSDF (roughness 0: Lambert) material, the peer test's; Tessera's grey-diffuse
+    fallback path reads the same colour through the materials module."""
+    material = peer_cycles().lambert_material(name, colour)
     material.diffuse_color = (*colour, 1.0)
     return material
 
@@ -192,11 +194,9 @@ def read_multilayer(path):
 def configure_cycles(samples, seed, max_bounces):
     """Cycles as an unbiased path tracer with Tessera's conventions: the peer test's settings
     (tests/peer_cycles/render_cycles.py) on the current scene, whose engine stays as it was."""
-    sys.path.insert(0, os.path.join(REPO, "tests", "peer_cycles"))
-    import render_cycles
     scene = bpy.context.scene
     engine = scene.render.engine
-    render_cycles.configure_cycles(
+    peer_cycles().configure_cycles(
         scene, types.SimpleNamespace(spp=samples, seed=seed, threads=0), max_bounces)
     scene.render.engine = engine
     scene.render.image_settings.color_mode = "RGBA"

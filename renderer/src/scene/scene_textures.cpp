@@ -65,19 +65,13 @@ std::shared_ptr<const tex::Texture> makeChecker(const CheckerTexture& t, tex::Te
   return tex::Texture::fromPixels(n, n, 3, pixels.data(), desc);
 }
 
-// The description an image texture declaration is loaded with (its budget aside).
-tex::TextureDesc imageDesc(const TextureDecl& t, const ImageTexture& image) {
-  tex::TextureDesc desc = t.desc;
-  desc.colorSpace = image.colorSpace;
-  return desc;
-}
-
 }  // namespace
 
 bool declaredImageRequest(const TextureDecl& t, ImageRequest& out) {
   const auto* image = std::get_if<ImageTexture>(&t.source);
   if (!image) return false;
-  out.desc = imageDesc(t, *image);
+  out.desc = t.desc;
+  out.desc.colorSpace = image->colorSpace;
   out.file = image->file;
   out.key = imageKey("file:" + image->file, out.desc);
   return true;
@@ -91,19 +85,22 @@ SceneTexture loadDeclaredTexture(const TextureDecl& t, tex::FilterOptions filter
   tex::prepareFilter(st.filter);
   const bool checker = std::holds_alternative<CheckerTexture>(t.source);
   st.source = checker ? "checker" : std::get<ImageTexture>(t.source).file;
-  const auto load = [&](std::size_t budget) {
-    tex::TextureDesc desc = t.desc;
-    desc.maxBytes = budget;
-    return std::visit(Overloaded{[&](const ImageTexture& image) {
-                                   desc = imageDesc(t, image);
-                                   desc.maxBytes = budget;
-                                   return tex::loadTexture(image.file, desc);
-                                 },
-                                 [&](const CheckerTexture& c) { return makeChecker(c, desc); }},
-                      t.source);
-  };
+  // An image file is loaded as its prefetch request describes it (same file, same desc).
   ImageRequest request;
   const std::string key = declaredImageRequest(t, request) ? request.key : std::string();
+  const auto load = [&](std::size_t budget) {
+    return std::visit(Overloaded{[&](const ImageTexture&) {
+                                   tex::TextureDesc desc = request.desc;
+                                   desc.maxBytes = budget;
+                                   return tex::loadTexture(request.file, desc);
+                                 },
+                                 [&](const CheckerTexture& c) {
+                                   tex::TextureDesc desc = t.desc;
+                                   desc.maxBytes = budget;
+                                   return makeChecker(c, desc);
+                                 }},
+                      t.source);
+  };
   st.image = loadImage(load, t.jsonPath + ".file", t.jsonPath + (checker ? ".resolution" : ".file"),
                        context, key);
   return st;
