@@ -23,6 +23,7 @@ add_library(tessera_texturing STATIC
   src/png_chunks.cpp
   src/sample.cpp
   src/texel_codec.cpp
+  src/texel_memory.cpp
   src/texture.cpp
   src/weight_map.cpp
   src/weight_map_cache.cpp

@@ -48,9 +48,8 @@ MipLevel readLevel(ImageReader& in, const ImageInfo& info, int miplevel, int cha
   MipLevel level;
   level.width = info.width;
   level.height = info.height;
-  level.data.resize(static_cast<std::size_t>(info.width) * info.height * channels *
-                        static_cast<std::size_t>(texelTypeBytes(type)) +
-                    detail::kLevelPadding);
+  detail::resizeLevel(level, static_cast<std::size_t>(info.width) * info.height * channels *
+                                 static_cast<std::size_t>(texelTypeBytes(type)));
   std::string error;
   if (!in.readLevel(miplevel, channels, pixelFormat(type), level.data.data(), error))
     throw TextureError(path + ": cannot read MIP level " + std::to_string(miplevel) + ": " + error);

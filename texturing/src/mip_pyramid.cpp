@@ -36,12 +36,12 @@ std::vector<BoxTaps> boxTaps(int sourceSize, int destinationSize) {
   return taps;
 }
 
-// A level as linear floats, `channels` values a texel (left uninitialised when made: every
-// value is written before it is read, and zero-filling tens of megabytes costs more than the
-// filter pass that writes them).
+// A level as linear floats, `channels` values a texel (left uninitialised when made, on huge
+// pages when large: texel_memory.h; every value is written before it is read, and zero-filling
+// tens of megabytes costs more than the filter pass that writes them).
 struct FloatLevel {
   int width = 0, height = 0;
-  std::unique_ptr<float[]> values;
+  std::vector<float, TexelAllocator<float>> values;
 };
 
 // One level down from a source of `width` x `height` texels of `channels` values, whose rows
@@ -73,14 +73,13 @@ FloatLevel downsample(int width, int height, int channels, SourceRow sourceRow) 
     return dst;
   };
   // Pass 2: along y.
-  FloatLevel level{w, h,
-                   std::make_unique_for_overwrite<float[]>(static_cast<std::size_t>(w) * h *
-                                                           channels)};
+  FloatLevel level{w, h, {}};
+  level.values.resize(static_cast<std::size_t>(w) * h * channels);
   for (int y = 0; y < h; ++y) {
     const BoxTaps& t = tapsY[y];
     const double* taps[4] = {};
     for (int k = 0; k < t.count; ++k) taps[k] = filteredRow(t.first + k);
-    float* dst = level.values.get() + static_cast<std::size_t>(y) * rowValues;
+    float* dst = level.values.data() + static_cast<std::size_t>(y) * rowValues;
     for (std::size_t x = 0; x < rowValues; ++x) {
       double sum = 0.0;
       for (int k = 0; k < t.count; ++k) sum += t.weight[k] * taps[k][x];
@@ -95,8 +94,8 @@ MipLevel stored(const FloatLevel& f, const TexelLayout& layout) {
   level.width = f.width;
   level.height = f.height;
   const std::size_t texels = static_cast<std::size_t>(f.width) * f.height;
-  level.data.resize(texels * layout.bytesPerTexel() + kLevelPadding);
-  encodeTexels(f.values.get(), texels, layout, level.data.data());
+  resizeLevel(level, texels * layout.bytesPerTexel());
+  encodeTexels(f.values.data(), texels, layout, level.data.data());
   return level;
 }
 
@@ -118,7 +117,7 @@ void completeMipPyramid(std::vector<MipLevel>& levels, const TexelLayout& layout
     if (current.width == 1 && current.height == 1) break;
     const std::size_t rowValues = static_cast<std::size_t>(current.width) * channels;
     current = downsample(current.width, current.height, channels, [&](int y, float*) {
-      return static_cast<const float*>(current.values.get() + y * rowValues);
+      return static_cast<const float*>(current.values.data() + y * rowValues);
     });
   }
 }

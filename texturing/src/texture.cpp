@@ -213,7 +213,7 @@ std::shared_ptr<const Texture> Texture::fromPixels(int width, int height, int ch
   levels[0].height = height;
   const std::size_t bytes = static_cast<std::size_t>(width) * height * channels *
                             static_cast<std::size_t>(texelTypeBytes(type));
-  levels[0].data.resize(bytes + detail::kLevelPadding);
+  detail::resizeLevel(levels[0], bytes);
   std::memcpy(levels[0].data.data(), pixels, bytes);
   return detail::buildTexture(std::move(levels), type, channels, desc, "Texture::fromPixels");
 }

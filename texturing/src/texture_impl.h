@@ -27,6 +27,13 @@ struct TexelLayout {
 // Zero bytes after a level's last texel, so a 3-channel texel is read as one 4-lane word.
 inline constexpr std::size_t kLevelPadding = 4;
 
+// Sizes a level for `bytes` bytes of texels, which the caller then writes, plus the zeroed
+// padding.
+inline void resizeLevel(MipLevel& level, std::size_t bytes) {
+  level.data.resize(bytes + kLevelPadding);
+  for (std::size_t i = bytes; i < bytes + kLevelPadding; ++i) level.data[i] = std::byte{0};
+}
+
 // srgbToLinear(v * (1 / 255)) for every 8-bit value v (256 floats, built at first use).
 const float* srgb8Table();
 // srgbToLinear(v * (1 / 65535)) for every 16-bit value v (65536 floats, built at first use).

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "tessera/texturing/filter_modes.h"
+#include "tessera/texturing/texel_memory.h"
 
 namespace tessera::tex {
 
@@ -121,8 +122,9 @@ void checkImageSize(long long width, long long height, int channels, int fileByt
 // texels through Texture::texel() or Texture::levelRgba(), which decode them.
 struct MipLevel {
   int width = 0, height = 0;
-  std::vector<std::byte> data;  // width * height * channels * texelTypeBytes(type) bytes, then
-                                // a few zero bytes of padding
+  // width * height * channels * texelTypeBytes(type) bytes, then a few zero bytes of padding
+  // (texel_memory.h: large levels on huge pages; resize() leaves the bytes unwritten).
+  std::vector<std::byte, TexelAllocator<std::byte>> data;
 };
 
 // An immutable texture: level 0 and its MIP pyramid (levels down to 1x1), each level stored with

@@ -1,0 +1,51 @@
+// Storage for texels: the allocator of MIP levels and of the float levels a pyramid is built
+// from (namespace tessera::tex).
+//
+// Two things differ from std::allocator, both for the cost of loading large textures:
+// - Large blocks (kLargeTexelBlock bytes and more) are mapped on their own, aligned to 2 MiB,
+//   and offered to the kernel's transparent huge pages (madvise MADV_HUGEPAGE, Linux): filling
+//   a 2048^2 level then takes a few page faults instead of thousands (page faults are
+//   a large share of load time, especially in virtual machines). Where the kernel declines,
+//   they are ordinary pages. Smaller blocks come from operator new.
+// - Elements are default-initialised: resize() leaves bytes and floats unwritten (they are
+//   overwritten by the decoder or the downsampler anyway), so no pass zeroes them first.
+//   Whoever resizes writes every element (MIP levels: the texels, then the zeroed padding).
+// Thread-safety: as operator new. Failure: std::bad_alloc.
+#pragma once
+
+#include <cstddef>
+#include <new>
+#include <type_traits>
+
+namespace tessera::tex {
+
+inline constexpr std::size_t kLargeTexelBlock = std::size_t(4) << 20;
+
+// A block of `bytes` bytes (aligned for any texel type), and its release (the same `bytes`).
+void* allocateTexelBlock(std::size_t bytes);
+void freeTexelBlock(void* block, std::size_t bytes) noexcept;
+
+template <class T>
+struct TexelAllocator {
+  using value_type = T;
+  TexelAllocator() = default;
+  template <class U>
+  TexelAllocator(const TexelAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+    return static_cast<T*>(allocateTexelBlock(n * sizeof(T)));
+  }
+  void deallocate(T* p, std::size_t n) noexcept { freeTexelBlock(p, n * sizeof(T)); }
+  // Default-initialisation: value-initialising construction (zeroing) is what this skips.
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(static_cast<Args&&>(args)...);
+  }
+  friend bool operator==(const TexelAllocator&, const TexelAllocator&) { return true; }
+};
+
+}  // namespace tessera::tex

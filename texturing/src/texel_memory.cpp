@@ -1,0 +1,56 @@
+// Texel storage blocks: large ones mapped on their own and offered to transparent huge pages
+// (texel_memory.h).
+#include "tessera/texturing/texel_memory.h"
+
+#include <cstdint>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace tessera::tex {
+
+namespace {
+
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+
+constexpr std::size_t roundUp(std::size_t n, std::size_t to) {
+  return (n + to - 1) / to * to;
+}
+
+}  // namespace
+
+void* allocateTexelBlock(std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (bytes >= kLargeTexelBlock) {
+    // Map one huge page more than needed, then unmap the ends, so that the block starts on a
+    // huge-page boundary (the kernel backs only aligned 2 MiB ranges with huge pages).
+    const std::size_t size = roundUp(bytes, kHugePage);
+    void* mapped =
+        mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (mapped == MAP_FAILED) throw std::bad_alloc();
+    const auto start = reinterpret_cast<std::uintptr_t>(mapped);
+    const std::uintptr_t aligned = roundUp(start, kHugePage);
+    if (aligned > start) munmap(mapped, aligned - start);
+    const std::size_t tail = start + size + kHugePage - (aligned + size);
+    if (tail > 0) munmap(reinterpret_cast<void*>(aligned + size), tail);
+    void* block = reinterpret_cast<void*>(aligned);
+    madvise(block, size, MADV_HUGEPAGE);  // advice only: refusal leaves ordinary pages
+    return block;
+  }
+#endif
+  return ::operator new(bytes);
+}
+
+void freeTexelBlock(void* block, std::size_t bytes) noexcept {
+  if (!block) return;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (bytes >= kLargeTexelBlock) {
+    munmap(block, roundUp(bytes, kHugePage));
+    return;
+  }
+#endif
+  ::operator delete(block);
+}
+
+}  // namespace tessera::tex
