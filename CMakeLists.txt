@@ -40,13 +40,14 @@ add_subdirectory(core)       # tessera::core: errors, shared math
 add_subdirectory(materials)  # tessera::materials
 add_subdirectory(geometry)   # tessera::geometry
 add_subdirectory(renderer)   # tessera::renderer
+add_subdirectory(bake)       # tessera::bake: texture maps baked from a shape's surface
 add_subdirectory(cli)        # the `tessera` program
 
 # Every library keeps its unit tests in its own tests/ folder; tests/ holds the integration
 # tests of the whole program and the helpers they share.
 if(TESSERA_BUILD_TESTS)
   add_subdirectory(tests/support)
-  foreach(_lib texturing materials geometry renderer cli)
+  foreach(_lib texturing materials geometry renderer bake cli)
     add_subdirectory(${_lib}/tests)
   endforeach()
   add_subdirectory(tests)

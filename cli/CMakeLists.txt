@@ -1,6 +1,7 @@
 # The `tessera` program: each command a thin layer over the libraries (tessera_cli, which the
 # tests call directly), and main.cpp dispatching to them.
 add_library(tessera_cli STATIC
+  src/bake_command.cpp
   src/cli_args.cpp
   src/compare_filters_command.cpp
   src/contact_sheet.cpp
@@ -17,7 +18,7 @@ set_source_files_properties(src/version.cpp PROPERTIES
   COMPILE_DEFINITIONS TESSERA_VERSION="${PROJECT_VERSION}")
 target_include_directories(tessera_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tessera_cli
-  PUBLIC tessera::renderer
+  PUBLIC tessera::renderer tessera::bake
   PRIVATE tessera_texture_compare nlohmann_json::nlohmann_json)
 tessera_warnings(tessera_cli)
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tessera/cli/bake_command.h"
 #include "tessera/cli/cli_args.h"
 #include "tessera/cli/compare_filters_command.h"
 #include "tessera/cli/render_command.h"
@@ -23,6 +24,7 @@ void printUsage(std::FILE* out) {
       "usage: tessera <command> [options]\n"
       "commands:\n"
       "  render [SCENE.json] [options]   render a scene to EXR (tessera render --help)\n"
+      "  bake SCENE.json [options]       bake texture maps of a shape (tessera bake --help)\n"
       "  texture compare [options]       compare texture filters (tessera texture compare --help)\n"
       "  compare-filters SCENE.json      render a scene with every texture filter against a "
       "reference\n"
@@ -57,6 +59,7 @@ int dispatch(const std::vector<std::string>& args, int argc, char** argv) {
     return 0;
   }
   if (args[0] == "render") return tessera::runRenderCommand({args.begin() + 1, args.end()});
+  if (args[0] == "bake") return tessera::runBakeCommand({args.begin() + 1, args.end()});
   if (args[0] == "compare-filters")
     return tessera::runCompareFiltersCommand({args.begin() + 1, args.end()});
   if (args[0] == "texture") {

@@ -175,34 +175,8 @@ class SurfaceShader {
     dpdv = (t1.x * e2 - t2.x * e1) / det;
   }
 
-  // The normal map's tangent frame at the hit, around the shading normal n: the mesh's vertex
-  // tangents (glTF TANGENT) when the triangle has them, interpolated and made orthogonal to n
-  // (Gram-Schmidt), the sign chosen so that the bitangent is the one the tangents define,
-  // w cross(N, T) with N the vertex normal, whichever way n faces; otherwise the frame from the
-  // triangle's UVs (those the normal map `r` reads, transformed: also when the transform
-  // turns the UV axes, which the vertex tangents do not follow).
   mat::TangentFrame tangentFrame(const glm::vec3& n, const TextureRef& r) const {
-    if (tri_.hasTangents() && keepsUvDirections(r.transform)) {
-      const glm::vec4 t0 = tri_.tangent(0), t1 = tri_.tangent(1), t2 = tri_.tangent(2);
-      const glm::vec2 b = ctx_.hit.barycentrics;
-      const glm::vec3 t(tri_.interpolatedTangent(b));
-      const glm::vec3 tangent = t - glm::dot(t, n) * n;
-      const float len2 = glm::dot(tangent, tangent);
-      if (t0.w != 0.0f && t1.w != 0.0f && t2.w != 0.0f && len2 > 1e-12f) {
-        const glm::vec3 vertexNormal =
-            tri_.hasNormals() ? tri_.interpolatedNormal(b) : ctx_.hit.geometricNormal;
-        mat::TangentFrame frame;
-        frame.tangent = tangent / std::sqrt(len2);
-        const glm::vec3 bitangent = t0.w * glm::cross(vertexNormal, frame.tangent);
-        frame.bitangentSign =
-            glm::dot(glm::cross(n, frame.tangent), bitangent) >= 0.0f ? 1.0f : -1.0f;
-        return frame;
-      }
-    }
-    const int set = r.uvSet;
-    return mat::tangentFromTriangle(
-        tri_.position(0), tri_.position(1), tri_.position(2), r.transform.apply(tri_.uv(set, 0)),
-        r.transform.apply(tri_.uv(set, 1)), r.transform.apply(tri_.uv(set, 2)), n);
+    return normalMapFrame(tri_, ctx_.hit, n, r);
   }
 
   glm::vec3 shadingNormal(const SurfaceInputs& s) const {
@@ -279,6 +253,37 @@ class SurfaceShader {
 };
 
 }  // namespace
+
+// The normal map's tangent frame at the hit, around the shading normal n: the mesh's vertex
+// tangents (glTF TANGENT) when the triangle has them, interpolated and made orthogonal to n
+// (Gram-Schmidt), the sign chosen so that the bitangent is the one the tangents define,
+// w cross(N, T) with N the vertex normal, whichever way n faces; otherwise the frame from the
+// triangle's UVs (those the normal map `r` reads, transformed: also when the transform
+// turns the UV axes, which the vertex tangents do not follow).
+mat::TangentFrame normalMapFrame(const HitTriangle& tri, const SurfaceHit& hit, const glm::vec3& n,
+                                 const TextureRef& r) {
+  if (tri.hasTangents() && keepsUvDirections(r.transform)) {
+    const glm::vec4 t0 = tri.tangent(0), t1 = tri.tangent(1), t2 = tri.tangent(2);
+    const glm::vec2 b = hit.barycentrics;
+    const glm::vec3 t(tri.interpolatedTangent(b));
+    const glm::vec3 tangent = t - glm::dot(t, n) * n;
+    const float len2 = glm::dot(tangent, tangent);
+    if (t0.w != 0.0f && t1.w != 0.0f && t2.w != 0.0f && len2 > 1e-12f) {
+      const glm::vec3 vertexNormal =
+          tri.hasNormals() ? tri.interpolatedNormal(b) : hit.geometricNormal;
+      mat::TangentFrame frame;
+      frame.tangent = tangent / std::sqrt(len2);
+      const glm::vec3 bitangent = t0.w * glm::cross(vertexNormal, frame.tangent);
+      frame.bitangentSign =
+          glm::dot(glm::cross(n, frame.tangent), bitangent) >= 0.0f ? 1.0f : -1.0f;
+      return frame;
+    }
+  }
+  const int set = r.uvSet;
+  return mat::tangentFromTriangle(
+      tri.position(0), tri.position(1), tri.position(2), r.transform.apply(tri.uv(set, 0)),
+      r.transform.apply(tri.uv(set, 1)), r.transform.apply(tri.uv(set, 2)), n);
+}
 
 bool constantBsdf(const Material& m, mat::Bsdf& out) {
   if (m.kind == MaterialKind::Emissive || m.layers.size() != 1 || m.usesTextures) return false;

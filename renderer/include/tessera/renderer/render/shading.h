@@ -10,6 +10,7 @@
 
 #include "tessera/materials/ambient_occlusion.h"
 #include "tessera/materials/bsdf.h"
+#include "tessera/materials/normal_mapping.h"
 #include "tessera/renderer/render/differentials.h"
 #include "tessera/renderer/render/parallax.h"
 #include "tessera/renderer/render/sampler.h"
@@ -55,6 +56,13 @@ glm::vec4 lookupTexture(const Scene& scene, const TextureRef& r, const tex::Foot
 // A baked occlusion input's value, 1 + strength (t - 1); 1 without a texture.
 float occlusionAt(const Scene& scene, const OcclusionInput& o, const tex::Footprint& set0,
                   const tex::Footprint& set1);
+
+// The tangent frame a normal map `r` is decoded in at `hit` (a corner triangle of it, `tri`),
+// around the shading normal n: the mesh's vertex tangents when it has them (and r's UV
+// transform keeps the UV axes), else the frame of the triangle's UVs in r's UV set. Bakers
+// encode normals in this same frame, so a baked map decodes to the normal it was baked from.
+mat::TangentFrame normalMapFrame(const HitTriangle& tri, const SurfaceHit& hit, const glm::vec3& n,
+                                 const TextureRef& r);
 
 // Materials whose BSDF is the same at every hit but for the vertex-colour tint: one layer, no
 // texture input, not emissive. For them `constantBsdf` gives that BSDF (untinted) once, and

@@ -1,0 +1,182 @@
+// bakeShape (bake/bake.h): coverage and padding of the shape's UVs, then each map evaluated at
+// every covered texel in parallel and copied into the padding rings.
+#include "tessera/bake/bake.h"
+
+#include <oneapi/tbb/global_control.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+#include <oneapi/tbb/task_scheduler_observer.h>
+#include <pmmintrin.h>
+#include <xmmintrin.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+
+#include "bake_job.h"
+#include "tessera/core/error.h"
+#include "tessera/core/memory_budget.h"
+#include "tessera/geometry/mesh_curvature.h"
+
+namespace tessera::bake {
+
+namespace {
+
+// Flush-to-zero and denormals-are-zero on every worker, as the renderer sets them (Embree's
+// recommendation), so a texel's value does not depend on which thread traced it.
+class DenormalsOff : public tbb::task_scheduler_observer {
+ public:
+  explicit DenormalsOff(tbb::task_arena& arena) : tbb::task_scheduler_observer(arena) {
+    observe(true);
+  }
+  ~DenormalsOff() override { observe(false); }
+  void on_scheduler_entry(bool) override {
+    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
+    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
+  }
+};
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void checkRequest(const BakeRequest& r) {
+  if (!r.scene) throw std::invalid_argument("bakeShape: no scene");
+  if (r.shape < 0 || r.shape >= static_cast<int>(r.scene->shapes.size()))
+    throw InputError("bake: no shape " + std::to_string(r.shape));
+  const Shape& s = r.scene->shapes[r.shape];
+  if (s.mesh.uvs.empty()) throw InputError(s.jsonPath + ": the shape has no UVs to bake into");
+  if (!s.instances.empty())
+    throw InputError(s.jsonPath + ": an instanced mesh (placed " +
+                     std::to_string(s.instances.size()) + " times) cannot be baked");
+  const BakeSettings& b = r.settings;
+  if (b.resolution < 1 || b.resolution > kMaxBakeResolution)
+    throw InputError("bake: resolution must be in 1.." + std::to_string(kMaxBakeResolution));
+  if (b.aoRays < 1 || b.aoRays > 256) throw InputError("bake: rays must be in 1..256");
+  if (!(b.aoRadius > 0.0f)) throw InputError("bake: the AO radius must be > 0");
+  if (b.padding < 0) throw InputError("bake: padding must be >= 0");
+}
+
+bool needsCurvature(const std::vector<BakeMapKind>& maps) {
+  for (BakeMapKind k : maps)
+    if (k == BakeMapKind::Cavity || k == BakeMapKind::Curvature) return true;
+  return false;
+}
+
+// Evaluates one map at the covered texels (in parallel) and pads it.
+void bakeMap(const BakeJob& job, const UvCoverage& coverage, const std::vector<int>& covered,
+             const std::vector<int>& padding, tbb::task_arena& arena, BakedMap& map,
+             const std::function<void(std::size_t)>& done) {
+  const int channels = bakeMapInfo(map.kind).channels;
+  const std::size_t n = static_cast<std::size_t>(coverage.resolution) * coverage.resolution;
+  requireMemory(n * channels * sizeof(float),
+                "bake: the " + std::string(bakeMapInfo(map.kind).name) + " map");
+  map.texels.assign(n * channels, 0.0f);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, covered.size(), 1024),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t k = range.begin(); k != range.end(); ++k) {
+                          const int i = covered[k];
+                          RayHit h;
+                          h.shape = job.shape;
+                          h.triangle = coverage.triangle[i];
+                          h.b1 = coverage.barycentrics[i].x;
+                          h.b2 = coverage.barycentrics[i].y;
+                          const TexelContext ctx{job, makeSurfaceHit(job.scene, h),
+                                                 static_cast<std::uint64_t>(i)};
+                          evaluateMap(map.kind, ctx, &map.texels[i * channels]);
+                        }
+                        done(range.size());
+                      });
+  });
+  for (std::size_t j = 0; j < n; ++j) {
+    const int s = padding[j];
+    if (s < 0 || s == static_cast<int>(j)) continue;
+    for (int c = 0; c < channels; ++c) map.texels[j * channels + c] = map.texels[s * channels + c];
+  }
+}
+
+}  // namespace
+
+BakeResult bakeShape(const BakeRequest& request, const BakeProgress& progress) {
+  checkRequest(request);
+  const Scene& scene = *request.scene;
+  const Shape& shape = scene.shapes[request.shape];
+  const BakeSettings& settings = request.settings;
+  BakeResult result;
+  result.resolution = settings.resolution;
+  result.boundsMin = result.boundsMax =
+      shape.mesh.positions.empty() ? glm::vec3(0.0f) : shape.mesh.positions[0];
+  for (const glm::vec3& p : shape.mesh.positions) {
+    result.boundsMin = glm::min(result.boundsMin, p);
+    result.boundsMax = glm::max(result.boundsMax, p);
+  }
+  result.cage = settings.cage > 0.0f ? settings.cage
+                                     : 0.02f * glm::length(result.boundsMax - result.boundsMin);
+
+  const int threads = settings.threads > 0
+                          ? settings.threads
+                          : static_cast<int>(tbb::this_task_arena::max_concurrency());
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  tbb::task_arena arena(threads);
+  DenormalsOff denormals(arena);
+
+  const auto rasterStart = std::chrono::steady_clock::now();
+  const UvCoverage coverage =
+      rasterizeUvs(shape.mesh.uvs, shape.mesh.triangles, settings.resolution);
+  const std::vector<int> padding = paddingSources(coverage, settings.padding);
+  std::vector<int> covered;
+  covered.reserve(coverage.coveredTexels);
+  for (std::size_t i = 0; i < coverage.triangle.size(); ++i) {
+    if (coverage.triangle[i] >= 0)
+      covered.push_back(static_cast<int>(i));
+    else if (padding[i] >= 0)
+      ++result.paddedTexels;
+  }
+  result.coveredTexels = coverage.coveredTexels;
+  result.overlappingTexels = coverage.overlappingTexels;
+  result.skippedTriangles = coverage.skippedTriangles;
+  result.rasterSeconds = secondsSince(rasterStart);
+
+  std::unique_ptr<EmbreeScene> embree, highEmbree;
+  arena.execute([&] {
+    embree = std::make_unique<EmbreeScene>(scene, threads);
+    if (request.highPoly.scene)
+      highEmbree = std::make_unique<EmbreeScene>(*request.highPoly.scene, threads);
+  });
+  const EmbreeOcclusion query(*embree);
+  std::vector<float> curvature = shape.curvature;
+  if (curvature.empty() && needsCurvature(request.maps)) curvature = meanCurvature(shape.mesh);
+  const BakeJob job{scene,
+                    request.shape,
+                    query,
+                    request.highPoly.scene,
+                    highEmbree.get(),
+                    curvature,
+                    glm::transpose(glm::mat3(request.objectToWorld)),
+                    result.cage,
+                    result.boundsMin,
+                    result.boundsMax,
+                    settings};
+
+  std::mutex progressLock;
+  std::size_t doneTexels = 0;
+  const double total = static_cast<double>(covered.size() * request.maps.size());
+  auto done = [&](std::size_t count) {
+    if (!progress || total <= 0.0) return;
+    const std::lock_guard<std::mutex> lock(progressLock);
+    doneTexels += count;
+    progress(static_cast<double>(doneTexels) / total);
+  };
+  for (BakeMapKind kind : request.maps) {
+    const auto t0 = std::chrono::steady_clock::now();
+    BakedMap map{kind, {}, 0.0};
+    bakeMap(job, coverage, covered, padding, arena, map, done);
+    map.seconds = secondsSince(t0);
+    result.maps.push_back(std::move(map));
+  }
+  return result;
+}
+
+}  // namespace tessera::bake

@@ -1,0 +1,1 @@
+# Unit tests of tessera::bake (label bake).
