@@ -53,10 +53,11 @@ bool rasterizeUvTriangle(const glm::vec2& uv0, const glm::vec2& uv1, const glm::
   }
   const std::int64_t area = edge(p[0], p[1], p[2]);
   if (area == 0) return true;
-  // Orient positively; `swapped` restores the caller's corner order for the barycentrics.
-  const bool swapped = area < 0;
-  if (swapped) std::swap(p[1], p[2]);
-  const double invArea = 1.0 / static_cast<double>(swapped ? -area : area);
+  if (area < 0) std::swap(p[1], p[2]);  // orient positively
+  // Barycentrics from the unsnapped UVs (in the caller's corner order), in double.
+  const glm::dvec2 a(uv0), d1 = glm::dvec2(uv1) - a, d2 = glm::dvec2(uv2) - a;
+  const double det = d1.x * d2.y - d1.y * d2.x;
+  const double invDet = det != 0.0 ? 1.0 / det : 0.0;
   const bool own0 = ownsEdge(p[1], p[2]), own1 = ownsEdge(p[2], p[0]), own2 = ownsEdge(p[0], p[1]);
   // Texels whose centre (x * 256 + 128) can lie in the triangle's bounding box.
   auto first = [](std::int64_t lo) {
@@ -77,10 +78,9 @@ bool rasterizeUvTriangle(const glm::vec2& uv0, const glm::vec2& uv1, const glm::
       const std::int64_t w0 = edge(p[1], p[2], c), w1 = edge(p[2], p[0], c),
                          w2 = edge(p[0], p[1], c);
       if (!inside(w0, own0) || !inside(w1, own1) || !inside(w2, own2)) continue;
-      float b1 = static_cast<float>(static_cast<double>(w1) * invArea);
-      float b2 = static_cast<float>(static_cast<double>(w2) * invArea);
-      if (swapped) std::swap(b1, b2);
-      covered(x, y, b1, b2);
+      const glm::dvec2 q = glm::dvec2((x + 0.5) / resolution, (y + 0.5) / resolution) - a;
+      covered(x, y, static_cast<float>((q.x * d2.y - q.y * d2.x) * invDet),
+              static_cast<float>((d1.x * q.y - d1.y * q.x) * invDet));
     }
   }
   return true;
