@@ -13,6 +13,7 @@
 #include <chrono>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 
 #include "bake_job.h"
 #include "tessera/core/error.h"
@@ -64,15 +65,18 @@ bool needsCurvature(const std::vector<BakeMapKind>& maps) {
   return false;
 }
 
-// Evaluates one map at the covered texels (in parallel) and pads it.
-void bakeMap(const BakeJob& job, const UvCoverage& coverage, const std::vector<int>& covered,
-             const std::vector<int>& padding, tbb::task_arena& arena, BakedMap& map,
-             const std::function<void(std::size_t)>& done) {
-  const int channels = bakeMapInfo(map.kind).channels;
+// Evaluates the maps of one pass at the covered texels (in parallel; one TexelContext per
+// texel, so the maps reading the flattened stack share its shading) and pads them.
+void bakePass(const BakeJob& job, const UvCoverage& coverage, const std::vector<int>& covered,
+              const std::vector<int>& padding, tbb::task_arena& arena,
+              const std::vector<BakedMap*>& maps, const std::function<void(std::size_t)>& done) {
   const std::size_t n = static_cast<std::size_t>(coverage.resolution) * coverage.resolution;
-  requireMemory(n * channels * sizeof(float),
-                "bake: the " + std::string(bakeMapInfo(map.kind).name) + " map");
-  map.texels.assign(n * channels, 0.0f);
+  for (BakedMap* map : maps) {
+    const BakeMapInfo& info = bakeMapInfo(map->kind);
+    requireMemory(n * info.channels * sizeof(float),
+                  "bake: the " + std::string(info.name) + " map");
+    map->texels.assign(n * info.channels, 0.0f);
+  }
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, covered.size(), 1024),
                       [&](const tbb::blocked_range<std::size_t>& range) {
@@ -83,18 +87,40 @@ void bakeMap(const BakeJob& job, const UvCoverage& coverage, const std::vector<i
                           h.triangle = coverage.triangle[i];
                           h.b1 = coverage.barycentrics[i].x;
                           h.b2 = coverage.barycentrics[i].y;
-                          const TexelContext ctx{job, makeSurfaceHit(job.scene, h),
-                                                 static_cast<std::uint64_t>(i)};
-                          evaluateMap(map.kind, ctx, &map.texels[i * channels]);
+                          const TexelContext ctx{
+                              job, makeSurfaceHit(job.scene, h), static_cast<std::uint64_t>(i), {}};
+                          for (BakedMap* map : maps) {
+                            const int channels = bakeMapInfo(map->kind).channels;
+                            evaluateMap(map->kind, ctx, &map->texels[i * channels]);
+                          }
                         }
                         done(range.size());
                       });
   });
-  for (std::size_t j = 0; j < n; ++j) {
-    const int s = padding[j];
-    if (s < 0 || s == static_cast<int>(j)) continue;
-    for (int c = 0; c < channels; ++c) map.texels[j * channels + c] = map.texels[s * channels + c];
+  for (BakedMap* map : maps) {
+    const int channels = bakeMapInfo(map->kind).channels;
+    for (std::size_t j = 0; j < n; ++j) {
+      const int s = padding[j];
+      if (s < 0 || s == static_cast<int>(j)) continue;
+      for (int c = 0; c < channels; ++c)
+        map->texels[j * channels + c] = map->texels[s * channels + c];
+    }
   }
+}
+
+// The passes over the texels: one for every map that reads the flattened stack, then one per
+// other map; each a list of indices into `maps`.
+std::vector<std::vector<std::size_t>> bakePasses(const std::vector<BakeMapKind>& maps,
+                                                 const BakeJob& job) {
+  std::vector<std::vector<std::size_t>> passes(1);
+  for (std::size_t i = 0; i < maps.size(); ++i) {
+    if (readsFlattenedStack(maps[i], job))
+      passes[0].push_back(i);
+    else
+      passes.push_back({i});
+  }
+  if (passes[0].empty()) passes.erase(passes.begin());
+  return passes;
 }
 
 }  // namespace
@@ -162,19 +188,25 @@ BakeResult bakeShape(const BakeRequest& request, const BakeProgress& progress) {
 
   std::mutex progressLock;
   std::size_t doneTexels = 0;
-  const double total = static_cast<double>(covered.size() * request.maps.size());
+  const std::vector<std::vector<std::size_t>> passes = bakePasses(request.maps, job);
+  const double total = static_cast<double>(covered.size() * passes.size());
   auto done = [&](std::size_t count) {
     if (!progress || total <= 0.0) return;
     const std::lock_guard<std::mutex> lock(progressLock);
     doneTexels += count;
     progress(static_cast<double>(doneTexels) / total);
   };
-  for (BakeMapKind kind : request.maps) {
+  for (BakeMapKind kind : request.maps) result.maps.push_back({kind, {}, 0.0, 0});
+  for (std::size_t p = 0; p < passes.size(); ++p) {
     const auto t0 = std::chrono::steady_clock::now();
-    BakedMap map{kind, {}, 0.0};
-    bakeMap(job, coverage, covered, padding, arena, map, done);
-    map.seconds = secondsSince(t0);
-    result.maps.push_back(std::move(map));
+    std::vector<BakedMap*> maps;
+    for (std::size_t i : passes[p]) maps.push_back(&result.maps[i]);
+    bakePass(job, coverage, covered, padding, arena, maps, done);
+    const double seconds = secondsSince(t0);
+    for (BakedMap* map : maps) {
+      map->seconds = seconds;
+      map->pass = static_cast<int>(p);
+    }
   }
   return result;
 }

@@ -5,11 +5,13 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "tessera/bake/bake.h"
 #include "tessera/materials/ambient_occlusion.h"
 #include "tessera/renderer/render/embree_scene.h"
+#include "tessera/renderer/render/shading.h"
 #include "tessera/renderer/render/surface_hit.h"
 
 namespace tessera::bake {
@@ -43,7 +45,14 @@ struct TexelContext {
   const BakeJob& job;
   SurfaceHit hit;
   std::uint64_t texel;  // y * resolution + x: keys the texel's random numbers
+  // The material shaded at the hit, once for all the maps of a pass that read it (bake_maps.cpp
+  // shadeTexel fills it on first use).
+  mutable std::optional<ShadedSurface> shaded;
 };
+
+// Whether map `kind` reads the flattened layer stack (shades the material at the low-poly
+// hit): the maps that do are evaluated in one pass, sharing one shading per texel.
+bool readsFlattenedStack(BakeMapKind kind, const BakeJob& job);
 
 // Map `kind`'s value at the texel into out[0 .. channels).
 void evaluateMap(BakeMapKind kind, const TexelContext& ctx, float* out);

@@ -3,6 +3,7 @@
 // material's shading (shadeSurface, every mask and layer), the normal-map tangent frame.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "bake_job.h"
 #include "tessera/materials/bsdf.h"
@@ -32,10 +33,11 @@ std::string bakeMapNames() {
 
 namespace {
 
-// The texel's random numbers: one independent stream per (seed, texel), whatever thread or
-// order evaluates it.
-PathSampler texelSampler(const TexelContext& c) {
-  return PathSampler(c.job.settings.seed, c.texel, 0);
+// The texel's random numbers: independent streams per (seed, texel, purpose), whatever thread
+// or order evaluates it — one for the AO map's rays, one for the material's AO masks.
+enum class Stream : std::uint64_t { AoMap = 0, Shading = 1 };
+PathSampler texelSampler(const TexelContext& c, Stream stream) {
+  return PathSampler(c.job.settings.seed, c.texel, static_cast<std::uint64_t>(stream));
 }
 
 // What a layer mask reads at the texel's hit, seen from the front (the side its normal faces).
@@ -67,10 +69,13 @@ ShadedSurface shade(const Scene& scene, const SurfaceHit& hit, const glm::vec3& 
   return shadeSurface(scene.materials[hit.material], sc);
 }
 
-ShadedSurface shadeTexel(const TexelContext& c) {
-  PathSampler sampler = texelSampler(c);
-  return shade(c.job.scene, c.hit, c.hit.shadingNormal, c.hit.geometricNormal, &c.job.query,
-               &sampler);
+const ShadedSurface& shadeTexel(const TexelContext& c) {
+  if (!c.shaded) {
+    PathSampler sampler = texelSampler(c, Stream::Shading);
+    c.shaded = shade(c.job.scene, c.hit, c.hit.shadingNormal, c.hit.geometricNormal, &c.job.query,
+                     &sampler);
+  }
+  return *c.shaded;
 }
 
 // World normal n in the tangent frame normal maps are decoded in at the texel's hit (the
@@ -110,7 +115,7 @@ void evalAo(const TexelContext& c, float* out) {
   AmbientOcclusionMask ao;
   ao.radius = c.job.settings.aoRadius;
   ao.rays = c.job.settings.aoRays;
-  PathSampler sampler = texelSampler(c);
+  PathSampler sampler = texelSampler(c, Stream::AoMap);
   MaskReadings readings;
   out[0] = ao.evaluate(maskHit(c, &sampler), readings);
 }
@@ -205,6 +210,19 @@ constexpr bool evaluatorsInTableOrder() {
 static_assert(evaluatorsInTableOrder(), "kEvaluators and kBakeMaps must list the kinds in order");
 
 }  // namespace
+
+bool readsFlattenedStack(BakeMapKind kind, const BakeJob& job) {
+  switch (kind) {
+    case BakeMapKind::Albedo:
+    case BakeMapKind::Roughness:
+    case BakeMapKind::Metallic:
+      return true;
+    case BakeMapKind::Normal:
+      return job.highScene == nullptr;
+    default:
+      return false;
+  }
+}
 
 void evaluateMap(BakeMapKind kind, const TexelContext& ctx, float* out) {
   kEvaluators[static_cast<int>(kind)].evaluate(ctx, out);

@@ -115,6 +115,7 @@ UvCoverage rasterizeUvs(const std::vector<glm::vec2>& uvs, const std::vector<glm
 std::vector<int> paddingSources(const UvCoverage& coverage, int rings) {
   const int n = coverage.resolution;
   const std::size_t texels = static_cast<std::size_t>(n) * n;
+  requireMemory(3 * texels * sizeof(int), "bake padding map");
   std::vector<int> source(texels, -1);
   std::vector<int> ring(texels, -1);  // 0: covered; k: filled in ring k
   std::vector<int> frontier;

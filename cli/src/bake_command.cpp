@@ -31,7 +31,7 @@ struct BakeOptions {
   bake::BakeSettings settings;
   bake::MapFileFormat format = bake::MapFileFormat::Png8;
   std::optional<std::string> maxMemory;
-  bool json = false, quiet = false, resolutionGiven = false;
+  bool json = false, quiet = false;
 };
 
 float parseFloatOption(const std::string& flag, const std::string& v, float lo, float hi) {
@@ -73,7 +73,6 @@ bool parseValueOption(const std::string& a, const std::string& v, BakeOptions& o
     o.maps = parseMapList(v);
   else if (a == "--resolution") {
     s.resolution = static_cast<int>(parseIntegerOption(a, v, 1, bake::kMaxBakeResolution));
-    o.resolutionGiven = true;
   } else if (a == "--padding")
     s.padding = static_cast<int>(parseIntegerOption(a, v, 0, 4096));
   else if (a == "--seed")
@@ -161,6 +160,7 @@ nlohmann::json summary(const BakeOptions& o, const Scene& scene, int shape,
     maps.push_back({{"map", bake::bakeMapInfo(m.kind).name},
                     {"file", paths[i]},
                     {"seconds", m.seconds},
+                    {"pass", m.pass},
                     {"texels_per_s", m.seconds > 0 ? r.coveredTexels / m.seconds : 0.0}});
   }
   return {{"scene", o.scenePath},

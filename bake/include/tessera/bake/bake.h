@@ -55,7 +55,11 @@ struct BakeRequest {
 struct BakedMap {
   BakeMapKind kind;
   std::vector<float> texels;  // resolution^2 x channels, row 0 = v 0; padded
-  double seconds = 0.0;       // evaluation and padding
+  // Evaluation and padding of the map's pass over the texels: the maps that read the
+  // flattened layer stack (albedo, roughness, metallic, and normal without a high-poly source)
+  // share one pass, one shading per texel, and so its seconds; every other map has its own.
+  double seconds = 0.0;
+  int pass = 0;
 };
 
 struct BakeResult {
