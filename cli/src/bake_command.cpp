@@ -63,38 +63,40 @@ std::vector<bake::BakeMapKind> parseMapList(const std::string& list) {
 // One option with a value; false if `a` is not one of them.
 bool parseValueOption(const std::string& a, const std::string& v, BakeOptions& o) {
   bake::BakeSettings& s = o.settings;
-  if (a == "-o" || a == "--output")
+  auto integer = [&](long long lo, long long hi) { return parseIntegerOption(a, v, lo, hi); };
+  if (a == "-o" || a == "--output") {
     o.outputDir = v;
-  else if (a == "--shape")
+  } else if (a == "--shape") {
     o.shape = v;
-  else if (a == "--from")
+  } else if (a == "--from") {
     o.from = v;
-  else if (a == "--maps")
+  } else if (a == "--maps") {
     o.maps = parseMapList(v);
-  else if (a == "--resolution") {
-    s.resolution = static_cast<int>(parseIntegerOption(a, v, 1, bake::kMaxBakeResolution));
-  } else if (a == "--padding")
-    s.padding = static_cast<int>(parseIntegerOption(a, v, 0, 4096));
-  else if (a == "--seed")
-    s.seed = static_cast<std::uint64_t>(parseIntegerOption(a, v, 0, 1ll << 53));
-  else if (a == "--threads")
-    s.threads = static_cast<int>(parseIntegerOption(a, v, 0, 4096));
-  else if (a == "--rays")
-    s.aoRays = static_cast<int>(parseIntegerOption(a, v, 1, 256));
-  else if (a == "--ao-radius")
+  } else if (a == "--resolution") {
+    s.resolution = static_cast<int>(integer(1, bake::kMaxBakeResolution));
+  } else if (a == "--padding") {
+    s.padding = static_cast<int>(integer(0, 4096));
+  } else if (a == "--seed") {
+    s.seed = static_cast<std::uint64_t>(integer(0, 1ll << 53));
+  } else if (a == "--threads") {
+    s.threads = static_cast<int>(integer(0, 4096));
+  } else if (a == "--rays") {
+    s.aoRays = static_cast<int>(integer(1, 256));
+  } else if (a == "--ao-radius") {
     s.aoRadius = parseFloatOption(a, v, 1e-6f, 1e9f);
-  else if (a == "--cage")
+  } else if (a == "--cage") {
     s.cage = parseFloatOption(a, v, 1e-9f, 1e9f);
-  else if (a == "--curvature-scale")
+  } else if (a == "--curvature-scale") {
     s.curvatureScale = parseFloatOption(a, v, -1e9f, 1e9f);
-  else if (a == "--max-memory")
+  } else if (a == "--max-memory") {
     o.maxMemory = v;
-  else if (a == "--format") {
+  } else if (a == "--format") {
     if (!bake::parseMapFileFormat(v, o.format))
       throw InputError("--format: unknown format '" + excerptForMessage(v) +
                        "' (expected png, png16 or exr)");
-  } else
+  } else {
     return false;
+  }
   return true;
 }
 
