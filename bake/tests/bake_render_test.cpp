@@ -246,5 +246,29 @@ TEST(BakeNormal, ANormalMapBakedFromTheDisplacedHighPolyRendersItsNormals) {
   EXPECT_NEAR(hi, 0.68f, 0.02f);
 }
 
+// --from: a quad tilted by 10 degrees about Z above a flat one. Every texel's normal is the
+// tilt in the flat quad's UV frame (tangent +X along u, bitangent -Z against v); the AO rays do
+// not see the source.
+TEST(BakeNormal, AnotherShapeAsTheSourceGivesItsNormalInTheLowPolyFrame) {
+  TempDir dir;
+  const std::string scene = dir.write("from.json", R"({
+    "shapes": [
+      {"type": "quad", "transform": {"scale": 2}},
+      {"type": "quad", "transform": {"position": [0, 0.05, 0], "rotation_deg": [0, 0, 10],
+                                     "scale": 3}}
+    ]})");
+  BakeSettings s;
+  s.resolution = 16;
+  s.cage = 0.5f;
+  s.aoRays = 16;
+  const BakeResult r = bakeFile(scene, 0, {BakeMapKind::Normal, BakeMapKind::Ao}, s, 1);
+  const float tilt = glm::radians(10.0f);
+  const glm::vec3 expected = 0.5f * (glm::vec3(-std::sin(tilt), 0.0f, std::cos(tilt)) + 1.0f);
+  for (int i = 0; i < s.resolution * s.resolution; ++i) {
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(r.maps[0].texels[3 * i + c], expected[c], 1e-4f) << i;
+    ASSERT_EQ(r.maps[1].texels[i], 1.0f) << "the source is not in the AO scene";
+  }
+}
+
 }  // namespace
 }  // namespace tessera::bake
