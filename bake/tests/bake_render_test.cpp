@@ -246,6 +246,52 @@ TEST(BakeNormal, ANormalMapBakedFromTheDisplacedHighPolyRendersItsNormals) {
   EXPECT_NEAR(hi, 0.68f, 0.02f);
 }
 
+// Without a high-poly source, "normal" is the flattened stack's: two layers with different
+// normal maps blended by a smooth mask, baked and re-rendered as one normal-mapped layer.
+TEST(BakeNormal, TheFlattenedStacksNormalRendersAsTheLayeredMaterial) {
+  TempDir dir;
+  auto wave = [&](const std::string& name, double fx, double fy) {
+    const std::vector<unsigned char> png = test::makePng(dir, 64, [&](int x, int y) {
+      const double sx = 0.25 * std::sin(2.0 * M_PI * fx * x / 64.0);
+      const double sy = 0.25 * std::cos(2.0 * M_PI * fy * y / 64.0);
+      const glm::dvec3 n = glm::normalize(glm::dvec3(sx, sy, 1.0));
+      auto q = [](double c) { return static_cast<unsigned char>(std::lround(127.5 * (c + 1.0))); };
+      return std::array<unsigned char, 3>{q(n.x), q(n.y), q(n.z)};
+    });
+    std::ofstream(dir.file(name), std::ios::binary)
+        .write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  };
+  wave("n1.png", 2, 1);
+  wave("n2.png", 1, 3);
+  const std::string textures = R"("n1": {"file": "n1.png", "color_space": "linear"},
+      "n2": {"file": "n2.png", "color_space": "linear"})";
+  const std::string layered = R"({"type": "layered", "layers": [
+      {"type": "diffuse", "base_color": [0.5, 0.5, 0.5], "normal_map": "n1"},
+      {"type": "diffuse", "base_color": [0.5, 0.5, 0.5], "normal_map": "n2",
+       "mask": {"type": "texture", "texture": "n1", "channel": "g"}}]})";
+  const std::string original = dir.write("layered.json", facingQuadScene(textures, layered));
+  BakeSettings s;
+  s.resolution = 128;
+  const BakeResult r = bakeFile(original, 0, {BakeMapKind::Normal}, s);
+  writeBakedMap(dir.file("normal.exr"), r.maps[0], r.resolution, MapFileFormat::Exr);
+  const std::string flat = dir.write(
+      "flat.json", facingQuadScene(R"("baked": {"file": "normal.exr", "color_space": "linear"})",
+                                   R"({"base_color": [0.5, 0.5, 0.5], "normal_map": "baked"})"));
+  std::vector<double> angles = normalAngles(renderFile(original), renderFile(flat));
+  std::sort(angles.begin(), angles.end());
+  double mean = 0.0;
+  for (double a : angles) mean += a / angles.size();
+  // Stated bound: mean under 0.2 degree, 95 % under 0.5 (measured 0.03 and 0.07; without any
+  // normal map the quad is 7.4 degrees off on average).
+  EXPECT_LT(mean, 0.2);
+  EXPECT_LT(angles[angles.size() * 95 / 100], 0.5);
+  const std::string plain =
+      dir.write("plain.json", facingQuadScene("", R"({"base_color": [0.5, 0.5, 0.5]})"));
+  double plainMean = 0.0;
+  for (double a : normalAngles(renderFile(original), renderFile(plain))) plainMean += a;
+  EXPECT_GT(plainMean / angles.size(), 5.0);
+}
+
 // --from: a quad tilted by 10 degrees about Z above a flat one. Every texel's normal is the
 // tilt in the flat quad's UV frame (tangent +X along u, bitangent -Z against v); the AO rays do
 // not see the source.
