@@ -57,6 +57,15 @@ TEST(BakeCommand, WritesEveryMapAndAJsonSummary) {
       << "the box maps each face to the whole square: " << exr.output;
 }
 
+TEST(BakeCommand, HelpListsEveryMap) {
+  const CommandResult r = runTessera({"bake", "--help"});
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const char* name : {"ao", "cavity", "curvature", "albedo", "roughness", "metallic", "normal",
+                           "height", "position", "object_normal"})
+    EXPECT_NE(r.output.find(std::string("    ") + name + " "), std::string::npos) << name;
+  EXPECT_NE(runTessera({"--help"}).output.find("bake SCENE.json"), std::string::npos);
+}
+
 TEST(BakeCommand, BadInputExitsTwoNamingIt) {
   TempDir dir;
   const std::string scene = writeScene(dir);
