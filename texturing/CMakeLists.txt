@@ -19,6 +19,10 @@ add_library(tessera_texturing STATIC
   src/image_io_module.cpp
   src/image_loader.cpp
   src/interpolating_filters.cpp
+  src/map_codec.cpp
+  src/map_codec_io.cpp
+  src/map_codec_ycbcr.cpp
+  src/map_quality.cpp
   src/mip_pyramid.cpp
   src/png_chunks.cpp
   src/sample.cpp

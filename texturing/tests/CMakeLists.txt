@@ -1,6 +1,6 @@
 # Texturing tests. Label `filtering`: correctness of textures and filters (all of them); `unit`
 # as well: the plain unit tests (not the accuracy sweep against the brute-force reference nor
-# the `texture compare` tool runs); `parallax`: height fields and their tracing; `package`: install + find_package from an outside project.
+# the `texture compare` tool runs); `parallax`: height fields and their tracing; `codec`: the map codecs; `package`: install + find_package from an outside project.
 set(_tex_src ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 
 tessera_add_test(texturing_texture_test LABELS filtering unit
@@ -31,6 +31,8 @@ tessera_add_test(texturing_stochastic_ewa_test LABELS filtering unit convergence
 target_include_directories(texturing_stochastic_ewa_test PRIVATE ${_tex_src})
 tessera_add_test(texturing_height_field_test LABELS unit parallax
   SOURCES height_field_test.cpp LIBS tessera::texturing)
+tessera_add_test(texturing_map_codec_test LABELS codec unit
+  SOURCES map_codec_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_compare_tool_test LABELS filtering
   SOURCES compare_tool_test.cpp
   LIBS tessera_texture_compare OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
