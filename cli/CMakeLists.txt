@@ -10,6 +10,7 @@ add_library(tessera_cli STATIC
   src/render_command.cpp
   src/render_interrupt.cpp
   src/scene_inputs.cpp
+  src/texture_codec_command.cpp
   src/version.cpp
 )
 add_library(tessera::cli ALIAS tessera_cli)

@@ -11,6 +11,7 @@
 #include "tessera/cli/cli_args.h"
 #include "tessera/cli/compare_filters_command.h"
 #include "tessera/cli/render_command.h"
+#include "tessera/cli/texture_codec_command.h"
 #include "tessera/cli/version.h"
 #include "tessera/core/error.h"
 #include "texture_compare.h"
@@ -24,6 +25,7 @@ void printUsage(std::FILE* out) {
       "commands:\n"
       "  render [SCENE.json] [options]   render a scene to EXR (tessera render --help)\n"
       "  texture compare [options]       compare texture filters (tessera texture compare --help)\n"
+      "  texture encode|decode [options] map codecs (tessera texture encode --help)\n"
       "  compare-filters SCENE.json      render a scene with every texture filter against a "
       "reference\n"
       "  --help, --version\n");
@@ -61,7 +63,11 @@ int dispatch(const std::vector<std::string>& args, int argc, char** argv) {
     return tessera::runCompareFiltersCommand({args.begin() + 1, args.end()});
   if (args[0] == "texture") {
     if (args.size() >= 2 && args[1] == "compare") return textureCompare(argc - 2, argv + 2);
-    std::fprintf(stderr, "tessera texture: expected 'compare'\n");
+    if (args.size() >= 2 && args[1] == "encode")
+      return tessera::runTextureEncodeCommand({args.begin() + 2, args.end()});
+    if (args.size() >= 2 && args[1] == "decode")
+      return tessera::runTextureDecodeCommand({args.begin() + 2, args.end()});
+    std::fprintf(stderr, "tessera texture: expected 'compare', 'encode' or 'decode'\n");
     return 2;
   }
   std::fprintf(stderr, "tessera: unknown command '%s'\n", args[0].c_str());

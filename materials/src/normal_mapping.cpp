@@ -23,13 +23,6 @@ glm::vec3 decodeNormalMap(const glm::vec3& rgb, NormalMapConvention convention) 
   return normalizeOr(n, glm::vec3(0.0f, 0.0f, 1.0f));
 }
 
-glm::vec3 decodeNormalMapXY(const glm::vec2& rg, NormalMapConvention convention) {
-  float x = 2.0f * rg.x - 1.0f, y = 2.0f * rg.y - 1.0f;
-  if (convention == NormalMapConvention::DirectX) y = -y;
-  const float z = std::sqrt(std::max(0.0f, 1.0f - x * x - y * y));
-  return normalizeOr(glm::vec3(x, y, z), glm::vec3(0.0f, 0.0f, 1.0f));
-}
-
 glm::vec3 encodeNormalMap(const glm::vec3& nTangent, NormalMapConvention convention) {
   glm::vec3 n = nTangent;
   if (convention == NormalMapConvention::DirectX) n.y = -n.y;

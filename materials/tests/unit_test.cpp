@@ -333,8 +333,6 @@ TEST(MaterialsNormalMapping, DecodeRoundTrip) {
       const glm::vec3 rgb = encodeNormalMap(n, c);
       const glm::vec3 back = decodeNormalMap(rgb, c);
       EXPECT_NEAR(glm::length(back - n), 0.0f, 1e-5f);
-      const glm::vec3 back2 = decodeNormalMapXY(glm::vec2(rgb), c);
-      EXPECT_NEAR(glm::length(back2 - n), 0.0f, 2e-3f + 1e-3f / std::max(n.z, 1e-3f));
     }
   }
   // Green up (OpenGL) is green down in DirectX.

@@ -7,6 +7,7 @@
 
 #include "tessera/materials/layering.h"
 #include "tessera/materials/normal_mapping.h"
+#include "tessera/texturing/map_codec.h"
 
 namespace tessera {
 
@@ -205,15 +206,25 @@ class SurfaceShader {
         r.transform.apply(tri_.uv(set, 1)), r.transform.apply(tri_.uv(set, 2)), n);
   }
 
+  // A normal map's filtered texel as a unit tangent-space normal: RGB, or a normal-xy file's
+  // X, Y (grey and alpha of its two-channel texture) with Z reconstructed by its codec.
+  glm::vec3 tangentNormal(const TextureRef& r, const glm::vec4& c,
+                          mat::NormalMapConvention convention) const {
+    if (ctx_.scene.textures[r.index].encoding != tex::MapCodec::NormalXy)
+      return mat::decodeNormalMap(glm::vec3(c), convention);
+    const tex::TangentNormal t = tex::decodeNormalXy(c.x, c.w);
+    return {t.x, convention == mat::NormalMapConvention::DirectX ? -t.y : t.y, t.z};
+  }
+
   glm::vec3 shadingNormal(const SurfaceInputs& s) const {
     if (s.normalMap.texture.index < 0 && s.bump.texture.index < 0) return base_;
     glm::vec3 n = base_;
     if (s.normalMap.texture.index >= 0 && tri_.hasUvs(s.normalMap.texture.uvSet)) {
-      const glm::vec3 rgb(texel(s.normalMap.texture));
+      const glm::vec4 c = texel(s.normalMap.texture);
       const auto convention = s.normalMap.directX ? mat::NormalMapConvention::DirectX
                                                   : mat::NormalMapConvention::OpenGL;
-      const glm::vec3 nt =
-          mat::scaleNormalStrength(mat::decodeNormalMap(rgb, convention), s.normalMap.strength);
+      const glm::vec3 nt = mat::scaleNormalStrength(
+          tangentNormal(s.normalMap.texture, c, convention), s.normalMap.strength);
       const mat::TangentFrame frame = tangentFrame(n, s.normalMap.texture);
       n = mat::perturbNormal(n, frame.tangent, frame.bitangentSign, nt);
     }

@@ -69,7 +69,7 @@ std::shared_ptr<const tex::Texture> makeChecker(const CheckerTexture& t, tex::Te
 
 bool declaredImageRequest(const TextureDecl& t, ImageRequest& out) {
   const auto* image = std::get_if<ImageTexture>(&t.source);
-  if (!image) return false;
+  if (!image || image->encoding) return false;  // encoded files are decoded by their codec
   out.desc = t.desc;
   out.desc.colorSpace = image->colorSpace;
   out.file = image->file;
@@ -85,11 +85,19 @@ SceneTexture loadDeclaredTexture(const TextureDecl& t, tex::FilterOptions filter
   tex::prepareFilter(st.filter);
   const bool checker = std::holds_alternative<CheckerTexture>(t.source);
   st.source = checker ? "checker" : std::get<ImageTexture>(t.source).file;
+  if (!checker && std::get<ImageTexture>(t.source).encoding)
+    st.encoding = std::get<ImageTexture>(t.source).encoding->codec;
   // An image file is loaded as its prefetch request describes it (same file, same desc).
   ImageRequest request;
   const std::string key = declaredImageRequest(t, request) ? request.key : std::string();
   const auto load = [&](std::size_t budget) {
-    return std::visit(Overloaded{[&](const ImageTexture&) {
+    return std::visit(Overloaded{[&](const ImageTexture& i) {
+                                   if (i.encoding) {
+                                     tex::TextureDesc desc = t.desc;
+                                     desc.colorSpace = i.colorSpace;
+                                     desc.maxBytes = budget;
+                                     return tex::loadEncodedTexture(i.file, *i.encoding, desc);
+                                   }
                                    tex::TextureDesc desc = request.desc;
                                    desc.maxBytes = budget;
                                    return tex::loadTexture(request.file, desc);

@@ -16,8 +16,8 @@ enum class NormalMapConvention { OpenGL, DirectX };
 // Tangent-space unit normal from an RGB texel in [0,1]: n = normalize(2 rgb - 1), with the
 // green channel negated for DirectX maps. A degenerate texel (zero vector) decodes to (0,0,1).
 glm::vec3 decodeNormalMap(const glm::vec3& rgb, NormalMapConvention convention);
-// Two-channel normal map (X, Y stored, Z reconstructed): z = sqrt(max(0, 1 - x^2 - y^2)).
-glm::vec3 decodeNormalMapXY(const glm::vec2& rg, NormalMapConvention convention);
+// Two-channel normal maps (X, Y stored, Z reconstructed) are the texturing library's normal-xy
+// codec: tex::decodeNormalXy (tessera/texturing/map_codec.h) is the one reconstruction.
 // Inverse of decodeNormalMap for a unit tangent-space normal: rgb = (n + 1) / 2.
 glm::vec3 encodeNormalMap(const glm::vec3& nTangent, NormalMapConvention convention);
 // Normal-map strength: scales the slope (x/z, y/z) by strength, renormalised (0 = flat,

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "tessera/geometry/mesh_transform.h"
 #include "tessera/renderer/scene/material.h"
 #include "tessera/renderer/scene/scene_desc.h"
+#include "tessera/texturing/map_codec.h"
 #include "tessera/texturing/texture.h"
 
 namespace tessera {
@@ -22,6 +24,9 @@ struct SceneTexture {
   std::string source;  // the image file, "<mesh file>#<image name>" if embedded, or "checker"
   std::shared_ptr<const tex::Texture> image;
   tex::FilterOptions filter;
+  // The codec of an encoded file ("encoding"): `image` is what tex::loadEncodedTexture gives
+  // (normal-xy: X, Y in two channels, Z reconstructed in shading after filtering).
+  std::optional<tex::MapCodec> encoding;
 };
 
 // One shape in world space, or one prototype mesh placed several times (instances: stored

@@ -5,11 +5,13 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
 
 #include "tessera/renderer/scene/kind_table.h"
+#include "tessera/texturing/map_codec.h"
 #include "tessera/texturing/texture.h"
 
 namespace tessera {
@@ -20,6 +22,11 @@ struct ImageTexture {
   std::string file;  // "file", required: resolved path
   // "color_space": "srgb" | "linear"; default linear for .exr/.hdr, else srgb.
   tex::ColorSpace colorSpace = tex::ColorSpace::Srgb;
+  // "encoding": a map codec's file (tessera/texturing/map_codec.h), decoded at load: a codec name
+  // or {"codec", "nibble": "high"|"low" (pack44, required), "map": "occlusion"|"roughness"|
+  // "metal" (orm, optional: the RGB texture without it)}. Encoded normals, pack44 and orm are
+  // data (linear whatever color_space says); ycbcr420's parameters are in its file.
+  std::optional<tex::TextureEncoding> encoding;
 
   static ImageTexture parse(JsonObject& o, const ParseContext& context);
 };
