@@ -50,6 +50,9 @@ tessera_add_test(gltf_alpha_render_test LABELS gltf SOURCES gltf_alpha_render_te
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
 tessera_add_test(gltf_normal_map_render_test LABELS gltf SOURCES gltf_normal_map_render_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
+# Map codecs through the program: encode, load by "encoding", render (docs/texturing.md).
+tessera_add_test(codec_render_test LABELS codec SOURCES codec_render_test.cpp
+  LIBS tessera_test_support OpenImageIO::OpenImageIO)
 # Interrupting a render (SIGINT/SIGTERM) and writing output files (docs/robustness.md).
 tessera_add_test(hardening_signals_test LABELS scene-errors hardening
   SOURCES hardening_signals_test.cpp
