@@ -95,10 +95,10 @@ MapImage image(int width, int height, int channels) {
 
 MapImage decodeNormalXyMap(const EncodedMap& e) {
   MapImage out = image(e.width, e.height, 3);
-  const float maxCode = static_cast<float>(detail::maxCode(e.params.bits));
+  const float scale = detail::codeScale(e.params.bits);
   const std::size_t n = static_cast<std::size_t>(e.width) * e.height;
   for (std::size_t i = 0; i < n; ++i) {
-    const TangentNormal t = decodeNormalXy(e.codes[i * 2] / maxCode, e.codes[i * 2 + 1] / maxCode);
+    const TangentNormal t = decodeNormalXy(e.codes[i * 2] * scale, e.codes[i * 2 + 1] * scale);
     out.values[i * 3] = 0.5f * (t.x + 1.0f);
     out.values[i * 3 + 1] = 0.5f * (t.y + 1.0f);
     out.values[i * 3 + 2] = 0.5f * (t.z + 1.0f);
@@ -128,13 +128,14 @@ std::vector<MapImage> decodeScalars(const EncodedMap& e) {
   const int maps = mapCodecInfo(e.codec).decodedMaps;
   std::vector<MapImage> out(maps, image(e.width, e.height, 1));
   const std::size_t n = static_cast<std::size_t>(e.width) * e.height;
-  const float maxCode = static_cast<float>(detail::maxCode(e.params.bits));
+  const float scale = detail::codeScale(e.params.bits);
   for (std::size_t i = 0; i < n; ++i) {
     if (e.codec == MapCodec::Pack44) {
-      out[0].values[i] = static_cast<float>(e.codes[i] >> 4) / 15.0f;  // I = C >> 4
-      out[1].values[i] = static_cast<float>(e.codes[i] & 15) / 15.0f;  // a = C & 15
+      // I = C >> 4, a = C & 15, as the 8-bit codes 17 n (n / 15) a texture holds.
+      out[0].values[i] = static_cast<float>(17 * (e.codes[i] >> 4)) * detail::codeScale(8);
+      out[1].values[i] = static_cast<float>(17 * (e.codes[i] & 15)) * detail::codeScale(8);
     } else {
-      for (int c = 0; c < 3; ++c) out[c].values[i] = e.codes[i * 3 + c] / maxCode;
+      for (int c = 0; c < 3; ++c) out[c].values[i] = e.codes[i * 3 + c] * scale;
     }
   }
   return out;

@@ -14,6 +14,12 @@ inline int maxCode(int bits) {
   return (1 << bits) - 1;
 }
 
+// The value of a code, code * (1 / maxCode): what texture lookups and OpenImageIO's
+// conversion of an 8/16-bit file give (docs/texturing.md, "Texel storage").
+inline float codeScale(int bits) {
+  return 1.0f / static_cast<float>(maxCode(bits));
+}
+
 // round(v * maxCode), v clamped to [0, 1] (NaN -> 0).
 inline std::uint16_t toCode(float v, int bits) {
   const float c = v > 0.0f ? std::min(v, 1.0f) : 0.0f;

@@ -194,17 +194,18 @@ MapImage decodeYCbCr420(const EncodedMap& e) {
   out.height = h;
   out.channels = 3;
   out.values.resize(static_cast<std::size_t>(w) * h * 3);
-  const float kg = 1.0f - m.kr - m.kb;
+  const float kg = 1.0f - m.kr - m.kb, scale = codeScale(e.params.bits);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const float luma = qy.decode(e.codes[static_cast<std::size_t>(y) * e.fileWidth + x]);
       const float b = luma + 2.0f * (1.0f - m.kb) * bilinear(cb, tx[x], ty[y]);
       const float r = luma + 2.0f * (1.0f - m.kr) * bilinear(cr, tx[x], ty[y]);
       const float g = (luma - m.kr * r - m.kb * b) / kg;
+      // Rounded to the file's precision, as the texture a renderer loads holds them.
       float* p = &out.values[(static_cast<std::size_t>(y) * w + x) * 3];
-      p[0] = clamp01(r);
-      p[1] = clamp01(g);
-      p[2] = clamp01(b);
+      p[0] = toCode(r, e.params.bits) * scale;
+      p[1] = toCode(g, e.params.bits) * scale;
+      p[2] = toCode(b, e.params.bits) * scale;
     }
   }
   return out;

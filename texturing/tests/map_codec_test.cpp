@@ -115,7 +115,8 @@ TEST(MapCodec, NormalXyDecodeIsTheUnitNormal) {
 // A colour field linear in x and y: box means of its chroma are the values at the block centres
 // and linear interpolation between centres reproduces it, so inside the border texels only the
 // quantisation is left: Y' within dy = 0.5 / (Ly - 1), chroma within dc = 0.5 / (Lc - 1), and
-// R' = Y' + 2 (1 - Kr) Cr, B' = Y' + 2 (1 - Kb) Cb, G' = (Y' - Kr R' - Kb B') / Kg propagate them.
+// R' = Y' + 2 (1 - Kr) Cr, B' = Y' + 2 (1 - Kb) Cb, G' = (Y' - Kr R' - Kb B') / Kg propagate them
+// (Poynton, "Digital Video and HD", 2nd ed., ch. 29-30).
 MapImage linearField(int w, int h) {
   MapImage m = blank(w, h, 3);
   for (int y = 0; y < h; ++y) {
@@ -155,9 +156,11 @@ TEST(MapCodec, YCbCr420WithinTheQuantisationBoundOnALinearField) {
       const MapImage back = decodeMaps(encodeMaps(MapCodec::YCbCr420, p, {source}))[0];
       const double dy = 0.5 / (c.yLevels - 1), dc = 0.5 / (c.cLevels - 1);
       const double kg = 1.0 - c.kr - c.kb;
-      const double bound[3] = {dy + 2 * (1 - c.kr) * dc,
-                               dy + (2 * c.kr * (1 - c.kr) + 2 * c.kb * (1 - c.kb)) / kg * dc,
-                               dy + 2 * (1 - c.kb) * dc};
+      // ... plus the decoded R'G'B' rounded to the file's codes: half a code.
+      const double out = 0.5 / ((1 << c.bits) - 1);
+      const double bound[3] = {dy + 2 * (1 - c.kr) * dc + out,
+                               dy + (2 * c.kr * (1 - c.kr) + 2 * c.kb * (1 - c.kb)) / kg * dc + out,
+                               dy + 2 * (1 - c.kb) * dc + out};
       double sumSquares = 0;
       int count = 0;
       for (int y = 1; y < h - 1; ++y) {
@@ -170,7 +173,7 @@ TEST(MapCodec, YCbCr420WithinTheQuantisationBoundOnALinearField) {
           }
         }
       }
-      // PSNR >= -20 log10(max error): 45.0 dB at 8 bits full range, BT.709.
+      // PSNR >= -20 log10(max error): 42.4 dB at 8 bits full range, BT.709.
       const double psnr = 10.0 * std::log10(count / sumSquares);
       EXPECT_GE(psnr, -20.0 * std::log10(bound[2] + 1e-5));
     }
@@ -210,8 +213,9 @@ TEST(MapCodec, YCbCr420OddSizeChromaIsSitedOnItsTexels) {
 TEST(MapCodec, Pack44IsExactOnFourBitData) {
   MapImage a = blank(7, 5, 1), b = blank(7, 5, 3);
   for (std::size_t i = 0; i < a.values.size(); ++i) {
-    a.values[i] = static_cast<float>(i % 16) / 15.0f;
-    b.values[i * 3] = static_cast<float>((i * 7 + 3) % 16) / 15.0f;  // first channel is read
+    // 4-bit data in 8-bit files: codes 17 n, read as 17 n * (1 / 255).
+    a.values[i] = static_cast<float>(17 * (i % 16)) * (1.0f / 255.0f);
+    b.values[i * 3] = static_cast<float>(17 * ((i * 7 + 3) % 16)) * (1.0f / 255.0f);
   }
   const EncodedMap e = encodeMaps(MapCodec::Pack44, MapCodecParams{}, {a, b});
   EXPECT_EQ(e.codes[1], (1u << 4) | 10u);  // C = (a << 4) | b
@@ -238,7 +242,7 @@ TEST(MapCodec, OrmIsExactAtTheSourcePrecision) {
     std::vector<MapImage> maps(3, blank(5, 3, 1));
     for (int c = 0; c < 3; ++c)
       for (std::size_t i = 0; i < maps[c].values.size(); ++i)
-        maps[c].values[i] = static_cast<float>((i * 37 + c * 101) % (1 << bits)) / m;
+        maps[c].values[i] = static_cast<float>((i * 37 + c * 101) % (1 << bits)) * (1.0f / m);
     MapCodecParams p;
     p.bits = bits;
     const std::string path = tempPath("orm" + std::to_string(bits) + ".png");
@@ -264,7 +268,7 @@ TEST(MapCodec, LoadedTexturesAreWhatTheRendererSamples) {
   EXPECT_FLOAT_EQ(c.a, e.codes[(2 * 5 + 4) * 2 + 1] / 255.0f);
   // pack44: one nibble as 8-bit n * 17, exactly n / 15.
   MapImage a = blank(3, 3, 1), b = blank(3, 3, 1);
-  for (int i = 0; i < 9; ++i) a.values[i] = i / 15.0f, b.values[i] = (15 - i) / 15.0f;
+  for (int i = 0; i < 9; ++i) a.values[i] = i / 15.0f, b.values[i] = (15 - i) / 15.0f;  // rounded
   const std::string p44 = tempPath("p44.png");
   writeEncodedMap(p44, encodeMaps(MapCodec::Pack44, MapCodecParams{}, {a, b}));
   const auto low = loadEncodedTexture(p44, {MapCodec::Pack44, 1}, TextureDesc{});
