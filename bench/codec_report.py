@@ -1,10 +1,12 @@
-# Quality/size table of the map codecs (`tessera texture encode --report --json`) on the
-# example textures in scenes/: the height maps of scenes/assets (and normal maps derived from
-# them) and the images embedded in scenes/gltf/showcase.glb. Prints a Markdown table.
+# Quality/size table of the map codecs (`tessera texture encode --report
+# --json`) on the example textures in scenes/: the height maps of scenes/assets
+# (and normal maps derived from them) and the images embedded in
+# scenes/gltf/showcase.glb. Prints a Markdown table.
 #
 #   python3 bench/codec_report.py build/bin/tessera [--json FILE]
 #
-# Needs oiiotool (Debian: openimageio-tools) to split channels and convert to/from PNM.
+# Needs oiiotool (Debian: openimageio-tools) to split channels and to convert
+# to and from PNM.
 import argparse
 import json
 import math
@@ -18,11 +20,12 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def run(args):
-    return subprocess.run(args, check=True, capture_output=True, text=True).stdout
+    done = subprocess.run(args, check=True, capture_output=True, text=True)
+    return done.stdout
 
 
 def extract_glb_images(glb, out_dir):
-    """Writes each image embedded in a GLB file as NAME.png; returns the paths by name."""
+    """Writes each image embedded in a GLB file as NAME.png (paths by name)."""
     data = open(glb, 'rb').read()
     json_length = struct.unpack('<I', data[12:16])[0]
     doc = json.loads(data[20:20 + json_length])
@@ -64,7 +67,8 @@ def read_pgm(path):
 
 
 def normal_map_from_height(height_png, out_png, work, bits, strength=4.0):
-    """A tangent-space normal map (OpenGL, green up) of a height map by central differences."""
+    """A tangent-space normal map (OpenGL, green up) of a height map, by
+    central differences."""
     pgm = os.path.join(work, 'height.pgm')
     run(['oiiotool', height_png, '--ch', '0', '-d', 'uint8', '-o', pgm])
     w, h, maxval, hv = read_pgm(pgm)
@@ -75,11 +79,15 @@ def normal_map_from_height(height_png, out_png, work, bits, strength=4.0):
             def at(i, j):
                 return hv[(j % h) * w + (i % w)] / maxval
             dx = (at(x + 1, y) - at(x - 1, y)) * 0.5 * strength
-            dy = (at(x, y - 1) - at(x, y + 1)) * 0.5 * strength  # image up is +y
+            # image up is +y
+            dy = (at(x, y - 1) - at(x, y + 1)) * 0.5 * strength
             length = math.sqrt(dx * dx + dy * dy + 1.0)
             for c in (-dx / length, -dy / length, 1.0 / length):
                 code = round((c + 1.0) * 0.5 * top)
-                out += bytes([code]) if bits == 8 else struct.pack('>H', code)
+                if bits == 8:
+                    out += bytes([code])
+                else:
+                    out += struct.pack('>H', code)
     ppm = os.path.join(work, 'normal.ppm')
     with open(ppm, 'wb') as f:
         f.write(b'P6\n%d %d\n%d\n' % (w, h, top))
@@ -97,28 +105,35 @@ def cases(work):
     assets = os.path.join(REPO, 'scenes', 'assets')
     bricks = os.path.join(assets, 'bricks_height.png')
     stones = os.path.join(assets, 'stones_height.png')
-    glb = extract_glb_images(os.path.join(REPO, 'scenes', 'gltf', 'showcase.glb'), work)
+    glb = extract_glb_images(
+        os.path.join(REPO, 'scenes', 'gltf', 'showcase.glb'), work)
     mr = glb['brushed-metal-mr']
     p = os.path.join
     rows = []
     for name, height in (('bricks', bricks), ('stones', stones)):
-        n8 = normal_map_from_height(height, p(work, name + '-normal8.png'), work, 8)
-        n16 = normal_map_from_height(height, p(work, name + '-normal16.png'), work, 16)
-        rows.append(('normal-xy', [], [n8], name + ' normal (from height), 8-bit'))
+        n8 = normal_map_from_height(
+            height, p(work, name + '-normal8.png'), work, 8)
+        n16 = normal_map_from_height(
+            height, p(work, name + '-normal16.png'), work, 16)
+        rows.append(('normal-xy', [], [n8],
+                     name + ' normal (from height), 8-bit'))
         rows.append(('normal-xy', ['--bits', '16'], [n16],
                      name + ' normal (from height), 16-bit'))
     for name in ('uv-grid', 'glowing-sign', 'perforated-screen'):
         rows.append(('ycbcr420', [], [glb[name]], name + ', BT.709 full'))
-        rows.append(('ycbcr420', ['--matrix', 'bt601', '--range', 'limited'], [glb[name]],
-                     name + ', BT.601 limited'))
-        rows.append(('ycbcr420', ['--luma-levels', '64', '--chroma-levels', '32'],
+        rows.append(('ycbcr420', ['--matrix', 'bt601', '--range', 'limited'],
+                     [glb[name]], name + ', BT.601 limited'))
+        rows.append(('ycbcr420',
+                     ['--luma-levels', '64', '--chroma-levels', '32'],
                      [glb[name]], name + ', BT.709 full, 64/32 levels'))
     occlusion = channel(mr, 0, p(work, 'mr-r.png'))
     roughness = channel(mr, 1, p(work, 'mr-roughness.png'))
     metal = channel(mr, 2, p(work, 'mr-metal.png'))
-    rows.append(('pack44', [], [roughness, metal], 'brushed-metal roughness + metal'))
+    rows.append(('pack44', [], [roughness, metal],
+                 'brushed-metal roughness + metal'))
     rows.append(('pack44', [], [bricks, stones], 'bricks + stones heights'))
-    rows.append(('orm', [], [occlusion, roughness, metal], 'brushed-metal R, G, B as ORM'))
+    rows.append(('orm', [], [occlusion, roughness, metal],
+                 'brushed-metal R, G, B as ORM'))
     return rows
 
 
@@ -135,28 +150,32 @@ def main():
     with tempfile.TemporaryDirectory() as work:
         for i, (codec, params, inputs, label) in enumerate(cases(work)):
             out = os.path.join(work, 'encoded-%d.png' % i)
-            text = run([args.tessera, 'texture', 'encode', '--codec', codec] + params +
-                       inputs + ['-o', out, '--report', '--json'])
+            text = run([args.tessera, 'texture', 'encode', '--codec', codec] +
+                       params + inputs + ['-o', out, '--report', '--json'])
             report = json.loads(text)
             report['label'] = label
-            report['inputs'] = [os.path.basename(f) for f in report['inputs']]
+            report['inputs'] = [os.path.basename(f)
+                                for f in report['inputs']]
             report['output'] = os.path.basename(report['output'])
             reports.append(report)
-    print('| codec | map | size | disk: source → encoded (ratio) | memory: source → '
-          'encoded (ratio) | PSNR dB | max error | mean / max angle ° | mean / max ΔE76 |')
+    print('| codec | map | size | disk: source → encoded (ratio) | '
+          'memory: source → encoded (ratio) | PSNR dB | max error | '
+          'mean / max angle ° | mean / max ΔE76 |')
     print('|---|---|---|---|---|---:|---:|---:|---:|')
     for r in reports:
         angle = ('%s / %s' % (fmt(r['mean_angular_error_deg'], 3),
                               fmt(r['max_angular_error_deg'], 3))
                  if 'mean_angular_error_deg' in r else '—')
-        delta_e = ('%s / %s' % (fmt(r['mean_delta_e76'], 2), fmt(r['max_delta_e76'], 2))
+        delta_e = ('%s / %s' % (fmt(r['mean_delta_e76'], 2),
+                                fmt(r['max_delta_e76'], 2))
                    if 'mean_delta_e76' in r else '—')
         psnr = 'exact' if r['psnr_db'] is None else fmt(r['psnr_db'], 1)
-        print('| %s | %s | %d×%d | %d → %d (%.2f) | %d → %d (%.2f) | %s | %s | %s | %s |' % (
-            r['codec'], r['label'], r['width'], r['height'], r['source_bytes_on_disk'],
-            r['bytes_on_disk'], r['disk_ratio'], r['source_bytes_in_memory'],
-            r['bytes_in_memory'], r['memory_ratio'], psnr, fmt(r['max_error'], 4), angle,
-            delta_e))
+        row = '| %s | %s | %d×%d | %d → %d (%.2f) | %d → %d (%.2f) | %s | %s |'
+        print(row % (r['codec'], r['label'], r['width'], r['height'],
+                     r['source_bytes_on_disk'], r['bytes_on_disk'],
+                     r['disk_ratio'], r['source_bytes_in_memory'],
+                     r['bytes_in_memory'], r['memory_ratio'], psnr,
+                     fmt(r['max_error'], 4)) + ' %s | %s |' % (angle, delta_e))
     if args.json:
         with open(args.json, 'w') as f:
             json.dump(reports, f, indent=2)
