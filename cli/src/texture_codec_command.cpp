@@ -218,6 +218,9 @@ int runTextureEncodeCommand(const std::vector<std::string>& args) {
              a.inputs[0] + " is " + std::to_string(sources[0].width) + " x " +
              std::to_string(sources[0].height) + ": the maps must be one size");
     }
+    if (*a.codec == tex::MapCodec::YCbCr420 && sources[0].channels > 3)
+      std::fprintf(stderr, "tessera: warning: %s: ycbcr420 keeps R, G, B; its alpha is dropped\n",
+                   a.inputs[0].c_str());
     tex::writeEncodedMap(a.outputs[0], tex::encodeMaps(*a.codec, a.params, sources));
     if (a.report) {
       const nlohmann::json j = report(a, sources);
