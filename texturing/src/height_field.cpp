@@ -180,4 +180,9 @@ void HeightField::gradient(float u, float v, float& dhdu, float& dhdv) const {
   dhdv = static_cast<float>((at(x, y + 0.5) - at(x, y - 0.5)) * height_);
 }
 
+double HeightField::bilinearHeight(double x, double y) const {
+  if (levels_.empty() || !std::isfinite(x) || !std::isfinite(y)) return 0.0;
+  return bilinearAt(levels_[0].heights.data(), width_, height_, wrapU_, wrapV_, x, y);
+}
+
 }  // namespace tessera::tex

@@ -6,10 +6,14 @@
 //
 // Everything runs in level-0 texel units along u and v and in height (1 - depth) vertically,
 // in double precision, so that cell boundaries of large fields are crossed exactly enough.
+// The traversals are templates over the surface they read: one HeightField, or a blend of
+// several by per-point weights (height_blend.h); for one field they are the plain texel reads.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
+#include "tessera/texturing/height_blend.h"
 #include "tessera/texturing/height_field.h"
 
 namespace tessera::tex {
@@ -60,6 +64,45 @@ int cellOf(double q, int level, int size) {
   return texelIndex >> level;
 }
 
+// One field: a cell's maximum is its max-MIP texel, a column its level-0 texel.
+struct FieldSurface {
+  const HeightField& field;
+  const HeightField& grid() const { return field; }
+  int fetchCost() const { return 1; }
+  float cellMax(int level, int x, int y) const { return field.texel(level, x, y); }
+  float column(int x, int y, double, double) const { return field.texel(0, x, y); }
+};
+
+// A blend (height_blend.h): a cell's bound is the largest of the layers' max-MIP texels (1 for
+// a layer without a field), a column the weighted sum at its centre; (px, py) is the unwrapped
+// texel position the column was found at.
+struct BlendSurface {
+  const HeightBlend& blend;
+  const HeightField& first;  // the grid every field shares
+  int fields;                // how many layers have a field
+  const HeightField& grid() const { return first; }
+  int fetchCost() const { return fields; }
+  float cellMax(int level, int x, int y) const {
+    float m = 0.0f;
+    for (int i = 0; i < blend.count; ++i) {
+      const HeightField* f = blend.fields[static_cast<std::size_t>(i)];
+      m = std::max(m, f ? f->texel(level, x, y) : 1.0f);
+    }
+    return m;
+  }
+  float column(int x, int y, double px, double py) const {
+    std::array<float, kMaxHeightLayers> w{};
+    blend.weights->weights((std::floor(px) + 0.5) / first.width(),
+                           (std::floor(py) + 0.5) / first.height(), w.data());
+    float h = 0.0f;
+    for (int i = 0; i < blend.count; ++i) {
+      const HeightField* f = blend.fields[static_cast<std::size_t>(i)];
+      h += w[static_cast<std::size_t>(i)] * (f ? f->texel(0, x, y) : 1.0f);
+    }
+    return std::clamp(h, 0.0f, 1.0f);
+  }
+};
+
 // The distance along t from q to the boundary of level-`level` cell `c` the ray leaves through,
 // and whether that boundary is also one of the parent cell's (the traversal then ascends).
 struct AxisExit {
@@ -97,11 +140,14 @@ HeightHit finish(const HeightField& field, const TexelRay& ray, double t, Height
 
 // The level-0 height at the ray's point t (nudged by epsilon), or false past a Clamp or Black
 // edge.
-bool sampleHeight(const HeightField& field, const TraceSetup& s, double t, float& h) {
-  const Folded fx = fold(s.ray.x(t + s.epsilon), s.ray.dx, field.width(), field.wrapU());
-  const Folded fy = fold(s.ray.y(t + s.epsilon), s.ray.dy, field.height(), field.wrapV());
+template <class Surface>
+bool sampleHeight(const Surface& surface, const TraceSetup& s, double t, float& h) {
+  const HeightField& field = surface.grid();
+  const double px = s.ray.x(t + s.epsilon), py = s.ray.y(t + s.epsilon);
+  const Folded fx = fold(px, s.ray.dx, field.width(), field.wrapU());
+  const Folded fy = fold(py, s.ray.dy, field.height(), field.wrapV());
   if (!fx.inside || !fy.inside) return false;
-  h = field.texel(0, cellOf(fx.q, 0, field.width()), cellOf(fy.q, 0, field.height()));
+  h = surface.column(cellOf(fx.q, 0, field.width()), cellOf(fy.q, 0, field.height()), px, py);
   return true;
 }
 
@@ -112,7 +158,9 @@ bool below(const TraceSetup& s, double z, float h) {
 // Linear search from t = 0 in steps over which the ray changes height by 1 / steps, then
 // `refine` binary (or secant) iterations between the last sample above the surface and the
 // first below; the hit is reported at the bracket's lower end (a point inside the field).
-HeightHit linearTrace(const HeightField& field, const TraceSetup& s, const HeightTraceOptions& o) {
+template <class Surface>
+HeightHit linearTrace(const Surface& surface, const TraceSetup& s, const HeightTraceOptions& o) {
+  const HeightField& field = surface.grid();
   const int steps = std::max(o.steps, 1);
   const double dt = 1.0 / (steps * std::abs(s.ray.dz));
   int fetches = 0;
@@ -120,10 +168,10 @@ HeightHit linearTrace(const HeightField& field, const TraceSetup& s, const Heigh
   for (int i = 0; i <= kMaxSteps; ++i) {
     const double t = std::min(i * dt, s.tEnd);
     float h = 0;
-    if (!sampleHeight(field, s, t, h)) {
+    if (!sampleHeight(surface, s, t, h)) {
       return finish(field, s.ray, t, HeightOutcome::SideExit, fetches);
     }
-    ++fetches;
+    fetches += surface.fetchCost();
     const double f = s.ray.z(t) - h;
     if (below(s, s.ray.z(t), h) || (!s.strict && t >= s.tEnd)) {
       if (i == 0 || s.strict) return finish(field, s.ray, t, HeightOutcome::Hit, fetches);
@@ -134,8 +182,8 @@ HeightHit linearTrace(const HeightField& field, const TraceSetup& s, const Heigh
           m = std::clamp(a + (b - a) * fa / (fa - fb), a, b);
         }
         float hm = 0;
-        if (!sampleHeight(field, s, m, hm)) break;
-        ++fetches;
+        if (!sampleHeight(surface, s, m, hm)) break;
+        fetches += surface.fetchCost();
         const double fm = s.ray.z(m) - hm;
         if (below(s, s.ray.z(m), hm)) {
           b = m;
@@ -159,22 +207,25 @@ HeightHit linearTrace(const HeightField& field, const TraceSetup& s, const Heigh
 // cell's exit (and go up a level if that exit is also the parent cell's boundary), otherwise
 // move down to where the ray reaches the maximum and descend a level. At level 0 the
 // intersection with the column is exact: its wall at entry, or its top.
-HeightHit maxMipTrace(const HeightField& field, const TraceSetup& s) {
+template <class Surface>
+HeightHit maxMipTrace(const Surface& surface, const TraceSetup& s) {
+  const HeightField& field = surface.grid();
   const int top = field.levelCount() - 1;
   const int w = field.width(), hgt = field.height();
   int level = top, fetches = 0;
   double t = 0;
   for (int step = 0; step < kMaxSteps; ++step) {
     const double probe = t + s.epsilon;
-    const Folded fx = fold(s.ray.x(probe), s.ray.dx, w, field.wrapU());
-    const Folded fy = fold(s.ray.y(probe), s.ray.dy, hgt, field.wrapV());
+    const double px = s.ray.x(probe), py = s.ray.y(probe);
+    const Folded fx = fold(px, s.ray.dx, w, field.wrapU());
+    const Folded fy = fold(py, s.ray.dy, hgt, field.wrapV());
     if (!fx.inside || !fy.inside) return finish(field, s.ray, t, HeightOutcome::SideExit, fetches);
     const int cx = cellOf(fx.q, level, w), cy = cellOf(fy.q, level, hgt);
     const AxisExit ex = axisExit(fx, cx, level, w), ey = axisExit(fy, cy, level, hgt);
     const bool exitX = ex.dt <= ey.dt;
     const double tOut = std::min(std::max(probe + std::min(ex.dt, ey.dt), t), s.tEnd);
-    const float h = field.texel(level, cx, cy);
-    ++fetches;
+    const float h = level == 0 ? surface.column(cx, cy, px, py) : surface.cellMax(level, cx, cy);
+    fetches += surface.fetchCost();
     const double zIn = s.ray.z(t);
     const double zOut = (!s.strict && tOut >= s.tEnd) ? 0.0 : s.ray.z(tOut);
     if (!below(s, std::min(zIn, zOut), h)) {
@@ -195,9 +246,10 @@ HeightHit maxMipTrace(const HeightField& field, const TraceSetup& s) {
   return finish(field, s.ray, t, HeightOutcome::Miss, fetches);
 }
 
-HeightHit trace(const HeightField& field, const TraceSetup& s, const HeightTraceOptions& o) {
-  if (o.method == HeightTraceMethod::MaxMip) return maxMipTrace(field, s);
-  return linearTrace(field, s, o);
+template <class Surface>
+HeightHit trace(const Surface& surface, const TraceSetup& s, const HeightTraceOptions& o) {
+  if (o.method == HeightTraceMethod::MaxMip) return maxMipTrace(surface, s);
+  return linearTrace(surface, s, o);
 }
 
 bool finiteRay(const HeightRay& r) {
@@ -216,27 +268,28 @@ TraceSetup setup(const HeightField& field, const HeightRay& r, bool strict) {
   return s;
 }
 
-}  // namespace
-
-HeightHit traceHeightField(const HeightField& field, const HeightRay& ray,
-                           const HeightTraceOptions& options) {
+template <class Surface>
+HeightHit traceSurface(const Surface& surface, const HeightRay& ray,
+                       const HeightTraceOptions& options) {
+  const HeightField& field = surface.grid();
   HeightHit none;
   if (field.levelCount() == 0 || !finiteRay(ray)) return none;
   const TraceSetup s = setup(field, ray, false);
   if (ray.ddepth <= 0) {
     // Not going into the field: a hit only if it starts inside.
     float h = 0;
-    if (sampleHeight(field, s, 0, h) && below(s, s.ray.z0, h)) {
-      return finish(field, s.ray, 0, HeightOutcome::Hit, 1);
+    if (sampleHeight(surface, s, 0, h) && below(s, s.ray.z0, h)) {
+      return finish(field, s.ray, 0, HeightOutcome::Hit, surface.fetchCost());
     }
     return none;
   }
-  return trace(field, s, options);
+  return trace(surface, s, options);
 }
 
-HeightShadow heightFieldShadow(const HeightField& field, double u, double v, double depth,
-                               double du, double dv, double ddepth,
-                               const HeightTraceOptions& options) {
+template <class Surface>
+HeightShadow surfaceShadow(const Surface& surface, double u, double v, double depth, double du,
+                           double dv, double ddepth, const HeightTraceOptions& options) {
+  const HeightField& field = surface.grid();
   HeightShadow result;
   HeightRay ray{u, v, depth, du, dv, ddepth};
   if (field.levelCount() == 0 || !finiteRay(ray)) return result;
@@ -250,10 +303,98 @@ HeightShadow heightFieldShadow(const HeightField& field, double u, double v, dou
   ray.u += du * nudge;
   ray.v += dv * nudge;
   ray.depth = std::clamp(ray.depth + ddepth * nudge, 0.0, 1.0);
-  const HeightHit hit = trace(field, setup(field, ray, true), options);
+  const HeightHit hit = trace(surface, setup(field, ray, true), options);
   result.shadowed = hit.outcome == HeightOutcome::Hit;
   result.fetches = hit.fetches;
   return result;
+}
+
+int fieldsOf(const HeightBlend& blend) {
+  int n = 0;
+  for (int i = 0; i < blend.count; ++i) n += blend.fields[static_cast<std::size_t>(i)] ? 1 : 0;
+  return n;
+}
+
+const HeightField* firstField(const HeightBlend& blend) {
+  for (int i = 0; i < blend.count; ++i)
+    if (const HeightField* f = blend.fields[static_cast<std::size_t>(i)]) return f;
+  return nullptr;
+}
+
+}  // namespace
+
+HeightHit traceHeightField(const HeightField& field, const HeightRay& ray,
+                           const HeightTraceOptions& options) {
+  return traceSurface(FieldSurface{field}, ray, options);
+}
+
+HeightShadow heightFieldShadow(const HeightField& field, double u, double v, double depth,
+                               double du, double dv, double ddepth,
+                               const HeightTraceOptions& options) {
+  return surfaceShadow(FieldSurface{field}, u, v, depth, du, dv, ddepth, options);
+}
+
+bool validHeightBlend(const HeightBlend& blend) {
+  if (blend.count < 1 || blend.count > kMaxHeightLayers || blend.weights == nullptr) return false;
+  const HeightField* first = firstField(blend);
+  if (first == nullptr || first->levelCount() == 0) return false;
+  for (int i = 0; i < blend.count; ++i) {
+    const HeightField* f = blend.fields[static_cast<std::size_t>(i)];
+    if (f && (f->width() != first->width() || f->height() != first->height() ||
+              f->wrapU() != first->wrapU() || f->wrapV() != first->wrapV()))
+      return false;
+  }
+  return true;
+}
+
+HeightHit traceBlendedHeightField(const HeightBlend& blend, const HeightRay& ray,
+                                  const HeightTraceOptions& options) {
+  if (!validHeightBlend(blend)) return {};
+  return traceSurface(BlendSurface{blend, *firstField(blend), fieldsOf(blend)}, ray, options);
+}
+
+HeightShadow blendedHeightFieldShadow(const HeightBlend& blend, double u, double v, double depth,
+                                      double du, double dv, double ddepth,
+                                      const HeightTraceOptions& options) {
+  if (!validHeightBlend(blend)) return {};
+  return surfaceShadow(BlendSurface{blend, *firstField(blend), fieldsOf(blend)}, u, v, depth, du,
+                       dv, ddepth, options);
+}
+
+float blendedHeightAt(const HeightBlend& blend, double u, double v) {
+  if (!validHeightBlend(blend) || !std::isfinite(u) || !std::isfinite(v)) return 0.0f;
+  const HeightField& grid = *firstField(blend);
+  const double px = u * grid.width(), py = v * grid.height();
+  const Folded fx = fold(px, 0, grid.width(), grid.wrapU());
+  const Folded fy = fold(py, 0, grid.height(), grid.wrapV());
+  // Past a Clamp edge the edge column, past a Black edge 0 (as HeightField::heightAt).
+  if ((!fx.inside && grid.wrapU() == WrapMode::Black) ||
+      (!fy.inside && grid.wrapV() == WrapMode::Black))
+    return 0.0f;
+  const BlendSurface surface{blend, grid, fieldsOf(blend)};
+  return surface.column(cellOf(fx.q, 0, grid.width()), cellOf(fy.q, 0, grid.height()), px, py);
+}
+
+void blendedGradient(const HeightBlend& blend, double u, double v, float& dhdu, float& dhdv) {
+  dhdu = 0.0f;
+  dhdv = 0.0f;
+  if (!validHeightBlend(blend) || !std::isfinite(u) || !std::isfinite(v)) return;
+  const HeightField& grid = *firstField(blend);
+  const double x = u * grid.width(), y = v * grid.height();
+  const auto at = [&](double px, double py) {  // in texels
+    std::array<float, kMaxHeightLayers> w{};
+    blend.weights->weights(px / grid.width(), py / grid.height(), w.data());
+    double h = 0.0;
+    for (int i = 0; i < blend.count; ++i) {
+      const HeightField* f = blend.fields[static_cast<std::size_t>(i)];
+      h += static_cast<double>(w[static_cast<std::size_t>(i)]) *
+           (f ? f->bilinearHeight(px, py) : 1.0);
+    }
+    return h;
+  };
+  // Central differences one texel apart, per unit of (u, v), as HeightField::gradient.
+  dhdu = static_cast<float>((at(x + 0.5, y) - at(x - 0.5, y)) * grid.width());
+  dhdv = static_cast<float>((at(x, y + 0.5) - at(x, y - 0.5)) * grid.height());
 }
 
 }  // namespace tessera::tex

@@ -31,6 +31,8 @@ tessera_add_test(texturing_stochastic_ewa_test LABELS filtering unit convergence
 target_include_directories(texturing_stochastic_ewa_test PRIVATE ${_tex_src})
 tessera_add_test(texturing_height_field_test LABELS unit parallax
   SOURCES height_field_test.cpp LIBS tessera::texturing)
+tessera_add_test(texturing_height_blend_test LABELS unit parallax
+  SOURCES height_blend_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_compare_tool_test LABELS filtering
   SOURCES compare_tool_test.cpp
   LIBS tessera_texture_compare OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)

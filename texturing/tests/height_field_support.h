@@ -80,20 +80,23 @@ inline float heightAtTexel(const HeightField& f, double x, double y) {
   return f.texel(0, index(x, f.width(), f.wrapU()), index(y, f.height(), f.wrapV()));
 }
 
-// The reference first intersection: the ray sampled every 1/64 texel laterally (and every
+// The reference first intersection with the piecewise-constant surface `height`(x, y) (texel
+// coordinates, unwrapped) of a w x h grid: the ray sampled every 1/64 texel laterally (and every
 // 1/4096 of the depth range), then 60 bisections of the first bracket. Returns the ray
 // parameter t of the hit, or -1 if none before `tMax` (shadow rays: strictly below, stopping
 // at the top). `step` receives the sampling interval in t.
-inline double referenceHit(const HeightField& f, const HeightRay& r, bool strict, double& step) {
-  const double dx = r.du * f.width(), dy = r.dv * f.height(), dz = -r.ddepth;
+template <class Height>
+double referenceHitOf(const Height& height, int w, int h, const HeightRay& r, bool strict,
+                      double& step) {
+  const double dx = r.du * w, dy = r.dv * h, dz = -r.ddepth;
   const double z0 = 1.0 - r.depth;
   const double tEnd = dz < 0 ? z0 / -dz : (1.0 - z0) / dz;
   const double lateral = std::max(std::abs(dx), std::abs(dy));
   step = std::min(lateral > 0 ? 1.0 / 64.0 / lateral : tEnd, 1.0 / 4096.0 / std::abs(dz));
   const auto inside = [&](double t) {
-    const double h = heightAtTexel(f, r.u * f.width() + t * dx, r.v * f.height() + t * dy);
+    const double hh = height(r.u * w + t * dx, r.v * h + t * dy);
     const double z = z0 + t * dz;
-    return strict ? z < h : z <= h;
+    return strict ? z < hh : z <= hh;
   };
   double prev = 0;
   for (double t = 0;; t += step) {
@@ -112,15 +115,27 @@ inline double referenceHit(const HeightField& f, const HeightRay& r, bool strict
   }
 }
 
+// referenceHitOf on one field.
+inline double referenceHit(const HeightField& f, const HeightRay& r, bool strict, double& step) {
+  return referenceHitOf([&](double x, double y) { return heightAtTexel(f, x, y); }, f.width(),
+                        f.height(), r, strict, step);
+}
+
 // Whether the ray's point at t + 1e-7 texel lies in the field (strictly below the surface for
 // `strict`): a reported hit must be a genuine point of the surface.
-inline bool insideAt(const HeightField& f, const HeightRay& r, double t, bool strict) {
-  const double dx = r.du * f.width(), dy = r.dv * f.height();
+template <class Height>
+bool insideAtOf(const Height& height, int w, int h, const HeightRay& r, double t, bool strict) {
+  const double dx = r.du * w, dy = r.dv * h;
   const double lateral = std::max(std::abs(dx), std::abs(dy));
   const double tn = t + (lateral > 0 ? 1e-7 / lateral : 0.0);
-  const double h = heightAtTexel(f, r.u * f.width() + tn * dx, r.v * f.height() + tn * dy);
+  const double hh = height(r.u * w + tn * dx, r.v * h + tn * dy);
   const double z = 1.0 - r.depth - t * r.ddepth;
-  return strict ? z < h : z <= h + 1e-12;
+  return strict ? z < hh : z <= hh + 1e-12;
+}
+
+inline bool insideAt(const HeightField& f, const HeightRay& r, double t, bool strict) {
+  return insideAtOf([&](double x, double y) { return heightAtTexel(f, x, y); }, f.width(),
+                    f.height(), r, t, strict);
 }
 
 }  // namespace tessera::tex::testing

@@ -80,6 +80,10 @@ class HeightField {
   // The gradient (dh/du, dh/dv) of the bilinearly interpolated height at (u, v), by central
   // differences one texel apart: the smooth normal a renderer shades a parallax hit with.
   void gradient(float u, float v, float& dhdu, float& dhdv) const;
+  // The bilinearly interpolated height at texel coordinates (x, y) = (u width, v height)
+  // (texel centres at half-integers), with the wrap modes (Black: 0 outside); what gradient()
+  // differentiates. 0 for non-finite (x, y).
+  double bilinearHeight(double x, double y) const;
 
  private:
   struct Level {
