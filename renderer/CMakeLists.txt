@@ -19,6 +19,7 @@ add_library(tessera_renderer STATIC
   src/render/path_integrator.cpp
   src/render/pixel_rect.cpp
   src/render/render_job.cpp
+  src/render/layer_heights.cpp
   src/render/parallax.cpp
   src/render/shading.cpp
   src/render/surface_hit.cpp

@@ -6,7 +6,8 @@ tessera_add_test(renderer_unit_test LABELS unit
     scene_kinds_test.cpp
     sampler_test.cpp
   LIBS tessera_test_support)
-tessera_add_test(parallax_render_test LABELS unit parallax SOURCES parallax_test.cpp
+tessera_add_test(parallax_render_test LABELS unit parallax
+  SOURCES parallax_test.cpp layered_parallax_test.cpp
   LIBS tessera_test_support)
 tessera_add_test(differentials_test LABELS filtering unit SOURCES differentials_test.cpp
   LIBS tessera_test_support)

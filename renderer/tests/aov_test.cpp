@@ -110,8 +110,9 @@ TEST(TextureSlots, OrderIsBaseRoughnessMetallicSpecularMapsThenTheMaskChain) {
   forEachTexture(m, [&](const TextureRef& r) { order += r.present() ? r.name : "-"; });
   // Per layer: base, roughness, metallic, specular, normal, bump, specular tint, transmission
   // (glTF only), clear coat, clear-coat roughness, then the mask chain; then the material's
-  // alpha (absent here), emission, occlusion and parallax textures.
-  EXPECT_EQ(order, "----------abcdefi-jkgh-abc");
+  // alpha (absent here), emission, occlusion and parallax textures, then the layers' own
+  // parallax heights (none here).
+  EXPECT_EQ(order, "----------abcdefi-jkgh-abc--");
   EXPECT_TRUE(m.usesTextures);
   EXPECT_TRUE(m.usesCurvature);  // the cavity mask, second in the chain
 }

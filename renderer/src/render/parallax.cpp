@@ -29,23 +29,27 @@ tex::HeightTraceOptions options(const ParallaxInput& input) {
   return {input.method, input.steps, 8};
 }
 
-}  // namespace
-
-bool traceParallax(const ParallaxInput& input, const ParallaxFrame& frame, const glm::vec2& uv,
-                   const glm::vec3& wo, ParallaxResult& out) {
-  if (!input.field) return false;
+// The view trace through whichever surface `trace` and `gradient` read.
+template <class Trace, class Gradient>
+bool traceWith(const ParallaxInput& input, const ParallaxFrame& frame, const glm::vec2& uv,
+               const glm::vec3& wo, ParallaxResult& out, const Trace& trace,
+               const Gradient& gradient) {
   tex::HeightRay ray;
   ray.u = uv.x;
   ray.v = uv.y;
   ray.depth = 0;
   if (!textureDirection(frame, -wo, ray) || !(ray.ddepth > 0)) return false;
-  const tex::HeightHit hit = tex::traceHeightField(*input.field, ray, options(input));
+  const tex::HeightHit hit = trace(ray, options(input));
   if (hit.outcome == tex::HeightOutcome::Miss) return false;
-  out.point = {&input, frame, hit.u, hit.v, hit.depth};
+  out.point.input = &input;
+  out.point.frame = frame;
+  out.point.u = hit.u;
+  out.point.v = hit.v;
+  out.point.depth = hit.depth;
   out.offset = glm::vec2(static_cast<float>(hit.u - ray.u), static_cast<float>(hit.v - ray.v));
   // The surface is hit + (h - 1) depth normal: its normal is a bump map of strength `depth`.
   float dhdu = 0, dhdv = 0;
-  input.field->gradient(static_cast<float>(hit.u), static_cast<float>(hit.v), dhdu, dhdv);
+  gradient(static_cast<float>(hit.u), static_cast<float>(hit.v), dhdu, dhdv);
   const glm::vec3 n =
       mat::bumpNormal(frame.normal, frame.dpdu, frame.dpdv, dhdu, dhdv, frame.depth);
   const bool finite = std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z);
@@ -53,8 +57,53 @@ bool traceParallax(const ParallaxInput& input, const ParallaxFrame& frame, const
   return true;
 }
 
+// The top of the tallest column touching (u, v) of a surface read by `height`.
+template <class Height>
+float columnTop(const tex::HeightField& grid, double u, double v, const Height& height) {
+  const float eu = 0.25f / grid.width(), ev = 0.25f / grid.height();
+  const auto fu = static_cast<float>(u), fv = static_cast<float>(v);
+  return std::max(std::max(height(fu - eu, fv - ev), height(fu + eu, fv - ev)),
+                  std::max(height(fu - eu, fv + ev), height(fu + eu, fv + ev)));
+}
+
+const tex::HeightField* blendGrid(const tex::HeightBlend& blend) {
+  for (int i = 0; i < blend.count; ++i)
+    if (blend.fields[static_cast<std::size_t>(i)]) return blend.fields[static_cast<std::size_t>(i)];
+  return nullptr;
+}
+
+}  // namespace
+
+bool traceParallax(const ParallaxInput& input, const ParallaxFrame& frame, const glm::vec2& uv,
+                   const glm::vec3& wo, ParallaxResult& out) {
+  if (!input.field) return false;
+  const tex::HeightField& field = *input.field;
+  return traceWith(
+      input, frame, uv, wo, out,
+      [&](const tex::HeightRay& ray, const tex::HeightTraceOptions& o) {
+        return tex::traceHeightField(field, ray, o);
+      },
+      [&](float u, float v, float& dhdu, float& dhdv) { field.gradient(u, v, dhdu, dhdv); });
+}
+
+bool traceLayeredParallax(const ParallaxInput& input, const LayerHeights& heights,
+                          const ParallaxFrame& frame, const glm::vec2& uv, const glm::vec3& wo,
+                          ParallaxResult& out) {
+  const tex::HeightBlend blend = heights.blend();
+  if (!tex::validHeightBlend(blend)) return false;
+  out.point.heights = heights;
+  return traceWith(
+      input, frame, uv, wo, out,
+      [&](const tex::HeightRay& ray, const tex::HeightTraceOptions& o) {
+        return tex::traceBlendedHeightField(blend, ray, o);
+      },
+      [&](float u, float v, float& dhdu, float& dhdv) {
+        tex::blendedGradient(blend, u, v, dhdu, dhdv);
+      });
+}
+
 bool parallaxShadowed(const ParallaxPoint& point, const glm::vec3& wi) {
-  if (point.input == nullptr || !point.input->field) return false;
+  if (point.input == nullptr) return false;
   tex::HeightRay ray;
   if (!textureDirection(point.frame, wi, ray)) return false;
   // The shadow ray leaves from the top of the tallest column touching the hit (a view ray may
@@ -62,15 +111,26 @@ bool parallaxShadowed(const ParallaxPoint& point, const glm::vec3& wi) {
   // kParallaxShadowLift: without the lift each step up of the piecewise-constant field towards
   // a grazing light (8-bit quantisation, small bumps) would cast a sliver of shadow that the
   // smooth surface does not have. Occluders higher than that (a brick over its mortar) shadow.
+  const auto lifted = [&](float top) {
+    const double depth = std::min(point.depth, 1.0 - static_cast<double>(top));
+    return std::max(0.0, depth - kParallaxShadowLift);
+  };
+  if (point.heights.material != nullptr) {
+    const tex::HeightBlend blend = point.heights.blend();
+    const tex::HeightField* grid = blendGrid(blend);
+    if (grid == nullptr || !tex::validHeightBlend(blend)) return false;
+    const float top = columnTop(*grid, point.u, point.v, [&](float u, float v) {
+      return tex::blendedHeightAt(blend, u, v);
+    });
+    return tex::blendedHeightFieldShadow(blend, point.u, point.v, lifted(top), ray.du, ray.dv,
+                                         ray.ddepth, options(*point.input))
+        .shadowed;
+  }
+  if (!point.input->field) return false;
   const tex::HeightField& field = *point.input->field;
-  const float eu = 0.25f / field.width(), ev = 0.25f / field.height();
-  const auto u = static_cast<float>(point.u), v = static_cast<float>(point.v);
   const float top =
-      std::max(std::max(field.heightAt(u - eu, v - ev), field.heightAt(u + eu, v - ev)),
-               std::max(field.heightAt(u - eu, v + ev), field.heightAt(u + eu, v + ev)));
-  const double depth = std::min(point.depth, 1.0 - static_cast<double>(top));
-  const double lifted = std::max(0.0, depth - kParallaxShadowLift);
-  return tex::heightFieldShadow(field, point.u, point.v, lifted, ray.du, ray.dv, ray.ddepth,
+      columnTop(field, point.u, point.v, [&](float u, float v) { return field.heightAt(u, v); });
+  return tex::heightFieldShadow(field, point.u, point.v, lifted(top), ray.du, ray.dv, ray.ddepth,
                                 options(*point.input))
       .shadowed;
 }

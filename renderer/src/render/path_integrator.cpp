@@ -138,6 +138,12 @@ void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& 
   const Material& m = scene_.materials[hit.material];
   tex::Footprint set0, set1;  // the footprints of both UV sets
   if (m.usesTextures) footprintsAt(hit.uv, hit.uv1, sd, set0, set1);
+  if (s.parallax.input != nullptr) {  // at a parallax-mapped surface's offset point
+    set0.u += s.parallax.uvOffsets[0].x;
+    set0.v += s.parallax.uvOffsets[0].y;
+    set1.u += s.parallax.uvOffsets[1].x;
+    set1.v += s.parallax.uvOffsets[1].y;
+  }
   // The baked occlusion map, read only here: it does not darken the beauty.
   result.setAov(Aov::Occlusion, occlusionAt(scene_, m.occlusion, set0, set1));
   // Level-of-detail AOVs: the material's first texture (scene/material.h, forEachTexture order).
@@ -274,7 +280,6 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
     return false;
   }
   const glm::vec3 wo = -ray.direction;
-  if (hit.emitter >= 0) addEmission(path, hit, wo, result);
   const Material& material = scene_.materials[hit.material];
   // Two-sided shading: flip both normals towards the viewer -- except for transmissive
   // materials, whose frame keeps the outward orientation so that wo.z < 0 means "inside".
@@ -288,7 +293,10 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
       material.usesTextures && surfaceDifferentials(ray, path.rd, path.followRay, hit, sd);
   const ShadedSurface shaded =
       shade(material, hit, nsFacing, ng, haveDifferentials ? &sd : nullptr, sampler, result.rays,
-            material.parallax.field ? wo : glm::vec3(0.0f));
+            material.parallax.active() ? wo : glm::vec3(0.0f));
+  // After shading, which finds a parallax-mapped surface's offset point, where its emission
+  // texture is read (the sum is the same either side of shading: it adds nothing to radiance).
+  if (hit.emitter >= 0) addEmission(path, hit, wo, &shaded.parallax, result);
   const Frame frame = Frame::fromNormal(shaded.normal);
   const glm::vec3 woLocal = frame.toLocal(wo);
   if (path.depth == 0) recordFirstHit(hit, shaded, ray, haveDifferentials ? &sd : nullptr, result);
@@ -340,8 +348,12 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
 }
 
 void PathIntegrator::addEmission(const PathState& path, const SurfaceHit& hit, const glm::vec3& wo,
-                                 PathResult& result) const {
-  const glm::vec3 le = lights_.areaRadiance(hit.emitter, hit.geometricNormal, wo, hit.barycentrics);
+                                 const ParallaxPoint* parallax, PathResult& result) const {
+  // A parallax-mapped emitter's texture is read at the offset point (light samples, which have
+  // no view ray through the field, read the sampled point).
+  const glm::vec2 b = parallax && parallax->input ? hit.barycentrics + parallax->barycentricOffset
+                                                  : hit.barycentrics;
+  const glm::vec3 le = lights_.areaRadiance(hit.emitter, hit.geometricNormal, wo, b);
   const float w =
       path.specular
           ? 1.0f
@@ -368,7 +380,7 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
                                     const LightSample* light, PathSampler& sampler,
                                     PathResult& result, ShadowQuery& shadow) const {
   const glm::vec3 wo = -path.ray.direction;
-  if (hit.emitter >= 0) addEmission(path, hit, wo, result);
+  if (hit.emitter >= 0) addEmission(path, hit, wo, nullptr, result);
   // Two-sided shading (never transmissive): the shading normal flipped towards the viewer.
   const bool front = glm::dot(hit.geometricNormal, wo) >= 0.0f;
   const glm::vec3 normal = front ? hit.shadingNormal : -hit.shadingNormal;

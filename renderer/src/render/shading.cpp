@@ -59,7 +59,11 @@ class SurfaceShader {
       out.masks[0] = 1.0f;
       return out;
     }
-    if (m.parallax.field) parallax(m.parallax, out);
+    if (m.parallax.layered) {
+      layeredParallax(m, out);
+    } else if (m.parallax.field) {
+      parallax(m.parallax, out);
+    }
     if (m.layers.size() == 1) {  // a single surface: nothing to blend
       out.bsdf = parameters(m.layers[0], true);
       out.bsdf.energyCompensation = m.energyCompensation;
@@ -73,14 +77,18 @@ class SurfaceShader {
     std::array<mat::MaterialLayer, mat::kMaxLayers> layers;
     const int n = static_cast<int>(m.layers.size());
     const MaskHit maskHit = this->maskHit();
-    MaskReadings readings;
+    MaskReadings& readings = readings_;
     for (int i = 0; i < n; ++i) {
       // mat::blendLayers wants the top layer first; the scene lists them bottom to top.
       mat::MaterialLayer& l = layers[n - 1 - i];
       l.bsdf = parameters(m.layers[i], !layered);
       l.bsdf.energyCompensation = m.energyCompensation;
       l.normal = shadingNormal(m.layers[i]);
-      l.mask = i == 0 ? 1.0f : maskValue(m.layers[i].mask, maskHit, readings);
+      // With per-layer parallax the texture masks read the offset point and the geometric ones
+      // their values at the hit, as the traced blend did.
+      l.mask = i == 0               ? 1.0f
+               : m.parallax.layered ? heights_.mask(i, footprint_, footprint1_, readings)
+                                    : maskValue(m.layers[i].mask, maskHit, readings);
       out.masks[i] = l.mask;
     }
     out.ambientOcclusion = readings.ambientOcclusion;
@@ -96,26 +104,84 @@ class SurfaceShader {
 
  private:
   // Parallax occlusion mapping: the view ray traced through the height field moves the
-  // footprint of the parallax texture's UV set to the offset point (its derivatives carried
-  // along unchanged), so that every lookup of the material reads there, and the height field's
-  // normal becomes the base of every layer's normal and bump maps.
+  // footprints of both UV sets to the offset point (their derivatives carried along unchanged),
+  // so that every lookup of the material reads there, and the height field's normal becomes the
+  // base of every layer's normal and bump maps.
   void parallax(const ParallaxInput& p, ShadedSurface& out) {
     const TextureRef& r = p.texture;
     if (!tri_.hasUvs(r.uvSet)) return;
+    ParallaxResult result;
+    if (!traceParallax(p, parallaxFrame(p), parallaxUv(r), ctx_.wo, result)) return;
+    moveTo(r, result, out);
+  }
+
+  // Per-layer parallax: the blend of the layers' heights by their over weights. The geometric
+  // masks are evaluated here once, at the hit (their AO rays draw their random numbers now).
+  void layeredParallax(const Material& m, ShadedSurface& out) {
+    heights_.material = &m;
+    heights_.scene = &ctx_.scene;
+    heights_.set0 = footprint_;
+    heights_.set1 = footprint1_;
+    heights_.fileOcclusion = fileOcclusion();
+    heights_.cacheGeometricMasks(maskHit(), readings_);
+    const TextureRef& r = m.parallax.texture;
+    if (!tri_.hasUvs(r.uvSet)) return;
+    const glm::vec2 uv = parallaxUv(r);
+    heights_.origin = glm::dvec2(uv);
+    heights_.map = offsetMap(r);
+    ParallaxResult result;
+    if (!traceLayeredParallax(m.parallax, heights_, parallaxFrame(m.parallax), uv, ctx_.wo, result))
+      return;
+    moveTo(r, result, out);
+  }
+
+  ParallaxFrame parallaxFrame(const ParallaxInput& p) const {
     ParallaxFrame frame;
-    surfaceTangents(r, frame.dpdu, frame.dpdv);
+    surfaceTangents(p.texture, frame.dpdu, frame.dpdv);
     frame.normal = ctx_.normal;
     frame.depth = p.depth;
+    return frame;
+  }
+
+  glm::vec2 parallaxUv(const TextureRef& r) const {
     const tex::Footprint at = r.footprint(footprint_, footprint1_);
-    ParallaxResult result;
-    if (!traceParallax(p, frame, {at.u, at.v}, ctx_.wo, result)) return;
-    glm::vec2 offset = result.offset;  // back to the UV set's own coordinates
-    if (!r.transform.identity) offset = glm::inverse(r.transform.linear) * offset;
-    tex::Footprint& fp = r.uvSet == 1 ? footprint1_ : footprint_;
-    fp.u += offset.x;
-    fp.v += offset.y;
+    return {at.u, at.v};
+  }
+
+  // Carries offsets of the parallax texture's UVs to both UV sets and the barycentrics: both
+  // sets are affine in the barycentrics, so an offset of one maps through the hit triangle to
+  // the other (none from or to a degenerate UV triangle, nor to a set the mesh lacks).
+  ParallaxOffsetMap offsetMap(const TextureRef& r) const {
+    ParallaxOffsetMap map;
+    map.uvSet = r.uvSet;
+    map.transformed = !r.transform.identity;
+    if (map.transformed) map.untransform = glm::inverse(r.transform.linear);
+    const auto edges = [&](int set) {
+      const glm::vec2 uv0 = tri_.uv(set, 0);
+      return glm::mat2(tri_.uv(set, 1) - uv0, tri_.uv(set, 2) - uv0);  // columns: d uv / d b
+    };
+    const auto usable = [](const glm::mat2& e) { return std::abs(glm::determinant(e)) > 1e-20f; };
+    const glm::mat2 own = edges(r.uvSet);
+    map.barycentric = usable(own);
+    if (!map.barycentric) return map;
+    map.toBarycentrics = glm::inverse(own);
+    const int otherSet = 1 - r.uvSet;
+    if (tri_.hasUvs(otherSet)) {
+      map.toOther = edges(otherSet);
+      map.other = usable(map.toOther);
+    }
+    return map;
+  }
+
+  void moveTo(const TextureRef& r, const ParallaxResult& result, ShadedSurface& out) {
+    const tex::Footprint before0 = footprint_, before1 = footprint1_;
+    offsetMap(r).apply(result.offset, footprint_, footprint1_, out.parallax.barycentricOffset);
     base_ = result.normal;
+    const glm::vec2 offset = out.parallax.barycentricOffset;
     out.parallax = result.point;
+    out.parallax.barycentricOffset = offset;
+    out.parallax.uvOffsets = {glm::vec2(footprint_.u - before0.u, footprint_.v - before0.v),
+                              glm::vec2(footprint1_.u - before1.u, footprint1_.v - before1.v)};
   }
 
   // The texture's filtered value at its UV set's footprint, transformed.
@@ -274,6 +340,8 @@ class SurfaceShader {
   const ShadingContext& ctx_;
   HitTriangle tri_;            // the hit triangle's corners in world space
   glm::vec3 base_;             // the normal the maps perturb: shading or height-field normal
+  LayerHeights heights_;       // per-layer parallax: the layers' weights (masks cached)
+  MaskReadings readings_;      // the masks' AO and cavity values, for the AOVs
   tex::Footprint footprint_;   // of UV set 0
   tex::Footprint footprint1_;  // of UV set 1
 };

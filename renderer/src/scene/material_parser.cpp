@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "tessera/core/error.h"
+#include "tessera/renderer/render/layer_heights.h"
 
 namespace tessera {
 
@@ -27,15 +28,17 @@ class MaterialParser : public MaskParseContext {
     if (!std::isfinite(m.emission.x + m.emission.y + m.emission.z))
       o.fail("emission_strength", "emission times emission_strength exceeds the float range");
     m.energyCompensation = o.getBool("energy_compensation", true);
-    textureInputs(o, m);
+    textureInputs(o, m, type == "layered");
     if (type == "emissive") {
-      if (m.parallax.texture.present()) o.fail("parallax", "an emissive material has no surface");
+      if (o.has("parallax")) o.fail("parallax", "an emissive material has no surface");
       m.kind = MaterialKind::Emissive;
       m.layers.emplace_back();
       m.layers[0].baseColor.value = glm::vec3(0.0f);
     } else if (type == "layered") {
       m.kind = MaterialKind::Layered;
       parseLayers(o, m);
+      if (o.has("parallax") && !m.parallax.texture.present() && !m.parallax.layered)
+        o.fail("parallax", "needs a \"texture\" (or a layer with its own \"parallax\")");
     } else {
       m.kind = type == "diffuse" ? MaterialKind::Diffuse : MaterialKind::Principled;
       m.layers.push_back(surface(o, type, false));
@@ -220,8 +223,39 @@ class MaterialParser : public MaskParseContext {
       if (type == "diffuse")
         m.layers.back().mask =
             layer.has("mask") ? parseMask(layer.getObject("mask"), *this) : MaskInput{};
+      if (layer.has("parallax")) layerHeight(o, layer, m);
       layer.finish();
     }
+    if (!m.parallax.layered) return;
+    int geometric = 0;
+    for (std::size_t i = 1; i < m.layers.size(); ++i)
+      geometric += geometricMaskSources(m.layers[i].mask);
+    if (geometric > kMaxCachedMaskSources) {
+      o.fail("layers", "with per-layer parallax at most " + std::to_string(kMaxCachedMaskSources) +
+                           " non-texture mask sources are supported, not " +
+                           std::to_string(geometric));
+    }
+  }
+
+  // A layer's own parallax height: a texture name or {"texture", "channel"}, read in the
+  // material parallax's texture space (its "uv_set" and "transform"), which must be given.
+  void layerHeight(JsonObject& material, JsonObject& layer, Material& m) const {
+    if (!material.has("parallax"))
+      layer.fail("parallax",
+                 "needs the material's \"parallax\" (depth, method, steps, upsample, uv_set)");
+    SurfaceInputs::ParallaxHeight& h = m.layers.back().parallaxHeight;
+    if (layer.raw("parallax").is_string()) {
+      h.texture = textureName(layer, "parallax", layer.requireString("parallax"));
+    } else {
+      JsonObject t = layer.getObject("parallax");
+      h.texture = textureName(t, "texture", t.requireString("texture"));
+      h.channel = channel(t, "channel");
+      t.finish();
+    }
+    h.texture.uvSet = m.parallax.texture.uvSet;
+    h.texture.transform = m.parallax.texture.transform;
+    m.parallax.layered = true;
+    m.usesTextures = true;
   }
 
   // A texture given as a name or as {"texture", "uv_set"} plus the keys `more` reads.
@@ -237,7 +271,7 @@ class MaterialParser : public MaskParseContext {
   }
 
   // The material-wide texture inputs: the emission texture and the baked occlusion map.
-  void textureInputs(JsonObject& o, Material& m) const {
+  void textureInputs(JsonObject& o, Material& m, bool layered) const {
     if (o.has("emission_texture"))
       m.emissionTexture = textureInput(o, "emission_texture", [](JsonObject&) {});
     if (o.has("occlusion")) {
@@ -248,26 +282,31 @@ class MaterialParser : public MaskParseContext {
           t.fail("strength", "must be in [0, 1]");
       });
     }
-    if (o.has("parallax")) parallax(o, m.parallax);
+    if (o.has("parallax")) parallax(o, m.parallax, layered);
     m.usesTextures = m.emissionTexture.present() || m.occlusion.texture.present() ||
                      m.parallax.texture.present();
   }
 
-  // {"texture", "channel", "depth", "method", "steps", "upsample"} (docs/scene-format.md).
-  void parallax(JsonObject& o, ParallaxInput& p) const {
+  // {"texture", "channel", "depth", "method", "steps", "upsample", "uv_set", "transform"}
+  // (docs/scene-format.md); a layered material may leave out the texture when its layers have
+  // their own heights.
+  void parallax(JsonObject& o, ParallaxInput& p, bool layered) const {
     if (!o.raw("parallax").is_object())
       o.fail("parallax", "expected an object {\"texture\", \"depth\", ...}");
-    p.texture = textureInput(o, "parallax", [&](JsonObject& t) {
-      p.channel = channel(t, "channel");
-      p.depth = t.getFloat("depth", 0.02);
-      if (!(p.depth > 0.0f && std::isfinite(p.depth))) t.fail("depth", "must be > 0");
-      const std::string method = t.getChoice("method", "maxmip", {"maxmip", "linear", "relief"});
-      tex::heightTraceMethodFromName(method.c_str(), p.method);
-      p.steps = t.getInt("steps", 32);
-      if (p.steps < 1 || p.steps > 4096) t.fail("steps", "must be in [1, 4096]");
-      p.upsample = t.getInt("upsample", 1);
-      if (p.upsample < 1 || p.upsample > 16) t.fail("upsample", "must be in [1, 16]");
-    });
+    JsonObject t = o.getObject("parallax");
+    if (!layered || t.has("texture"))
+      p.texture = textureName(t, "texture", t.requireString("texture"));
+    parseTextureUv(t, p.texture);
+    p.channel = channel(t, "channel");
+    p.depth = t.getFloat("depth", 0.02);
+    if (!(p.depth > 0.0f && std::isfinite(p.depth))) t.fail("depth", "must be > 0");
+    const std::string method = t.getChoice("method", "maxmip", {"maxmip", "linear", "relief"});
+    tex::heightTraceMethodFromName(method.c_str(), p.method);
+    p.steps = t.getInt("steps", 32);
+    if (p.steps < 1 || p.steps > 4096) t.fail("steps", "must be in [1, 4096]");
+    p.upsample = t.getInt("upsample", 1);
+    if (p.upsample < 1 || p.upsample > 16) t.fail("upsample", "must be in [1, 16]");
+    t.finish();
   }
 
   static void noteUses(const SurfaceInputs& s, Material& m) {

@@ -118,18 +118,19 @@ class Builder {
   }
 
   // The parallax height field of a texture channel, built once for all materials reading it.
-  std::shared_ptr<const tex::HeightField> heightField(const ParallaxInput& p) {
-    auto& field = heightFields_[{p.texture.index, p.channel * 64 + p.upsample}];
+  std::shared_ptr<const tex::HeightField> heightField(const TextureRef& texture, int channel,
+                                                      int upsample) {
+    auto& field = heightFields_[{texture.index, channel * 64 + upsample}];
     if (!field) {
-      const tex::Texture& image = *scene_.textures[p.texture.index].image;
+      const tex::Texture& image = *scene_.textures[texture.index].image;
       // Level 0 as RGBA floats while building (16 bytes a texel), then the upsampled level 0
       // and its pyramid (about 4/3 floats a fine texel, twice while it is being built).
       const std::uint64_t texels = static_cast<std::uint64_t>(image.width()) * image.height();
-      const std::uint64_t fine = texels * static_cast<std::uint64_t>(p.upsample * p.upsample);
+      const std::uint64_t fine = texels * static_cast<std::uint64_t>(upsample * upsample);
       requireMemory(texels * 20 + fine * 12,
-                    "the parallax height field of texture '" + p.texture.name + "'");
+                    "the parallax height field of texture '" + texture.name + "'");
       field = std::make_shared<const tex::HeightField>(
-          tex::HeightField::fromTexture(image, p.channel, p.upsample));
+          tex::HeightField::fromTexture(image, channel, upsample));
     }
     return field;
   }
@@ -137,9 +138,33 @@ class Builder {
   void addMaterial(const Material& declared) {
     Material m = declared;  // a deep copy, masks' multiply chains too: its own texture indices
     forEachTexture(m, [&](TextureRef& r) { resolve(r); });
-    if (m.parallax.texture.index >= 0) m.parallax.field = heightField(m.parallax);
+    if (m.parallax.texture.index >= 0)
+      m.parallax.field = heightField(m.parallax.texture, m.parallax.channel, m.parallax.upsample);
+    if (m.parallax.layered) layerHeights(m);
     materialIndex_[m.name] = static_cast<int>(scene_.materials.size());
     scene_.materials.push_back(std::move(m));
+  }
+
+  // Each layer's parallax height field (its own, else the material's), all on one grid: the
+  // blend is traced texel by texel of it (tex::HeightBlend).
+  void layerHeights(Material& m) {
+    const tex::HeightField* first = nullptr;
+    for (std::size_t i = 0; i < m.layers.size(); ++i) {
+      SurfaceInputs::ParallaxHeight& h = m.layers[i].parallaxHeight;
+      h.field = h.texture.index >= 0 ? heightField(h.texture, h.channel, m.parallax.upsample)
+                                     : m.parallax.field;
+      if (!h.field) continue;
+      if (!first) first = h.field.get();
+      if (h.field->width() != first->width() || h.field->height() != first->height() ||
+          h.field->wrapU() != first->wrapU() || h.field->wrapV() != first->wrapV()) {
+        fail(m.jsonPath + ".layers[" + std::to_string(i) + "].parallax",
+             "every parallax height of a layered material must have the same size and wrap "
+             "modes (here " +
+                 std::to_string(h.field->width()) + " x " + std::to_string(h.field->height()) +
+                 ", the first " + std::to_string(first->width()) + " x " +
+                 std::to_string(first->height()) + ")");
+      }
+    }
   }
 
   // The importer of mesh files' materials, sharing this builder's texture table.

@@ -1,11 +1,15 @@
 // Parallax occlusion mapping at a surface hit (docs/texturing.md, "Parallax"): the world-space
 // frame of the height field's texture space at the hit, the view ray traced through the height
 // field (tex::traceHeightField) to the offset texture coordinates and the height-field normal,
-// and the self-shadow test of a light direction from the offset point.
+// and the self-shadow test of a light direction from the offset point; for one height field or
+// for the blend of a layered material's per-layer heights (render/layer_heights.h).
 #pragma once
 
 #include <glm/glm.hpp>
 
+#include <array>
+
+#include "tessera/renderer/render/layer_heights.h"
 #include "tessera/renderer/scene/material.h"
 
 namespace tessera {
@@ -23,6 +27,11 @@ struct ParallaxPoint {
   const ParallaxInput* input = nullptr;  // null: no parallax at this hit
   ParallaxFrame frame;
   double u = 0, v = 0, depth = 0;  // the offset point in texture space
+  LayerHeights heights;            // a layered blend (heights.material set), else unused
+  // The offset point on the hit triangle: the offsets of UV sets 0 and 1 and of the
+  // barycentrics (b1, b2) (ParallaxOffsetMap; zero where it maps none).
+  std::array<glm::vec2, 2> uvOffsets{glm::vec2(0.0f), glm::vec2(0.0f)};
+  glm::vec2 barycentricOffset{0.0f};
 };
 
 struct ParallaxResult {
@@ -36,9 +45,15 @@ struct ParallaxResult {
 // derivatives) or `wo` does not enter the field.
 bool traceParallax(const ParallaxInput& input, const ParallaxFrame& frame, const glm::vec2& uv,
                    const glm::vec3& wo, ParallaxResult& out);
+// The same through the blend of the layers' heights (`heights.material` set): the offset, the
+// normal of the blended height, and out.point.heights = heights.
+bool traceLayeredParallax(const ParallaxInput& input, const LayerHeights& heights,
+                          const ParallaxFrame& frame, const glm::vec2& uv, const glm::vec3& wo,
+                          ParallaxResult& out);
 
-// Whether the height field shadows the offset point towards the light direction `wi`, tested
-// from kParallaxShadowLift (of the depth range) above the top of the column at the point.
+// Whether the height field (or the layers' blend) shadows the offset point towards the light
+// direction `wi`, tested from kParallaxShadowLift (of the depth range) above the top of the
+// column at the point.
 inline constexpr double kParallaxShadowLift = 1.0 / 64.0;
 bool parallaxShadowed(const ParallaxPoint& point, const glm::vec3& wi);
 

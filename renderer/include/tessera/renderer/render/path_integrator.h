@@ -97,9 +97,10 @@ class PathIntegrator {
   // scatter() for a vertex whose material is a constant Lambert BSDF (lambertMaterials_).
   bool scatterLambert(PathState& path, const SurfaceHit& hit, const LightSample* light,
                       PathSampler& sampler, PathResult& result, ShadowQuery& shadow) const;
-  // Emission of an area light the path hit, MIS-weighted against light sampling.
+  // Emission of an area light the path hit, MIS-weighted against light sampling; its texture
+  // read at the parallax offset point when `parallax` (may be null) has one.
   void addEmission(const PathState& path, const SurfaceHit& hit, const glm::vec3& wo,
-                   PathResult& result) const;
+                   const ParallaxPoint* parallax, PathResult& result) const;
   // Emission of a spot disc (a spot light with a radius) the path's segment meets before tMax
   // (its surface hit, or infinity), MIS-weighted against light sampling: the discs are not in
   // the Embree scene, so every segment is tested against them when the scene has any.

@@ -71,6 +71,14 @@ struct SurfaceInputs {
   ScalarInput clearcoat{0.0f};                   // clear coat weight (0 = none)
   ScalarInput clearcoatRoughness{0.0f};
   MaskInput mask;  // layers only
+  // Layers only: this layer's own parallax height (the layer's "parallax": {"texture",
+  // "channel"}), read in the material parallax's texture space (its UV set and transform).
+  // Without a texture: the material's parallax texture, or none (height 1: at the surface).
+  struct ParallaxHeight {
+    TextureRef texture;
+    int channel = 0;
+    std::shared_ptr<const tex::HeightField> field;  // built by the scene builder (null: 1)
+  } parallaxHeight;
 };
 
 // Parallax occlusion mapping (docs/texturing.md, "Parallax"): the surface is the top of a height
@@ -87,6 +95,10 @@ struct ParallaxInput {
   int upsample = 1;  // the height field this many times finer than the texture (bilinear)
   // Built by the scene builder from the resolved texture.
   std::shared_ptr<const tex::HeightField> field;
+  // A layered material with a parallax height on some layer: the blend of the layers' heights
+  // by their over weights is traced (render/layer_heights.h); `texture` may then be empty.
+  bool layered = false;
+  bool active() const { return field != nullptr || layered; }
 };
 
 enum class MaterialKind { Diffuse, Principled, Emissive, Layered };
@@ -123,10 +135,10 @@ struct Material {
   // glTF doubleSided, carried for information: both sides of every surface are rendered and
   // shaded alike, as in Blender Cycles (docs/gltf.md).
   bool doubleSided = true;
-  bool usesTextures = false;   // any texture input (needs footprints)
-  bool usesCurvature = false;  // needs per-vertex curvature on its meshes
+  bool usesTextures = false;       // any texture input (needs footprints)
+  bool usesCurvature = false;      // needs per-vertex curvature on its meshes
   bool usesFileOcclusion = false;  // a mask reads the mesh file's occlusion maps
-  bool transmissive = false;   // some layer transmits (its shading frame is not flipped)
+  bool transmissive = false;       // some layer transmits (its shading frame is not flipped)
   bool isEmissive() const { return emission.x > 0.0f || emission.y > 0.0f || emission.z > 0.0f; }
 };
 
@@ -154,7 +166,7 @@ void forEachTexture(Surface& s, Fn&& fn) {
 }
 
 // Every texture slot of every layer, bottom layer first, then the material's alpha, emission,
-// occlusion and parallax textures.
+// occlusion and parallax textures, then the layers' own parallax heights (bottom first).
 template <class M, class Fn>
 requires std::same_as<std::remove_const_t<M>, Material>
 void forEachTexture(M& material, Fn&& fn) {
@@ -163,6 +175,7 @@ void forEachTexture(M& material, Fn&& fn) {
   fn(material.emissionTexture);
   fn(material.occlusion.texture);
   fn(material.parallax.texture);
+  for (auto& layer : material.layers) fn(layer.parallaxHeight.texture);
 }
 
 }  // namespace tessera
