@@ -5,6 +5,10 @@
 // piecewise-constant surface, and the linear and relief searches get the smallest power-of-two
 // step count (8 .. 8192) with which at least 99% of the rays hit within half a texel (laterally)
 // of the exact hit; that count is the `steps` counter. Single thread.
+// `parallax-blend/...`: the max-MIP traversal through height_blend.h on the same rays: the
+// bricks as a one-layer blend, bricks under noise by a mask ramping along u, and bricks under a
+// layer without a field (height 1) by the same mask; beside `parallax/bricks/maxmip`, the cost
+// of blending.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -15,6 +19,7 @@
 #include <vector>
 
 #include "height_field_support.h"
+#include "tessera/texturing/height_blend.h"
 #include "tessera/texturing/height_field.h"
 
 namespace {
@@ -96,6 +101,57 @@ void traceBenchmark(benchmark::State& state, Field which, HeightTraceMethod meth
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// The top layer's coverage ramps from 0 to 1 across each period along u (over weights).
+class RampWeights final : public HeightWeights {
+ public:
+  void weights(double u, double, float* w) const override {
+    const auto m = static_cast<float>(u - std::floor(u));
+    w[0] = 1.0f - m;
+    w[1] = m;
+  }
+};
+
+// One layer, all of it.
+class OneWeight final : public HeightWeights {
+ public:
+  void weights(double, double, float* w) const override { w[0] = 1.0f; }
+};
+
+enum class Blend { BricksAlone, BricksNoise, BricksSurface };
+const char* blendName(Blend b) {
+  return b == Blend::BricksAlone   ? "bricks"
+         : b == Blend::BricksNoise ? "bricks+noise"
+                                   : "bricks+surface";
+}
+
+void blendBenchmark(benchmark::State& state, Blend which, double elevation) {
+  static const RampWeights ramp;
+  static const OneWeight one;
+  HeightBlend blend;
+  blend.count = 2;
+  blend.weights = &ramp;
+  blend.fields = {&field(Field::Bricks),
+                  which == Blend::BricksSurface ? nullptr : &field(Field::Noise)};
+  if (which == Blend::BricksAlone) {  // through the blend's code path, the single field's hits
+    blend.count = 1;
+    blend.weights = &one;
+  }
+  const std::vector<HeightRay> rs = rays(elevation);
+  const HeightTraceOptions options{HeightTraceMethod::MaxMip};
+  long long fetches = 0;
+  for (const HeightRay& r : rs) fetches += traceBlendedHeightField(blend, r, options).fetches;
+  double sink = 0;
+  for (auto _ : state) {
+    for (const HeightRay& r : rs) sink += traceBlendedHeightField(blend, r, options).t;
+    benchmark::DoNotOptimize(sink);
+  }
+  state.SetItemsProcessed(state.iterations() * kRays);
+  state.counters["fetches/ray"] = static_cast<double>(fetches) / kRays;
+  state.counters["time/ray"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kRays,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void registerAll() {
   for (Field which : {Field::Bricks, Field::Noise, Field::Flat}) {
     for (double elevation : {10.0, 20.0, 40.0, 60.0, 80.0}) {
@@ -107,6 +163,14 @@ void registerAll() {
         benchmark::RegisterBenchmark(name.c_str(), traceBenchmark, which, method, elevation)
             ->Unit(benchmark::kMillisecond);
       }
+    }
+  }
+  for (Blend which : {Blend::BricksAlone, Blend::BricksNoise, Blend::BricksSurface}) {
+    for (double elevation : {10.0, 40.0, 80.0}) {
+      const std::string name = std::string("parallax-blend/") + blendName(which) + "/maxmip/" +
+                               std::to_string(static_cast<int>(elevation)) + "deg";
+      benchmark::RegisterBenchmark(name.c_str(), blendBenchmark, which, elevation)
+          ->Unit(benchmark::kMillisecond);
     }
   }
 }
