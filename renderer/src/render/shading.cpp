@@ -173,13 +173,14 @@ class SurfaceShader {
     return map;
   }
 
+  // The offset point becomes the hit of every lookup, its normal the base of the maps.
   void moveTo(const TextureRef& r, const ParallaxResult& result, ShadedSurface& out) {
     const tex::Footprint before0 = footprint_, before1 = footprint1_;
-    offsetMap(r).apply(result.offset, footprint_, footprint1_, out.parallax.barycentricOffset);
+    glm::vec2 barycentrics;
+    offsetMap(r).apply(result.offset, footprint_, footprint1_, barycentrics);
     base_ = result.normal;
-    const glm::vec2 offset = out.parallax.barycentricOffset;
     out.parallax = result.point;
-    out.parallax.barycentricOffset = offset;
+    out.parallax.barycentricOffset = barycentrics;
     out.parallax.uvOffsets = {glm::vec2(footprint_.u - before0.u, footprint_.v - before0.v),
                               glm::vec2(footprint1_.u - before1.u, footprint1_.v - before1.v)};
   }
