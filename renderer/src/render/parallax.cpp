@@ -115,8 +115,8 @@ bool parallaxShadowed(const ParallaxPoint& point, const glm::vec3& wi) {
     const double depth = std::min(point.depth, 1.0 - static_cast<double>(top));
     return std::max(0.0, depth - kParallaxShadowLift);
   };
-  if (point.heights.material != nullptr) {
-    const tex::HeightBlend blend = point.heights.blend();
+  if (point.heights) {
+    const tex::HeightBlend blend = point.heights->blend();
     const tex::HeightField* grid = blendGrid(blend);
     if (grid == nullptr || !tex::validHeightBlend(blend)) return false;
     const float top = columnTop(*grid, point.u, point.v, [&](float u, float v) {

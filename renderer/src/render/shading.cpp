@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -87,7 +88,7 @@ class SurfaceShader {
       // With per-layer parallax the texture masks read the offset point and the geometric ones
       // their values at the hit, as the traced blend did.
       l.mask = i == 0               ? 1.0f
-               : m.parallax.layered ? heights_.mask(i, footprint_, footprint1_, readings)
+               : m.parallax.layered ? heights_->mask(i, footprint_, footprint1_, readings)
                                     : maskValue(m.layers[i].mask, maskHit, readings);
       out.masks[i] = l.mask;
     }
@@ -117,20 +118,22 @@ class SurfaceShader {
 
   // Per-layer parallax: the blend of the layers' heights by their over weights. The geometric
   // masks are evaluated here once, at the hit (their AO rays draw their random numbers now).
-  void layeredParallax(const Material& m, ShadedSurface& out) {
-    heights_.material = &m;
-    heights_.scene = &ctx_.scene;
-    heights_.set0 = footprint_;
-    heights_.set1 = footprint1_;
-    heights_.fileOcclusion = fileOcclusion();
-    heights_.cacheGeometricMasks(maskHit(), readings_);
+  // Out of line: it keeps shade() as small as it is for every other material.
+  [[gnu::noinline]] void layeredParallax(const Material& m, ShadedSurface& out) {
+    LayerHeights& heights = heights_.emplace();
+    heights.material = &m;
+    heights.scene = &ctx_.scene;
+    heights.set0 = footprint_;
+    heights.set1 = footprint1_;
+    heights.fileOcclusion = fileOcclusion();
+    heights.cacheGeometricMasks(maskHit(), readings_);
     const TextureRef& r = m.parallax.texture;
     if (!tri_.hasUvs(r.uvSet)) return;
     const glm::vec2 uv = parallaxUv(r);
-    heights_.origin = glm::dvec2(uv);
-    heights_.map = offsetMap(r);
+    heights.origin = glm::dvec2(uv);
+    heights.map = offsetMap(r);
     ParallaxResult result;
-    if (!traceLayeredParallax(m.parallax, heights_, parallaxFrame(m.parallax), uv, ctx_.wo, result))
+    if (!traceLayeredParallax(m.parallax, heights, parallaxFrame(m.parallax), uv, ctx_.wo, result))
       return;
     moveTo(r, result, out);
   }
@@ -339,12 +342,12 @@ class SurfaceShader {
   }
 
   const ShadingContext& ctx_;
-  HitTriangle tri_;            // the hit triangle's corners in world space
-  glm::vec3 base_;             // the normal the maps perturb: shading or height-field normal
-  LayerHeights heights_;       // per-layer parallax: the layers' weights (masks cached)
-  MaskReadings readings_;      // the masks' AO and cavity values, for the AOVs
-  tex::Footprint footprint_;   // of UV set 0
-  tex::Footprint footprint1_;  // of UV set 1
+  HitTriangle tri_;  // the hit triangle's corners in world space
+  glm::vec3 base_;   // the normal the maps perturb: shading or height-field normal
+  std::optional<LayerHeights> heights_;  // per-layer parallax: the layers' weights
+  MaskReadings readings_;                // the masks' AO and cavity values, for the AOVs
+  tex::Footprint footprint_;             // of UV set 0
+  tex::Footprint footprint1_;            // of UV set 1
 };
 
 }  // namespace

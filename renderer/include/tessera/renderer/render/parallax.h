@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <optional>
 
 #include "tessera/renderer/render/layer_heights.h"
 #include "tessera/renderer/scene/material.h"
@@ -27,7 +28,9 @@ struct ParallaxPoint {
   const ParallaxInput* input = nullptr;  // null: no parallax at this hit
   ParallaxFrame frame;
   double u = 0, v = 0, depth = 0;  // the offset point in texture space
-  LayerHeights heights;            // a layered blend (heights.material set), else unused
+  // A layered material's blend; empty otherwise (constructed only then: ShadedSurface stays
+  // cheap to make for every other material).
+  std::optional<LayerHeights> heights;
   // The offset point on the hit triangle: the offsets of UV sets 0 and 1 and of the
   // barycentrics (b1, b2) (ParallaxOffsetMap; zero where it maps none).
   std::array<glm::vec2, 2> uvOffsets{glm::vec2(0.0f), glm::vec2(0.0f)};
