@@ -71,6 +71,8 @@ struct FieldSurface {
   int fetchCost() const { return 1; }
   float cellMax(int level, int x, int y) const { return field.texel(level, x, y); }
   float column(int x, int y, double, double) const { return field.texel(0, x, y); }
+  // What the max-MIP traversal reads at a level: one texel, whatever the level.
+  float read(int level, int x, int y, double, double) const { return field.texel(level, x, y); }
 };
 
 // A blend (height_blend.h): a cell's bound is the largest of the layers' max-MIP texels (1 for
@@ -100,6 +102,9 @@ struct BlendSurface {
       h += w[static_cast<std::size_t>(i)] * (f ? f->texel(0, x, y) : 1.0f);
     }
     return std::clamp(h, 0.0f, 1.0f);
+  }
+  float read(int level, int x, int y, double px, double py) const {
+    return level == 0 ? column(x, y, px, py) : cellMax(level, x, y);
   }
 };
 
@@ -224,7 +229,7 @@ HeightHit maxMipTrace(const Surface& surface, const TraceSetup& s) {
     const AxisExit ex = axisExit(fx, cx, level, w), ey = axisExit(fy, cy, level, hgt);
     const bool exitX = ex.dt <= ey.dt;
     const double tOut = std::min(std::max(probe + std::min(ex.dt, ey.dt), t), s.tEnd);
-    const float h = level == 0 ? surface.column(cx, cy, px, py) : surface.cellMax(level, cx, cy);
+    const float h = surface.read(level, cx, cy, px, py);
     fetches += surface.fetchCost();
     const double zIn = s.ray.z(t);
     const double zOut = (!s.strict && tOut >= s.tEnd) ? 0.0 : s.ray.z(tOut);

@@ -63,7 +63,7 @@ class SurfaceShader {
     if (m.parallax.layered) {
       layeredParallax(m, out);
     } else if (m.parallax.field) {
-      parallax(m.parallax, out);
+      parallax(m, out);
     }
     if (m.layers.size() == 1) {  // a single surface: nothing to blend
       out.bsdf = parameters(m.layers[0], true);
@@ -108,12 +108,13 @@ class SurfaceShader {
   // footprints of both UV sets to the offset point (their derivatives carried along unchanged),
   // so that every lookup of the material reads there, and the height field's normal becomes the
   // base of every layer's normal and bump maps.
-  void parallax(const ParallaxInput& p, ShadedSurface& out) {
+  void parallax(const Material& m, ShadedSurface& out) {
+    const ParallaxInput& p = m.parallax;
     const TextureRef& r = p.texture;
     if (!tri_.hasUvs(r.uvSet)) return;
     ParallaxResult result;
     if (!traceParallax(p, parallaxFrame(p), parallaxUv(r), ctx_.wo, result)) return;
-    moveTo(r, result, out);
+    moveTo(m, result, out);
   }
 
   // Per-layer parallax: the blend of the layers' heights by their over weights. The geometric
@@ -131,11 +132,11 @@ class SurfaceShader {
     if (!tri_.hasUvs(r.uvSet)) return;
     const glm::vec2 uv = parallaxUv(r);
     heights.origin = glm::dvec2(uv);
-    heights.map = offsetMap(r);
+    heights.map = offsetMap(m);
     ParallaxResult result;
     if (!traceLayeredParallax(m.parallax, heights, parallaxFrame(m.parallax), uv, ctx_.wo, result))
       return;
-    moveTo(r, result, out);
+    moveTo(m, result, out);
   }
 
   ParallaxFrame parallaxFrame(const ParallaxInput& p) const {
@@ -153,8 +154,11 @@ class SurfaceShader {
 
   // Carries offsets of the parallax texture's UVs to both UV sets and the barycentrics: both
   // sets are affine in the barycentrics, so an offset of one maps through the hit triangle to
-  // the other (none from or to a degenerate UV triangle, nor to a set the mesh lacks).
-  ParallaxOffsetMap offsetMap(const TextureRef& r) const {
+  // the other (none from or to a degenerate UV triangle, nor to a set the mesh lacks). The
+  // barycentrics are mapped only where something reads them: the other UV set, or the emission
+  // texture of an emitting material.
+  ParallaxOffsetMap offsetMap(const Material& m) const {
+    const TextureRef& r = m.parallax.texture;
     ParallaxOffsetMap map;
     map.uvSet = r.uvSet;
     map.transformed = !r.transform.identity;
@@ -164,11 +168,12 @@ class SurfaceShader {
       return glm::mat2(tri_.uv(set, 1) - uv0, tri_.uv(set, 2) - uv0);  // columns: d uv / d b
     };
     const auto usable = [](const glm::mat2& e) { return std::abs(glm::determinant(e)) > 1e-20f; };
+    const int otherSet = 1 - r.uvSet;
+    if (!tri_.hasUvs(otherSet) && !(m.isEmissive() && m.emissionTexture.present())) return map;
     const glm::mat2 own = edges(r.uvSet);
     map.barycentric = usable(own);
     if (!map.barycentric) return map;
     map.toBarycentrics = glm::inverse(own);
-    const int otherSet = 1 - r.uvSet;
     if (tri_.hasUvs(otherSet)) {
       map.toOther = edges(otherSet);
       map.other = usable(map.toOther);
@@ -177,10 +182,10 @@ class SurfaceShader {
   }
 
   // The offset point becomes the hit of every lookup, its normal the base of the maps.
-  void moveTo(const TextureRef& r, const ParallaxResult& result, ShadedSurface& out) {
+  void moveTo(const Material& m, const ParallaxResult& result, ShadedSurface& out) {
     const tex::Footprint before0 = footprint_, before1 = footprint1_;
     glm::vec2 barycentrics;
-    offsetMap(r).apply(result.offset, footprint_, footprint1_, barycentrics);
+    offsetMap(m).apply(result.offset, footprint_, footprint1_, barycentrics);
     base_ = result.normal;
     out.parallax = result.point;
     out.parallax.barycentricOffset = barycentrics;

@@ -32,7 +32,8 @@ struct ParallaxPoint {
   // cheap to make for every other material).
   std::optional<LayerHeights> heights;
   // The offset point on the hit triangle: the offsets of UV sets 0 and 1 and of the
-  // barycentrics (b1, b2) (ParallaxOffsetMap; zero where it maps none).
+  // barycentrics (b1, b2) (ParallaxOffsetMap; zero where it maps none; the barycentrics are
+  // mapped only for a mesh with both UV sets or an emitting material with an emission texture).
   std::array<glm::vec2, 2> uvOffsets{glm::vec2(0.0f), glm::vec2(0.0f)};
   glm::vec2 barycentricOffset{0.0f};
 };
