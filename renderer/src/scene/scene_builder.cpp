@@ -159,10 +159,8 @@ class Builder {
           h.field->wrapU() != first->wrapU() || h.field->wrapV() != first->wrapV()) {
         fail(m.jsonPath + ".layers[" + std::to_string(i) + "].parallax",
              "every parallax height of a layered material must have the same size and wrap "
-             "modes (here " +
-                 std::to_string(h.field->width()) + " x " + std::to_string(h.field->height()) +
-                 ", the first " + std::to_string(first->width()) + " x " +
-                 std::to_string(first->height()) + ")");
+             "modes as the first (" +
+                 std::to_string(first->width()) + " x " + std::to_string(first->height()) + ")");
       }
     }
   }
