@@ -33,6 +33,8 @@ tessera_add_test(texturing_height_field_test LABELS unit parallax
   SOURCES height_field_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_map_codec_test LABELS codec unit
   SOURCES map_codec_test.cpp LIBS tessera::texturing)
+tessera_add_test(texturing_height_blend_test LABELS unit parallax
+  SOURCES height_blend_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_compare_tool_test LABELS filtering
   SOURCES compare_tool_test.cpp
   LIBS tessera_texture_compare OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
