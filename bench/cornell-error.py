@@ -12,11 +12,11 @@ What a user waits for is an image of a given noise level, so this script measure
 renderer's RMSE (linear RGB, `oiiotool --diff`) against its own high-spp reference as a
 function of the whole process's wall time, and the time each needs to reach the other's errors.
 
-- Each renderer's reference is one render at --reference-spp. The tutorial has no seed option:
-  its renders at fewer spp draw a prefix of the reference's samples, a correlation of relative
-  size spp / reference-spp (at most 1/16 with the defaults). The reference's own noise is
-  removed from the measured errors assuming 1/sqrt(spp) convergence of the reference (an upper
-  bound for Tessera's stratified sampler, whose reference is less noisy than that).
+- Tessera's reference is the mean of two renders of half --reference-spp with other seeds than
+  the measured renders; its own noise, known from the two halves, is removed from the measured
+  errors. The tutorial has no seed option: its renders at fewer spp draw the first of the
+  reference's samples, a correlation removed exactly for an unbiased estimator
+  (tutorial_reference).
 - The tutorial writes its image clamped to [0, 1] and quantised to 8 bits (also in a .pfm),
   which removes the brightest noise (the light's direct reflections exceed 1). Tessera's images
   are clamped and quantised the same way (`oiiotool --clamp`, 8-bit) before their errors are
@@ -85,14 +85,38 @@ def displayed(path):
 RENDERERS = {"tessera": (tessera, ".exr"), "tutorial": (tutorial, ".pfm")}
 
 
+def tessera_reference(args):
+    """The mean of two renders of half the reference spp (seeds 1000, 1001) and its own noise:
+    for independent halves h1, h2 the mean's error variance is E|h1 - h2|^2 / 4, whatever the
+    sampler's convergence rate."""
+    halves = []
+    for seed in (1000, 1001):
+        path = os.path.join(args.out, "tessera-reference-%d.exr" % seed)
+        tessera(args, path, args.reference_spp // 2, seed)
+        halves.append(path)
+    path = os.path.join(args.out, "tessera-reference.exr")
+    subprocess.run(["oiiotool", halves[0], "--ch", "R,G,B", halves[1], "--ch", "R,G,B", "--add",
+                    "--mulc", "0.5", "-d", "float", "-o", path], check=True)
+    noise = rmse(displayed(halves[0]), displayed(halves[1])) / 2.0
+    return displayed(path), lambda spp, measured: without_reference_noise(measured, noise)
+
+
+def tutorial_reference(args):
+    """One render at the reference spp. Its renders at s spp are the first s of the reference's
+    samples per pixel (checked: the errors of 4- and 8-spp images correlate 0.68, the 0.71 of
+    nested sample sets), so for an unbiased estimator the measured mean square error is
+    sigma^2 / s * (1 - s / R), which gives sigma^2 / s back."""
+    path = os.path.join(args.out, "tutorial-reference.pfm")
+    tutorial(args, path, args.reference_spp, 0)
+    return path, lambda spp, measured: measured / math.sqrt(1.0 - spp / args.reference_spp)
+
+
 def measure(args):
     """Each renderer's reference, then every spp --repeats times, the renderers alternating."""
     curves = {}
-    for name, (render, ext) in RENDERERS.items():
-        reference = os.path.join(args.out, name + "-reference" + ext)
-        run_ref = render(args, reference, args.reference_spp, 1000)
-        curves[name] = {"reference": displayed(reference), "reference_wall_s": run_ref["wall_s"],
-                        "points": []}
+    for name, reference in (("tessera", tessera_reference), ("tutorial", tutorial_reference)):
+        path, correct = reference(args)
+        curves[name] = {"reference": path, "correct": correct, "points": []}
     for spp in (int(s) for s in args.spp.split(",")):
         times = {name: [] for name in RENDERERS}
         for rep in range(args.repeats):
@@ -103,16 +127,12 @@ def measure(args):
                 times[name].append(render(args, path, spp, 1))
         for name, (render, ext) in RENDERERS.items():
             path = os.path.join(args.out, "%s-%d%s" % (name, spp, ext))
+            measured = rmse(displayed(path), curves[name]["reference"])
             curves[name]["points"].append({
-                "spp": spp, "rmse_measured": rmse(displayed(path), curves[name]["reference"]),
+                "spp": spp, "rmse_measured": measured,
+                "rmse": curves[name]["correct"](spp, measured),
                 "wall_s": statistics.median(t["wall_s"] for t in times[name]),
                 "cpu_s": statistics.median(t["cpu_s"] for t in times[name])})
-    for curve in curves.values():
-        # The reference's noise, from the lowest-spp point under 1/sqrt(spp) convergence.
-        low = curve["points"][0]
-        noise = low["rmse_measured"] * math.sqrt(low["spp"] / args.reference_spp)
-        for p in curve["points"]:
-            p["rmse"] = without_reference_noise(p["rmse_measured"], noise)
     return curves
 
 
