@@ -5,9 +5,6 @@
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
-#include <oneapi/tbb/task_scheduler_observer.h>
-#include <pmmintrin.h>
-#include <xmmintrin.h>
 
 #include <atomic>
 #include <chrono>
@@ -19,24 +16,11 @@
 #include "tessera/core/error.h"
 #include "tessera/core/memory_budget.h"
 #include "tessera/geometry/mesh_curvature.h"
+#include "tessera/renderer/render/denormals.h"
 
 namespace tessera::bake {
 
 namespace {
-
-// Flush-to-zero and denormals-are-zero on every worker, as the renderer sets them (Embree's
-// recommendation), so a texel's value does not depend on which thread traced it.
-class DenormalsOff : public tbb::task_scheduler_observer {
- public:
-  explicit DenormalsOff(tbb::task_arena& arena) : tbb::task_scheduler_observer(arena) {
-    observe(true);
-  }
-  ~DenormalsOff() override { observe(false); }
-  void on_scheduler_entry(bool) override {
-    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-  }
-};
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

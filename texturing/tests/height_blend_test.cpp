@@ -15,6 +15,7 @@
 namespace tessera::tex {
 namespace {
 
+using testing::randomRays;
 using testing::viewRay;
 
 constexpr int kSize = 64;
@@ -56,18 +57,6 @@ class TwoLayerWeights final : public HeightWeights {
  private:
   Mask mask_;
 };
-
-std::vector<HeightRay> randomRays(int count, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<HeightRay> rays;
-  for (int i = 0; i < count; ++i) {
-    const double u = unit(rng), v = unit(rng);
-    const double elevation = 5.0 + 80.0 * unit(rng);
-    rays.push_back(viewRay(u, v, elevation, 2 * 3.14159265358979 * unit(rng), 0.1));
-  }
-  return rays;
-}
 
 HeightBlend blendOf(const HeightField* bottom, const HeightField* top, const HeightWeights& w) {
   HeightBlend b;

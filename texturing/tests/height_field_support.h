@@ -138,4 +138,18 @@ inline bool insideAt(const HeightField& f, const HeightRay& r, double t, bool st
                     f.height(), r, t, strict);
 }
 
+// Random view rays at elevations 5..85 degrees over a field whose depth spans 0.1 in (u, v):
+// at 5 degrees a ray crosses up to ~73 texels of a 64-texel field.
+inline std::vector<HeightRay> randomRays(int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<HeightRay> rays;
+  for (int i = 0; i < count; ++i) {
+    const double u = unit(rng), v = unit(rng);
+    const double elevation = 5.0 + 80.0 * unit(rng);
+    rays.push_back(viewRay(u, v, elevation, 2 * 3.14159265358979 * unit(rng), 0.1));
+  }
+  return rays;
+}
+
 }  // namespace tessera::tex::testing

@@ -14,6 +14,7 @@
 namespace tessera::tex {
 namespace {
 
+using testing::randomRays;
 using testing::referenceHit;
 using testing::viewRay;
 
@@ -33,20 +34,6 @@ std::vector<NamedField> fields() {
           {"spike", make(testing::spikeHeights(kSize, kSize))},
           {"flat", make(testing::flatHeights(kSize, kSize))},
           {"thin-walls", make(testing::thinWallHeights(kSize, kSize))}};
-}
-
-// Random view rays at elevations 5..85 degrees over a field whose depth spans 0.1 in (u, v):
-// at 5 degrees a ray crosses up to ~73 texels of a 64-texel field.
-std::vector<HeightRay> randomRays(int count, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<HeightRay> rays;
-  for (int i = 0; i < count; ++i) {
-    const double u = unit(rng), v = unit(rng);
-    const double elevation = 5.0 + 80.0 * unit(rng);
-    rays.push_back(viewRay(u, v, elevation, 2 * 3.14159265358979 * unit(rng), 0.1));
-  }
-  return rays;
 }
 
 TEST(HeightField, PyramidIsTheMaximumOverEachCell) {

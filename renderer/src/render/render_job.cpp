@@ -4,9 +4,6 @@
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
-#include <oneapi/tbb/task_scheduler_observer.h>
-#include <pmmintrin.h>
-#include <xmmintrin.h>
 
 #include <algorithm>
 #include <array>
@@ -18,6 +15,7 @@
 
 #include "tessera/core/memory_budget.h"
 #include "tessera/renderer/render/camera.h"
+#include "tessera/renderer/render/denormals.h"
 #include "tessera/renderer/render/embree_scene.h"
 #include "tessera/renderer/render/light_sampler.h"
 #include "tessera/renderer/render/memory_estimate.h"
@@ -36,19 +34,6 @@ double processCpuSeconds() {
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
-
-// Embree recommends flush-to-zero and denormals-are-zero on every thread that traces rays.
-class DenormalsOff : public tbb::task_scheduler_observer {
- public:
-  explicit DenormalsOff(tbb::task_arena& arena) : tbb::task_scheduler_observer(arena) {
-    observe(true);
-  }
-  ~DenormalsOff() override { observe(false); }
-  void on_scheduler_entry(bool) override {
-    _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
-    _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
-  }
-};
 
 bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
