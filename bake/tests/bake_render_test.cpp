@@ -182,6 +182,18 @@ TEST(BakeAlbedo, AFlattenedLayerStackRendersAsTheLayeredMaterial) {
 }
 
 // Angle in degrees between two films' normal AOVs at each pixel.
+// The mean and the 95th percentile of per-pixel angles.
+struct AngleSummary {
+  double mean = 0.0, p95 = 0.0;
+};
+AngleSummary summarize(std::vector<double> angles) {
+  std::sort(angles.begin(), angles.end());
+  AngleSummary s;
+  for (double a : angles) s.mean += a / angles.size();
+  s.p95 = angles[angles.size() * 95 / 100];
+  return s;
+}
+
 std::vector<double> normalAngles(const Film& a, const Film& b) {
   std::vector<double> angles;
   for (std::size_t i = 0; i < a.beauty.size(); ++i) {
@@ -223,21 +235,16 @@ TEST(BakeNormal, ANormalMapBakedFromTheDisplacedHighPolyRendersItsNormals) {
       "low.json", facingQuadScene(R"("baked": {"file": "normal.exr", "color_space": "linear"})",
                                   R"({"base_color": [0.5, 0.5, 0.5], "normal_map": "baked"})",
                                   R"("type": "mesh", "file": ")" + grid + R"(")"));
-  std::vector<double> angles = normalAngles(renderFile(high), renderFile(low));
-  std::sort(angles.begin(), angles.end());
-  double mean = 0.0;
-  for (double a : angles) mean += a / angles.size();
+  const AngleSummary baked = summarize(normalAngles(renderFile(high), renderFile(low)));
   // Stated bound: mean under 0.5 degree, 95 % of pixels under 1.5 degrees (measured: 0.2 and
   // 0.6; the bumps tilt the normal by up to about 20 degrees).
-  EXPECT_LT(mean, 0.5);
-  EXPECT_LT(angles[angles.size() * 95 / 100], 1.5);
+  EXPECT_LT(baked.mean, 0.5);
+  EXPECT_LT(baked.p95, 1.5);
   // Without the map the low-poly is off by several degrees: the bound is meaningful.
   const std::string plain =
       dir.write("plain.json", facingQuadScene("", R"({"base_color": [0.5, 0.5, 0.5]})",
                                               R"("type": "mesh", "file": ")" + grid + R"(")"));
-  double plainMean = 0.0;
-  for (double a : normalAngles(renderFile(high), renderFile(plain))) plainMean += a;
-  EXPECT_GT(plainMean / angles.size(), 5.0);
+  EXPECT_GT(summarize(normalAngles(renderFile(high), renderFile(plain))).mean, 5.0);
   // The height map spans the displacement: +-0.45 x 0.04 in object space, scaled by 2, is
   // +-0.036 of the cage's 0.1 around 0.5 (0.5 +- 0.18).
   float lo = 1.0f, hi = 0.0f;
@@ -277,19 +284,14 @@ TEST(BakeNormal, TheFlattenedStacksNormalRendersAsTheLayeredMaterial) {
   const std::string flat = dir.write(
       "flat.json", facingQuadScene(R"("baked": {"file": "normal.exr", "color_space": "linear"})",
                                    R"({"base_color": [0.5, 0.5, 0.5], "normal_map": "baked"})"));
-  std::vector<double> angles = normalAngles(renderFile(original), renderFile(flat));
-  std::sort(angles.begin(), angles.end());
-  double mean = 0.0;
-  for (double a : angles) mean += a / angles.size();
+  const AngleSummary baked = summarize(normalAngles(renderFile(original), renderFile(flat)));
   // Stated bound: mean under 0.2 degree, 95 % under 0.5 (measured 0.03 and 0.07; without any
   // normal map the quad is 7.4 degrees off on average).
-  EXPECT_LT(mean, 0.2);
-  EXPECT_LT(angles[angles.size() * 95 / 100], 0.5);
+  EXPECT_LT(baked.mean, 0.2);
+  EXPECT_LT(baked.p95, 0.5);
   const std::string plain =
       dir.write("plain.json", facingQuadScene("", R"({"base_color": [0.5, 0.5, 0.5]})"));
-  double plainMean = 0.0;
-  for (double a : normalAngles(renderFile(original), renderFile(plain))) plainMean += a;
-  EXPECT_GT(plainMean / angles.size(), 5.0);
+  EXPECT_GT(summarize(normalAngles(renderFile(original), renderFile(plain))).mean, 5.0);
 }
 
 // --from: a quad tilted by 10 degrees about Z above a flat one. Every texel's normal is the

@@ -79,26 +79,33 @@ int equalAccuracySteps(const HeightField& f, const std::vector<HeightRay>& rs,
   return steps;
 }
 
+// The timed loop every case shares: each ray traced by `trace` (returning a HeightHit) once
+// to count its fetches, then as often as Google Benchmark asks; fetches and time per ray.
+template <class Trace>
+void timeRays(benchmark::State& state, const std::vector<HeightRay>& rs, Trace trace) {
+  long long fetches = 0;
+  for (const HeightRay& r : rs) fetches += trace(r).fetches;
+  double sink = 0;
+  for (auto _ : state) {
+    for (const HeightRay& r : rs) sink += trace(r).t;
+    benchmark::DoNotOptimize(sink);
+  }
+  state.SetItemsProcessed(state.iterations() * kRays);
+  state.counters["fetches/ray"] = static_cast<double>(fetches) / kRays;
+  state.counters["time/ray"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * kRays,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void traceBenchmark(benchmark::State& state, Field which, HeightTraceMethod method,
                     double elevation) {
   const HeightField& f = field(which);
   const std::vector<HeightRay> rs = rays(elevation);
   HeightTraceOptions options{method, 32, 8};
   if (method != HeightTraceMethod::MaxMip) options.steps = equalAccuracySteps(f, rs, method);
-  long long fetches = 0;
-  for (const HeightRay& r : rs) fetches += traceHeightField(f, r, options).fetches;
-  double sink = 0;
-  for (auto _ : state) {
-    for (const HeightRay& r : rs) sink += traceHeightField(f, r, options).t;
-    benchmark::DoNotOptimize(sink);
-  }
-  state.SetItemsProcessed(state.iterations() * kRays);
-  state.counters["fetches/ray"] = static_cast<double>(fetches) / kRays;
+  timeRays(state, rs, [&](const HeightRay& r) { return traceHeightField(f, r, options); });
   state.counters["steps"] = method == HeightTraceMethod::MaxMip ? 0 : options.steps;
   state.counters["accuracy"] = accuracy(f, rs, options);
-  state.counters["time/ray"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * kRays,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // The top layer's coverage ramps from 0 to 1 across each period along u (over weights).
@@ -138,18 +145,8 @@ void blendBenchmark(benchmark::State& state, Blend which, double elevation) {
   }
   const std::vector<HeightRay> rs = rays(elevation);
   const HeightTraceOptions options{HeightTraceMethod::MaxMip};
-  long long fetches = 0;
-  for (const HeightRay& r : rs) fetches += traceBlendedHeightField(blend, r, options).fetches;
-  double sink = 0;
-  for (auto _ : state) {
-    for (const HeightRay& r : rs) sink += traceBlendedHeightField(blend, r, options).t;
-    benchmark::DoNotOptimize(sink);
-  }
-  state.SetItemsProcessed(state.iterations() * kRays);
-  state.counters["fetches/ray"] = static_cast<double>(fetches) / kRays;
-  state.counters["time/ray"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * kRays,
-                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  timeRays(state, rs,
+           [&](const HeightRay& r) { return traceBlendedHeightField(blend, r, options); });
 }
 
 void registerAll() {
