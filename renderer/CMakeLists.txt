@@ -36,6 +36,7 @@ add_library(tessera_renderer STATIC
   src/scene/json_duplicate_keys.cpp
   src/scene/scene_parser.cpp
   src/scene/image_prefetch.cpp
+  src/scene/parallax_heights.cpp
   src/scene/scene_textures.cpp
   src/scene/shape_types.cpp
   src/scene/texture_types.cpp

@@ -9,7 +9,6 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include "tessera/core/error.h"
-#include "tessera/core/memory_budget.h"
 #include "tessera/geometry/control_mesh.h"
 #include "tessera/geometry/gltf_loader.h"
 #include "tessera/geometry/mesh_curvature.h"
@@ -28,6 +27,7 @@
 #include "tessera/renderer/scene/scene_limits.h"
 
 #include "material_import.h"
+#include "parallax_heights.h"
 #include "scene_textures.h"
 
 namespace tessera {
@@ -117,52 +117,12 @@ class Builder {
     if (ref.present()) ref.index = textureIndex_.at(ref.name);
   }
 
-  // The parallax height field of a texture channel, built once for all materials reading it.
-  std::shared_ptr<const tex::HeightField> heightField(const TextureRef& texture, int channel,
-                                                      int upsample) {
-    auto& field = heightFields_[{texture.index, channel * 64 + upsample}];
-    if (!field) {
-      const tex::Texture& image = *scene_.textures[texture.index].image;
-      // Level 0 as RGBA floats while building (16 bytes a texel), then the upsampled level 0
-      // and its pyramid (about 4/3 floats a fine texel, twice while it is being built).
-      const std::uint64_t texels = static_cast<std::uint64_t>(image.width()) * image.height();
-      const std::uint64_t fine = texels * static_cast<std::uint64_t>(upsample * upsample);
-      requireMemory(texels * 20 + fine * 12,
-                    "the parallax height field of texture '" + texture.name + "'");
-      field = std::make_shared<const tex::HeightField>(
-          tex::HeightField::fromTexture(image, channel, upsample));
-    }
-    return field;
-  }
-
   void addMaterial(const Material& declared) {
     Material m = declared;  // a deep copy, masks' multiply chains too: its own texture indices
     forEachTexture(m, [&](TextureRef& r) { resolve(r); });
-    if (m.parallax.texture.index >= 0)
-      m.parallax.field = heightField(m.parallax.texture, m.parallax.channel, m.parallax.upsample);
-    if (m.parallax.layered) layerHeights(m);
+    parallaxHeights_.resolve(scene_, m, desc_.fileName);
     materialIndex_[m.name] = static_cast<int>(scene_.materials.size());
     scene_.materials.push_back(std::move(m));
-  }
-
-  // Each layer's parallax height field (its own, else the material's), all on one grid: the
-  // blend is traced texel by texel of it (tex::HeightBlend).
-  void layerHeights(Material& m) {
-    const tex::HeightField* first = nullptr;
-    for (std::size_t i = 0; i < m.layers.size(); ++i) {
-      SurfaceInputs::ParallaxHeight& h = m.layers[i].parallaxHeight;
-      h.field = h.texture.index >= 0 ? heightField(h.texture, h.channel, m.parallax.upsample)
-                                     : m.parallax.field;
-      if (!h.field) continue;
-      if (!first) first = h.field.get();
-      if (h.field->width() != first->width() || h.field->height() != first->height() ||
-          h.field->wrapU() != first->wrapU() || h.field->wrapV() != first->wrapV()) {
-        fail(m.jsonPath + ".layers[" + std::to_string(i) + "].parallax",
-             "every parallax height of a layered material must have the same size and wrap "
-             "modes as the first (" +
-                 std::to_string(first->width()) + " x " + std::to_string(first->height()) + ")");
-      }
-    }
   }
 
   // The importer of mesh files' materials, sharing this builder's texture table.
@@ -503,7 +463,7 @@ class Builder {
   scene_detail::TextureMemory textureMemory_;  // the images' share of the memory limit
   scene_detail::ImagePrefetch prefetch_;
   std::map<std::string, int> materialIndex_;
-  std::map<std::pair<int, int>, std::shared_ptr<const tex::HeightField>> heightFields_;
+  scene_detail::ParallaxHeights parallaxHeights_;
   int defaultMaterial_ = -1;
   std::optional<scene_detail::MaterialImporter> importer_;
 };
