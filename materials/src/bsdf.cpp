@@ -5,15 +5,27 @@
 #include "lobes.h"
 #include "tessera/materials/energy_compensation.h"
 #include "tessera/materials/microfacet.h"
+#include "tessera/materials/normal_mapping.h"
 
 #include <algorithm>
 
 namespace tessera::mat {
 
+namespace {
+constexpr glm::vec3 kUp{0.0f, 0.0f, 1.0f};  // the shading normal in the local frame
+}  // namespace
+
 namespace detail {
 
-LobeSetup makeSetup(const Bsdf& b) {
+LobeSetup makeSetup(const Bsdf& b, bool viewedFromBelow) {
   LobeSetup s;
+  s.bumpShadowing = hasBumpShadowing(b);
+  if (s.bumpShadowing) {
+    // Seen from below, the lobes' normal is -z and the smooth normal -ns; mirrored in the sheet's
+    // plane (x, y, z) -> (x, y, -z), that is (-ns.x, -ns.y, ns.z).
+    const glm::vec3& n = b.smoothNormal;
+    s.smoothNormal = viewedFromBelow ? glm::vec3(-n.x, -n.y, n.z) : n;
+  }
   s.baseColor = glm::clamp(b.baseColor, glm::vec3(0.0f), glm::vec3(1.0f));
   s.roughness = std::clamp(b.roughness, 0.0f, 1.0f);
   s.alpha = alphaFromRoughness(s.roughness);
@@ -120,10 +132,11 @@ glm::vec3 mirrored(const glm::vec3& w) {
 glm::vec3 evalBsdf(const Bsdf& bsdf, const glm::vec3& wo, const glm::vec3& wi) {
   if (isLambertOnly(bsdf)) {
     if (wo.z <= 0.0f || wi.z <= 0.0f) return glm::vec3(0.0f);
-    return glm::clamp(bsdf.baseColor, glm::vec3(0.0f), glm::vec3(1.0f)) * kInvPi;
+    const glm::vec3 f = glm::clamp(bsdf.baseColor, glm::vec3(0.0f), glm::vec3(1.0f)) * kInvPi;
+    return hasBumpShadowing(bsdf) ? f * bumpShadowing(bsdf.smoothNormal, kUp, wi) : f;
   }
   if (seenFromBelow(bsdf, wo))
-    return evalSetup(detail::makeSetup(bsdf), mirrored(wo), mirrored(wi));
+    return evalSetup(detail::makeSetup(bsdf, true), mirrored(wo), mirrored(wi));
   return evalSetup(detail::makeSetup(bsdf), wo, wi);
 }
 
@@ -148,10 +161,11 @@ void attenuateByClearcoat(const LobeSetup& s, const glm::vec3& wo, BsdfSample& o
   out.f *= detail::clearcoatTransmittance(s, wo.z) * detail::clearcoatTransmittance(s, out.wi.z);
 }
 
-// sampleBsdf for the general lobe mixture (everything but the weight).
-bool sampleMixture(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm::vec2& u,
-                   BsdfSample& out) {
-  const LobeSetup s = detail::makeSetup(bsdf);
+// sampleBsdf for the general lobe mixture (everything but the weight); wo already mirrored when
+// the sheet is viewed from below.
+bool sampleMixture(const Bsdf& bsdf, bool viewedFromBelow, const glm::vec3& wo, float uLobe,
+                   const glm::vec2& u, BsdfSample& out) {
+  const LobeSetup s = detail::makeSetup(bsdf, viewedFromBelow);
   const LobeProbabilities p = lobeProbabilities(s, wo);
   if (p.specular + p.cosine + p.glass + p.clearcoat <= 0.0f) return false;
   out.delta = false;
@@ -203,16 +217,18 @@ bool sampleBsdf(const Bsdf& bsdf, const glm::vec3& wo, float uLobe, const glm::v
     const glm::vec3 color = glm::clamp(bsdf.baseColor, glm::vec3(0.0f), glm::vec3(1.0f));
     if (wo.z <= 0.0f || !(luminance(color) > 0.0f)) return false;
     out.wi = sampleCosineHemisphere(u);
-    out.f = color * kInvPi;
+    const float shadowing =
+        hasBumpShadowing(bsdf) ? bumpShadowing(bsdf.smoothNormal, kUp, out.wi) : 1.0f;
+    out.f = color * (kInvPi * shadowing);
     out.pdf = out.wi.z * kInvPi;
-    out.weight = color;
+    out.weight = color * shadowing;
     out.delta = false;
     return out.pdf > 0.0f;
   }
   if (seenFromBelow(bsdf, wo)) {
-    if (!sampleMixture(bsdf, mirrored(wo), uLobe, u, out)) return false;
+    if (!sampleMixture(bsdf, true, mirrored(wo), uLobe, u, out)) return false;
     out.wi = mirrored(out.wi);
-  } else if (!sampleMixture(bsdf, wo, uLobe, u, out)) {
+  } else if (!sampleMixture(bsdf, false, wo, uLobe, u, out)) {
     return false;
   }
   out.weight = out.f * (std::abs(out.wi.z) / out.pdf);

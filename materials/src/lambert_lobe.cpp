@@ -4,6 +4,7 @@
 
 #include "tessera/materials/energy_compensation.h"
 #include "tessera/materials/microfacet.h"
+#include "tessera/materials/normal_mapping.h"
 
 namespace tessera::mat::detail {
 
@@ -33,7 +34,10 @@ glm::vec3 coatAlbedoAverage(const LobeSetup& s) {
 
 glm::vec3 evalDiffuse(const LobeSetup& s, const glm::vec3& wo, const glm::vec3& wi) {
   if (s.wBase <= 0.0f || wo.z <= 0.0f || wi.z <= 0.0f) return glm::vec3(0.0f);
-  const glm::vec3 lambert = s.baseColor * kInvPi;
+  const glm::vec3 lambert =
+      s.bumpShadowing
+          ? s.baseColor * (kInvPi * bumpShadowing(s.smoothNormal, glm::vec3(0.0f, 0.0f, 1.0f), wi))
+          : s.baseColor * kInvPi;
   if (!s.coat) return lambert * s.wBase;  // no coat: exactly Lambert
   // f = wBase baseColor/pi (1 - Es(mu_o)) (1 - Es(mu_i)) / (1 - Es_avg): reciprocal, and
   // int f mu_i dwi = wBase baseColor (1 - Es(mu_o)) because 2 int (1 - Es) mu dmu = 1 - Es_avg.

@@ -37,9 +37,14 @@ struct LobeSetup {
   float clearcoatRoughness = 0.0f;
   float clearcoatAlpha = 0.0f;
   bool clearcoatDelta = false;  // a perfect mirror coat
+  // The diffuse lobe's bump shadowing (Bsdf::smoothNormal, in the frame the lobes see).
+  bool bumpShadowing = false;
+  glm::vec3 smoothNormal{0.0f, 0.0f, 1.0f};
 };
 
-LobeSetup makeSetup(const Bsdf& bsdf);
+// The lobes' parameters; viewedFromBelow: a thin-walled sheet seen from its back, whose lobes are
+// evaluated mirrored (bsdf.cpp), so the smooth normal is the mirror image of the back side's.
+LobeSetup makeSetup(const Bsdf& bsdf, bool viewedFromBelow = false);
 
 // --- Lambert / layered diffuse base (lambert_lobe.cpp) -----------------------------------------
 // Directional albedo of the dielectric coat at cos(theta) = mu (0 without coat) and its cosine

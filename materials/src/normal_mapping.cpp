@@ -75,4 +75,32 @@ glm::vec3 bumpNormal(const glm::vec3& n, const glm::vec3& dpdu, const glm::vec3&
   return glm::dot(result, n) > 0.0f ? result : n;
 }
 
+glm::vec3 bendTowardsValidReflection(const glm::vec3& n, const glm::vec3& ng, const glm::vec3& wo) {
+  const float wz = glm::dot(ng, wo);
+  if (!(wz > 0.0f)) return n;
+  const float threshold = std::min(0.9f * wz, 0.01f);
+  const float nwo = glm::dot(n, wo);
+  const glm::vec3 r = 2.0f * nwo * n - wo;  // the mirror reflection of wo about n
+  if (glm::dot(ng, r) >= threshold) return n;
+  const glm::vec3 tangential = n - glm::dot(n, ng) * ng;
+  const float length = glm::length(tangential);
+  if (!(length > 1e-7f)) return n;
+  const glm::vec3 x = tangential / length;
+  const float wx = glm::dot(x, wo);
+  const float a = std::sqrt(wz * wz + wx * wx);
+  const float twoTheta = std::atan2(wx, wz) + std::acos(std::min(threshold / a, 1.0f));
+  const float theta = 0.5f * twoTheta;
+  return glm::normalize(std::cos(theta) * ng + std::sin(theta) * x);
+}
+
+float bumpShadowing(const glm::vec3& ns, const glm::vec3& n, const glm::vec3& wi) {
+  if (ns == n) return 1.0f;  // exactly, whatever the rounding of ns.n
+  const float d = glm::dot(n, wi) * glm::dot(ns, n);
+  if (!(d > 0.0f)) return 1.0f;
+  const float g = glm::dot(ns, wi) / d;
+  if (g >= 1.0f) return 1.0f;
+  if (g <= 0.0f) return 0.0f;
+  return g * (1.0f + g * (1.0f - g));  // -g^3 + g^2 + g
+}
+
 }  // namespace tessera::mat

@@ -57,10 +57,11 @@ bool sameBits(const PathResult& a, const PathResult& b) {
          std::memcmp(&a.aovs, &b.aovs, sizeof(a.aovs)) == 0 && a.rays == b.rays;
 }
 
-TEST(LambertVertices, ShortcutGivesTheGeneralPathsResultBitForBit) {
+// Traces every sample of the scene through both integrators and compares the paths' bits.
+void expectShortcutMatchesGeneralPath(const std::string& json) {
   test::TempDir dir;
   dir.write("floor.obj", kColouredFloorObj);
-  const SceneDesc desc = parseScene(parseJsonText(kSceneJson, "lambert"), "lambert", dir.path());
+  const SceneDesc desc = parseScene(parseJsonText(json, "lambert"), "lambert", dir.path());
   Scene scene = buildScene(desc, tex::FilterOptions{});
   const LightSampler lights(scene);
   const EmbreeScene embree(scene, 1);
@@ -100,6 +101,21 @@ TEST(LambertVertices, ShortcutGivesTheGeneralPathsResultBitForBit) {
   }
   EXPECT_EQ(differing, 0) << "of " << compared << " paths";
   EXPECT_GT(lit, compared / 2);  // the comparison is about light actually transported
+}
+
+TEST(LambertVertices, ShortcutGivesTheGeneralPathsResultBitForBit) {
+  expectShortcutMatchesGeneralPath(kSceneJson);
+}
+
+// A diffuse tessellated sphere: its interpolated normals, seen near the silhouette, reflect the
+// view below the facets, so both paths bend them and shadow the bent lobe.
+TEST(LambertVertices, BentNormalsGiveTheGeneralPathsResultBitForBit) {
+  std::string json = kSceneJson;
+  const std::string glossySphere = R"("type": "sphere", "material": "gloss")";
+  const std::size_t at = json.find(glossySphere);
+  ASSERT_NE(at, std::string::npos);
+  json.replace(at, glossySphere.size(), R"("type": "sphere", "material": "wall")");
+  expectShortcutMatchesGeneralPath(json);
 }
 
 }  // namespace

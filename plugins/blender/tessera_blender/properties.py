@@ -32,6 +32,14 @@ class TesseraRenderSettings(bpy.types.PropertyGroup):
                              description="Maximum bounces per path (Tessera's max_depth)")
     look_dev: BoolProperty(name="Look Development (no shadows)", default=False,
                            description="Shadow rays are never blocked (render.shadows false)")
+    bend_normals: BoolProperty(
+        name="Bend Normals", default=True,
+        description="Turn shading normals whose reflection of the view points below the surface "
+                    "back towards it, as Cycles does (render.bend_normals)")
+    bump_shadowing: BoolProperty(
+        name="Bump Shadowing", default=True,
+        description="Soften the diffuse terminator of normal- and bump-mapped surfaces, as Cycles "
+                    "does (render.bump_shadowing)")
     preview_aov: EnumProperty(
         name="Mask Preview", default="none",
         description="Show a mask AOV as the Combined pass",
@@ -67,7 +75,7 @@ class TESSERA_PT_render(bpy.types.Panel):
         layout = self.layout
         layout.use_property_split = True
         for name in ("samples", "seed", "animated_seed", "max_bounces", "look_dev",
-                     "preview_aov"):
+                     "bend_normals", "bump_shadowing", "preview_aov"):
             layout.prop(settings, name)
         column = layout.column(heading="Tessera Passes")
         for name in ("aov_mask", "aov_ao", "aov_cavity", "aov_mip_level", "aov_anisotropy"):

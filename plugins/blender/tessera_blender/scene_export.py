@@ -228,7 +228,9 @@ def render_region(scene):
 def _render_settings(scene):
     settings = scene.tessera
     desc = {"spp": int(settings.samples), "seed": render_seed(scene),
-            "max_depth": int(settings.max_bounces), "shadows": not settings.look_dev}
+            "max_depth": int(settings.max_bounces), "shadows": not settings.look_dev,
+            "bend_normals": bool(settings.bend_normals),
+            "bump_shadowing": bool(settings.bump_shadowing)}
     region = render_region(scene)
     if region is not None:
         desc["region"] = region

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "tessera/materials/microfacet.h"
+#include "tessera/materials/normal_mapping.h"
 
 namespace tessera {
 
@@ -14,8 +16,25 @@ float powerHeuristic(float a, float b) {
   return a2 + b2 > 0.0f ? a2 / (a2 + b2) : 0.0f;
 }
 
+constexpr glm::vec3 kUp{0.0f, 0.0f, 1.0f};  // the shading normal in a shading frame
+
 float maxComponent(const glm::vec3& v) {
   return std::max({v.x, v.y, v.z});
+}
+
+// The shading normal n bent towards a valid reflection of wo (mat::bendTowardsValidReflection)
+// on the viewer's side: the frames of transmissive materials keep the outward orientation, so
+// their normals are turned to the viewer for the bend and back.
+glm::vec3 viewerSideBent(const glm::vec3& n, const glm::vec3& ng, const glm::vec3& wo) {
+  if (glm::dot(ng, wo) >= 0.0f) return mat::bendTowardsValidReflection(n, ng, wo);
+  return -mat::bendTowardsValidReflection(-n, -ng, wo);
+}
+
+// The smooth normal ns in a shading frame whose normal differs from it, on the frame normal's
+// side (Bsdf::smoothNormal); unchanged (+z) when the two are the same vector.
+void setSmoothNormal(mat::Bsdf& bsdf, const Frame& frame, const glm::vec3& ns) {
+  if (ns == frame.n) return;
+  bsdf.smoothNormal = frame.toLocal(glm::dot(ns, frame.n) >= 0.0f ? ns : -ns);
 }
 
 // Ambient-occlusion rays for materials go through Embree, counted with the path's rays.
@@ -291,13 +310,15 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
   SurfaceDifferentials sd;
   bool haveDifferentials =
       material.usesTextures && surfaceDifferentials(ray, path.rd, path.followRay, hit, sd);
-  const ShadedSurface shaded =
+  ShadedSurface shaded =
       shade(material, hit, nsFacing, ng, haveDifferentials ? &sd : nullptr, sampler, result.rays,
             material.parallax.active() ? wo : glm::vec3(0.0f));
   // After shading, which finds a parallax-mapped surface's offset point, where its emission
   // texture is read (the sum is the same either side of shading: it adds nothing to radiance).
   if (hit.emitter >= 0) addEmission(path, hit, wo, &shaded.parallax, result);
+  if (settings_.bendNormals) shaded.normal = viewerSideBent(shaded.normal, ng, wo);
   const Frame frame = Frame::fromNormal(shaded.normal);
+  if (settings_.bumpShadowing) setSmoothNormal(shaded.bsdf, frame, shaded.smoothNormal);
   const glm::vec3 woLocal = frame.toLocal(wo);
   if (path.depth == 0) recordFirstHit(hit, shaded, ray, haveDifferentials ? &sd : nullptr, result);
   // pbrt-v4 convention: max_depth bounces. Emission at vertex max_depth + 1 still counts (above),
@@ -383,7 +404,21 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   if (hit.emitter >= 0) addEmission(path, hit, wo, nullptr, result);
   // Two-sided shading (never transmissive): the shading normal flipped towards the viewer.
   const bool front = glm::dot(hit.geometricNormal, wo) >= 0.0f;
-  const glm::vec3 normal = front ? hit.shadingNormal : -hit.shadingNormal;
+  const glm::vec3 smooth = front ? hit.shadingNormal : -hit.shadingNormal;
+  glm::vec3 normal = smooth;
+  if (settings_.bendNormals) {
+    normal = mat::bendTowardsValidReflection(
+        smooth, front ? hit.geometricNormal : -hit.geometricNormal, wo);
+  }
+  // A bent normal gives the lobe the shadowing term of the general path (Bsdf::smoothNormal), in
+  // the same local frame; an unbent one never builds the frame before the BSDF sample.
+  const bool shadowed = settings_.bumpShadowing && normal != smooth;
+  glm::vec3 smoothLocal = kUp;
+  std::optional<Frame> frame;
+  if (shadowed) {
+    frame = Frame::fromNormal(normal);
+    smoothLocal = frame->toLocal(smooth);
+  }
   const mat::Bsdf& bsdf = *constantBsdfs_[hit.material];
   const glm::vec3 albedo = glm::clamp(bsdf.baseColor * hit.vertexColor, 0.0f, 1.0f);
   if (path.depth == 0) {
@@ -395,7 +430,8 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   // Next-event estimation (directLight with f = albedo / pi and pdf = cos / pi).
   if (light) {
     const float cosWi = glm::dot(light->direction, normal);
-    const glm::vec3 f = cosWo > 0.0f && cosWi > 0.0f ? albedo * kInvPi : glm::vec3(0.0f);
+    glm::vec3 f = cosWo > 0.0f && cosWi > 0.0f ? albedo * kInvPi : glm::vec3(0.0f);
+    if (shadowed) f *= mat::bumpShadowing(smoothLocal, kUp, frame->toLocal(light->direction));
     if (maxComponent(f) > 0.0f) {
       const float weight = light->delta ? 1.0f : powerHeuristic(light->pdf, cosWi * kInvPi);
       shadow.contribution = f * light->radiance * (std::abs(cosWi) * weight / light->pdf);
@@ -413,11 +449,12 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   const glm::vec3 wiLocal = sampleCosineHemisphere(u);
   const float pdf = wiLocal.z * kInvPi;
   if (!(pdf > 0.0f)) return false;
-  path.beta *= albedo;
+  path.beta *= shadowed ? albedo * mat::bumpShadowing(smoothLocal, kUp, wiLocal) : albedo;
   path.specular = false;
   path.bsdfPdf = pdf;
   path.followRay = false;
-  return leaveVertex(path, hit, Frame::fromNormal(normal).toWorld(wiLocal), sampler);
+  if (!frame) frame = Frame::fromNormal(normal);
+  return leaveVertex(path, hit, frame->toWorld(wiLocal), sampler);
 }
 
 }  // namespace tessera

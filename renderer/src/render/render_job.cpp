@@ -275,6 +275,8 @@ Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& co
   IntegratorSettings settings;
   settings.maxDepth = scene.render.maxDepth;
   settings.shadows = scene.render.shadows;
+  settings.bendNormals = scene.render.bendNormals;
+  settings.bumpShadowing = scene.render.bumpShadowing;
   settings.differentialScale = differentialScale(scene.render.spp);
   const PathIntegrator integrator(scene, *embree, lights, camera, settings);
   Film film(rect, scene.camera.width, scene.camera.height);

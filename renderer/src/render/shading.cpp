@@ -58,6 +58,7 @@ class SurfaceShader {
     if (m.kind == MaterialKind::Emissive) {
       out.bsdf = mat::makeDiffuse(glm::vec3(0.0f));
       out.normal = ctx_.normal;
+      out.smoothNormal = ctx_.normal;
       out.masks[0] = 1.0f;
       return out;
     }
@@ -66,6 +67,7 @@ class SurfaceShader {
     } else if (m.parallax.field) {
       parallax(m, out);
     }
+    out.smoothNormal = base_;
     if (m.layers.size() == 1) {  // a single surface: nothing to blend
       out.bsdf = parameters(m.layers[0], true);
       out.bsdf.energyCompensation = m.energyCompensation;

@@ -114,6 +114,8 @@ struct Parser {
     if (o.has("seed")) r.seed = seed(o);
     r.threads = o.getInt("threads", r.threads);
     r.shadows = o.getBool("shadows", r.shadows);
+    r.bendNormals = o.getBool("bend_normals", r.bendNormals);
+    r.bumpShadowing = o.getBool("bump_shadowing", r.bumpShadowing);
     if (o.has("sampler")) {
       const std::string name = o.getString("sampler", "");
       if (!parseSamplerKind(name, r.sampler))

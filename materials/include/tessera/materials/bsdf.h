@@ -50,7 +50,17 @@ struct Bsdf {
   bool thinWalled = false;           // glass is a thin sheet, not the boundary of a solid
   float clearcoat = 0.0f;            // clear coat weight in [0, 1] (0 = none)
   float clearcoatRoughness = 0.0f;   // perceptual roughness of the clear coat
+  // The smooth (interpolated) surface normal in the shading frame, on the shading normal's
+  // side, when the shading normal was moved away from it (a normal or bump map, or a bend,
+  // normal_mapping.h): the diffuse lobe is then shadowed by mat::bumpShadowing. The default
+  // (0, 0, 1) is the shading normal itself: no shadowing term.
+  glm::vec3 smoothNormal{0.0f, 0.0f, 1.0f};
 };
+
+// Whether the diffuse lobe carries the bump shadowing term (smoothNormal is not +z).
+inline bool hasBumpShadowing(const Bsdf& b) {
+  return b.smoothNormal.z < 1.0f;
+}
 
 // A pure Lambertian reflector of the given albedo.
 inline Bsdf makeDiffuse(const glm::vec3& albedo) {

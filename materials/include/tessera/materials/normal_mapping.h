@@ -50,4 +50,24 @@ glm::vec3 perturbNormal(const glm::vec3& n, const glm::vec3& tangent, float bita
 glm::vec3 bumpNormal(const glm::vec3& n, const glm::vec3& dpdu, const glm::vec3& dpdv, float dhdu,
                      float dhdv, float strength);
 
+// A shading normal n whose mirror reflection of the view direction wo would point below the
+// geometric surface (normal ng, on wo's side) -- the dark rim a strongly tilted normal map or
+// an interpolated normal shows at grazing views -- rotated towards ng in the plane of n and ng,
+// just far enough that the reflection rises threshold = min(0.9 (ng.wo), 0.01) above the
+// surface; any other n is returned unchanged (bit for bit). Cycles does the same to every BSDF
+// normal ("ensure_valid_reflection"). Closed form: with n(theta) = cos(theta) ng +
+// sin(theta) x (x the unit tangential part of n), the reflection's height is
+// ng.r = wz cos(2 theta) + wx sin(2 theta) (wz = ng.wo, wx = x.wo), so the largest admissible
+// angle is 2 theta = atan2(wx, wz) + acos(threshold / |(wx, wz)|). Unit inputs; returns unit.
+// Degenerate input (wo grazing or below ng, n parallel to ng) returns n.
+glm::vec3 bendTowardsValidReflection(const glm::vec3& n, const glm::vec3& ng, const glm::vec3& wo);
+
+// The shadowing term of Chiang, Li and Burley 2019, "Taming the Shadow Terminator" (eq. 4):
+// a diffuse lobe shaded with a normal n that a normal or bump map (or the bend above) moved
+// away from the smooth normal ns fades out smoothly towards ns's terminator instead of ending
+// hard. g = (ns.wi) / ((n.wi)(ns.n)); G = 1 for g >= 1, 0 for g <= 0, else -g^3 + g^2 + g.
+// Unit inputs. When n.wi or ns.n is not positive the term is 1 (the lobe is zero there or
+// the frames disagree), so n == ns always gives exactly 1.
+float bumpShadowing(const glm::vec3& ns, const glm::vec3& n, const glm::vec3& wi);
+
 }  // namespace tessera::mat

@@ -72,6 +72,10 @@ struct IntegratorSettings {
   // result, with less work); false sends every vertex through the general scatter, which tests
   // use to check that the two agree.
   bool lambertVertices = true;
+  // Shading normals bent towards a valid reflection, and the diffuse lobe's shadowing term where
+  // the shading normal left the smooth one (RenderSettings::bendNormals, ::bumpShadowing).
+  bool bendNormals = true;
+  bool bumpShadowing = true;
 };
 
 class PathIntegrator {

@@ -37,6 +37,10 @@ struct ShadingContext {
 struct ShadedSurface {
   mat::Bsdf bsdf;
   glm::vec3 normal{0.0f, 0.0f, 1.0f};          // final shading normal (world, viewer's side)
+  // The normal the normal and bump maps perturbed: the interpolated normal, or a parallax
+  // field's normal at the offset point (whose relief the field's self-shadowing already
+  // traces). The bump shadowing term (mat::bumpShadowing) measures the maps' tilt from it.
+  glm::vec3 smoothNormal{0.0f, 0.0f, 1.0f};
   std::array<float, mat::kMaxLayers> masks{};  // per layer, bottom to top (base = 1)
   // The values of the last ambient-occlusion and cavity/curvature masks evaluated (layers
   // bottom to top, a mask's multiply chain before the mask), if any (scene/layer_mask.h).
@@ -74,6 +78,7 @@ inline ShadedSurface shadeConstant(const mat::Bsdf& bsdf, const glm::vec3& verte
   out.bsdf = bsdf;
   out.bsdf.baseColor = glm::clamp(bsdf.baseColor * vertexColor, 0.0f, 1.0f);
   out.normal = facingNormal;
+  out.smoothNormal = facingNormal;
   out.masks[0] = 1.0f;
   return out;
 }

@@ -57,6 +57,13 @@ struct RenderSettings {
   uint64_t seed = 0;
   int threads = 0;      // 0 = all cores
   bool shadows = true;  // false: look-development mode (shadow rays never blocked)
+  // "bend_normals": shading normals whose mirror reflection of the view would point below the
+  // surface are bent back towards it (mat::bendTowardsValidReflection); false: used as they are.
+  bool bendNormals = true;
+  // "bump_shadowing": the diffuse lobe of a shading normal moved away from the smooth normal (by
+  // a normal, bump or parallax map, or the bend) gets Chiang et al. 2019's shadowing term
+  // (mat::bumpShadowing); false: no term. Both are on in Blender Cycles too.
+  bool bumpShadowing = true;
   SamplerKind sampler = kDefaultSamplerKind;  // "sampler" (render/sampler_kind.h)
   // "region" / --region: only these pixels of the frame are rendered (each exactly as in a
   // render of the whole frame); none = the whole frame. Inside the frame (checked by the parser
