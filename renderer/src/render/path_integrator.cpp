@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include "tessera/materials/microfacet.h"
 #include "tessera/materials/normal_mapping.h"
@@ -25,7 +24,9 @@ float maxComponent(const glm::vec3& v) {
 // The shading normal n bent towards a valid reflection of wo (mat::bendTowardsValidReflection)
 // on the viewer's side: the frames of transmissive materials keep the outward orientation, so
 // their normals are turned to the viewer for the bend and back.
+// A normal equal to the geometric one (flat shading) always reflects above the surface.
 glm::vec3 viewerSideBent(const glm::vec3& n, const glm::vec3& ng, const glm::vec3& wo) {
+  if (n == ng) return n;
   if (glm::dot(ng, wo) >= 0.0f) return mat::bendTowardsValidReflection(n, ng, wo);
   return -mat::bendTowardsValidReflection(-n, -ng, wo);
 }
@@ -406,19 +407,15 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   const bool front = glm::dot(hit.geometricNormal, wo) >= 0.0f;
   const glm::vec3 smooth = front ? hit.shadingNormal : -hit.shadingNormal;
   glm::vec3 normal = smooth;
-  if (settings_.bendNormals) {
+  // Flat shading (the shading normal is the geometric one) never needs the bend.
+  if (settings_.bendNormals && hit.shadingNormal != hit.geometricNormal) {
     normal = mat::bendTowardsValidReflection(
         smooth, front ? hit.geometricNormal : -hit.geometricNormal, wo);
   }
   // A bent normal gives the lobe the shadowing term of the general path (Bsdf::smoothNormal), in
-  // the same local frame; an unbent one never builds the frame before the BSDF sample.
+  // the same local frame (built here only for a bent normal: rare, off the common path).
   const bool shadowed = settings_.bumpShadowing && normal != smooth;
-  glm::vec3 smoothLocal = kUp;
-  std::optional<Frame> frame;
-  if (shadowed) {
-    frame = Frame::fromNormal(normal);
-    smoothLocal = frame->toLocal(smooth);
-  }
+  const glm::vec3 smoothLocal = shadowed ? Frame::fromNormal(normal).toLocal(smooth) : kUp;
   const mat::Bsdf& bsdf = *constantBsdfs_[hit.material];
   const glm::vec3 albedo = glm::clamp(bsdf.baseColor * hit.vertexColor, 0.0f, 1.0f);
   if (path.depth == 0) {
@@ -431,7 +428,10 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   if (light) {
     const float cosWi = glm::dot(light->direction, normal);
     glm::vec3 f = cosWo > 0.0f && cosWi > 0.0f ? albedo * kInvPi : glm::vec3(0.0f);
-    if (shadowed) f *= mat::bumpShadowing(smoothLocal, kUp, frame->toLocal(light->direction));
+    if (shadowed) {
+      f *=
+          mat::bumpShadowing(smoothLocal, kUp, Frame::fromNormal(normal).toLocal(light->direction));
+    }
     if (maxComponent(f) > 0.0f) {
       const float weight = light->delta ? 1.0f : powerHeuristic(light->pdf, cosWi * kInvPi);
       shadow.contribution = f * light->radiance * (std::abs(cosWi) * weight / light->pdf);
@@ -453,8 +453,7 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   path.specular = false;
   path.bsdfPdf = pdf;
   path.followRay = false;
-  if (!frame) frame = Frame::fromNormal(normal);
-  return leaveVertex(path, hit, frame->toWorld(wiLocal), sampler);
+  return leaveVertex(path, hit, Frame::fromNormal(normal).toWorld(wiLocal), sampler);
 }
 
 }  // namespace tessera
