@@ -36,6 +36,7 @@ endif()
 
 # The libraries, each depending only on those above it (docs/ARCHITECTURE.md), then the CLI.
 add_subdirectory(texturing)  # tessera::texturing (embeddable, installable)
+add_subdirectory(raster)     # tessera::raster: software rasterizer (texturing + glm only)
 add_subdirectory(core)       # tessera::core: errors, shared math
 add_subdirectory(materials)  # tessera::materials
 add_subdirectory(geometry)   # tessera::geometry
@@ -47,7 +48,7 @@ add_subdirectory(cli)        # the `tessera` program
 # tests of the whole program and the helpers they share.
 if(TESSERA_BUILD_TESTS)
   add_subdirectory(tests/support)
-  foreach(_lib texturing materials geometry renderer bake cli)
+  foreach(_lib texturing raster materials geometry renderer bake cli)
     add_subdirectory(${_lib}/tests)
   endforeach()
   add_subdirectory(tests)
