@@ -6,6 +6,8 @@ add_library(tessera_cli STATIC
   src/compare_filters_command.cpp
   src/contact_sheet.cpp
   src/default_scene.cpp
+  src/preview_command.cpp
+  src/preview_gbuffer.cpp
   src/progress_reporter.cpp
   src/reference_cache.cpp
   src/render_command.cpp
@@ -19,7 +21,7 @@ set_source_files_properties(src/version.cpp PROPERTIES
   COMPILE_DEFINITIONS TESSERA_VERSION="${PROJECT_VERSION}")
 target_include_directories(tessera_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tessera_cli
-  PUBLIC tessera::renderer tessera::bake
+  PUBLIC tessera::renderer tessera::bake tessera::raster
   PRIVATE tessera_texture_compare nlohmann_json::nlohmann_json)
 tessera_warnings(tessera_cli)
 
