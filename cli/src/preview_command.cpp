@@ -16,6 +16,7 @@
 #include "preview_gbuffer.h"
 #include "tessera/cli/cli_args.h"
 #include "tessera/core/error.h"
+#include "tessera/renderer/io/atomic_output.h"
 #include "tessera/renderer/io/image_output.h"
 #include "tessera/renderer/render/differentials.h"
 #include "tessera/renderer/render/shading.h"
@@ -193,6 +194,22 @@ void shadePixel(const Scene& scene, const PreviewView& view, const PixelHit& px,
 
 }  // namespace
 
+Film renderPreview(const Scene& scene, PreviewTraversal traversal, float ambient,
+                   raster::OpCounters* counters) {
+  const PreviewView view = previewView(scene);
+  const PreviewGBuffer g = rasterizeScene(scene, view, traversal);
+  if (counters) *counters += g.counters;
+  std::vector<std::optional<mat::Bsdf>> constant(scene.materials.size());
+  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
+    mat::Bsdf b;
+    if (constantBsdf(scene.materials[m], b)) constant[m] = b;
+  }
+  Film film(view.viewport.width, view.viewport.height);
+  for (std::size_t i = 0; i < g.hits.size(); ++i)
+    if (g.hits[i].shape >= 0) shadePixel(scene, view, g.hits[i], constant, ambient, film, i);
+  return film;
+}
+
 void printPreviewUsage(std::FILE* out) {
   std::fprintf(
       out,
@@ -216,24 +233,21 @@ int runPreviewCommand(const std::vector<std::string>& args) {
   }
   const PreviewOptions o = parsePreviewOptions(args);
   applyMemoryLimit(std::nullopt);
-  checkImageOutputPath(o.output);
+  // An EXR is written by OpenEXR; only other formats need OpenImageIO (loaded on first use).
+  const std::string ext = std::filesystem::path(o.output).extension().string();
+  const bool exr = ext == ".exr" || ext == ".EXR";
+  if (exr) {
+    checkOutputPath(o.output);
+  } else {
+    checkImageOutputPath(o.output);
+  }
   const auto start = std::chrono::steady_clock::now();
   const Scene scene = buildScene(loadPreviewDesc(o.scenePath), tex::FilterOptions{});
   const auto built = std::chrono::steady_clock::now();
-  const PreviewView view = previewView(scene);
-  const PreviewGBuffer g = rasterizeScene(scene, view, o.traversal);
-  const auto drawn = std::chrono::steady_clock::now();
-  std::vector<std::optional<mat::Bsdf>> constant(scene.materials.size());
-  for (std::size_t m = 0; m < scene.materials.size(); ++m) {
-    mat::Bsdf b;
-    if (constantBsdf(scene.materials[m], b)) constant[m] = b;
-  }
-  Film film(view.viewport.width, view.viewport.height);
-  for (std::size_t i = 0; i < g.hits.size(); ++i)
-    if (g.hits[i].shape >= 0) shadePixel(scene, view, g.hits[i], constant, o.ambient, film, i);
+  raster::OpCounters c;
+  const Film film = renderPreview(scene, o.traversal, o.ambient, &c);
   const auto shaded = std::chrono::steady_clock::now();
-  const std::string ext = std::filesystem::path(o.output).extension().string();
-  if (ext == ".exr" || ext == ".EXR") {
+  if (exr) {
     writeExr(o.output, film, o.aovs, scene.output.half);
   } else {
     writePreviewPng(o.output, film);
@@ -242,16 +256,15 @@ int runPreviewCommand(const std::vector<std::string>& args) {
     auto ms = [](auto a, auto b) {
       return std::chrono::duration<double, std::milli>(b - a).count();
     };
-    const raster::OpCounters& c = g.counters;
     std::fprintf(stderr,
-                 "preview %dx%d (%s): %zu triangles, %llu pixels written, %llu divisions over "
-                 "%llu lines; load %.1f ms, raster %.1f ms, shade %.1f ms\n",
-                 view.viewport.width, view.viewport.height,
+                 "preview %dx%d (%s): %llu pixels written, %llu divisions over %llu lines; load "
+                 "%.1f ms, raster and shade %.1f ms\n",
+                 film.width, film.height,
                  o.traversal == PreviewTraversal::Scanline ? "scanline" : "constant-depth",
-                 g.triangles, static_cast<unsigned long long>(c.pixelsWritten),
+                 static_cast<unsigned long long>(c.pixelsWritten),
                  static_cast<unsigned long long>(c.divisions),
-                 static_cast<unsigned long long>(c.linesWalked), ms(start, built), ms(built, drawn),
-                 ms(drawn, shaded));
+                 static_cast<unsigned long long>(c.linesWalked), ms(start, built),
+                 ms(built, shaded));
   }
   return 0;
 }

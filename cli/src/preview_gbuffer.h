@@ -13,13 +13,13 @@
 #include <string_view>
 #include <vector>
 
+#include "tessera/cli/preview_command.h"
 #include "tessera/raster/framebuffer.h"
 #include "tessera/raster/raster_types.h"
 #include "tessera/renderer/scene/scene.h"
 
 namespace tessera {
 
-enum class PreviewTraversal { Scanline, ConstantDepth };
 // "scanline" / "constant-depth"; false for any other name.
 bool parsePreviewTraversal(std::string_view name, PreviewTraversal& out);
 
