@@ -4,3 +4,7 @@ foreach(_sub texturing materials renderer)
     add_subdirectory(${_sub})
   endif()
 endforeach()
+# The software rasterizer's two traversals: time per triangle and per texel (docs/raster.md).
+add_executable(bench_raster bench_raster.cpp)
+target_link_libraries(bench_raster PRIVATE tessera::raster benchmark::benchmark)
+tessera_warnings(bench_raster)

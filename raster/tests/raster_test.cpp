@@ -231,6 +231,40 @@ std::vector<Tri> gridMesh(std::mt19937_64& rng, const glm::dvec3& origin, const 
   return mesh;
 }
 
+TEST(Raster, OnLineSamplingIsWithinHalfAPixelAlongTheMinorAxis) {
+  // The thesis' form: the same pixels; each UV is the exact one of a point at most half a pixel
+  // away along the lines' minor axis, so it differs by at most half the UV's derivative along
+  // that axis (to first order: the tolerance allows 10 % for its change over the half pixel).
+  std::mt19937_64 rng(21);
+  std::uint64_t pixels = 0, outside = 0;
+  for (int i = 0; i < 1500; ++i) {
+    const Tri tri = randomTriangle(rng);
+    OpCounters c;
+    clipAndSetup<2>(tri, kProj, kVp, kNear, c, [&](const TriangleSetup<2>& s) {
+      const Drawn exact = draw(s, kScanline);
+      const Drawn online = draw(s, [](const TriangleSetup<2>& t, OpCounters& k, const auto& fn) {
+        rasterizeConstantDepth<LineSampling::OnLine>(t, k, fn);
+      });
+      ASSERT_EQ(exact.pixels, online.pixels);
+      EXPECT_EQ(online.counters.divisions, online.counters.linesWalked);
+      const bool xMajor = planConstantDepth(s).xMajor;
+      for (std::size_t j = 0; j < exact.fragments.size(); ++j) {
+        for (int k = 0; k < 2; ++k) {
+          const glm::dvec2 g = attributeDerivatives(s, exact.fragments[j], k);
+          const double bound = 0.55 * std::abs(xMajor ? g.y : g.x) + 1e-9;
+          const double d = exact.fragments[j].attributes[k] - online.fragments[j].attributes[k];
+          if (std::abs(d) > bound) ++outside;
+        }
+        ++pixels;
+      }
+    });
+    if (HasFatalFailure()) return;
+  }
+  std::printf("on-line sampling: %llu of %llu UVs beyond 0.55 pixel's derivative\n",
+              static_cast<unsigned long long>(outside), static_cast<unsigned long long>(pixels));
+  EXPECT_LT(outside, pixels / 100);
+}
+
 TEST(Raster, SharedEdgesOfAMeshCoverEachPixelOnce) {
   std::mt19937_64 rng(7);
   // A tilted wall filling the whole view (every pixel once), and a floor under the camera that

@@ -70,7 +70,8 @@ ConstantDepthPlan planConstantDepth(const TriangleSetup<N>& t) {
   // slope's rounding adds |P / 2^24 - slope| per pixel of distance from the line's middle.
   const double span = p.xMajor ? t.x1 - t.x0 + 2 : t.y1 - t.y0 + 2;
   const double slopeError = std::abs(static_cast<double>(p.P) / kSlopeOne - p.slope);
-  p.deviation = std::abs(gn) * (0.5 + slopeError * span + 1e-9);
+  // With P = 0 the digital lines are exact rows (or columns): no half-pixel offset at all.
+  p.deviation = std::abs(gn) * ((p.P == 0 ? 0.0 : 0.5) + slopeError * span + 1e-9);
   return p;
 }
 
@@ -115,9 +116,21 @@ inline bool stripRange(const std::array<StripEdge, 3>& edges, double lo, double 
 
 }  // namespace cd_detail
 
+// Where a line's pixels are sampled.
+//   PixelCentres  each pixel at its centre, exactly (the line's reciprocal refined per pixel);
+//   OnLine        the thesis' form: each pixel at the point of the line's true iso-depth line
+//                 nearest its centre along the minor axis (at most half a pixel away), where
+//                 1/w is the line's constant: one division per line, one addition per
+//                 attribute and one multiplication per attribute per pixel, no refinement. The
+//                 fragment's invW and w are the line's (the depth test is then half a pixel
+//                 off too). Coverage is the same exact test.
+enum class LineSampling { PixelCentres, OnLine };
+
 // Calls fragment(const Fragment<N>&) for every covered pixel of t, line by line.
-template <int N, class Counters, class FragmentFn>
+template <LineSampling kSampling = LineSampling::PixelCentres, int N, class Counters,
+          class FragmentFn>
 void rasterizeConstantDepth(const TriangleSetup<N>& t, Counters& counters, FragmentFn&& fragment) {
+  constexpr bool kOnLine = kSampling == LineSampling::OnLine;
   if (t.empty) return;
   const ConstantDepthPlan plan = planConstantDepth(t);
   if constexpr (Counters::kEnabled) counters.mul(7);
@@ -162,6 +175,8 @@ void rasterizeConstantDepth(const TriangleSetup<N>& t, Counters& counters, Fragm
     aHigh[k] = aLow[k] + pn(t.attributes[k]);
   }
   auto planeAt = [xm](const Plane& p, double m, double n) { return xm ? p.at(m, n) : p.at(n, m); };
+  std::array<double, N> aLine;  // attribute/w steps along the true iso-depth line (OnLine)
+  for (int k = 0; k < N; ++k) aLine[k] = pm(t.attributes[k]) + pn(t.attributes[k]) * plan.slope;
   Fragment<N> f;
   const auto kFirst = static_cast<std::int64_t>(std::floor(tMin)) - 1;
   const auto kLast = static_cast<std::int64_t>(std::ceil(tMax));
@@ -202,8 +217,12 @@ void rasterizeConstantDepth(const TriangleSetup<N>& t, Counters& counters, Fragm
       rem -= carry ? twoQ : 0;
       n += low + (carry ? 1 : 0);
       for (int i = 0; i < 3; ++i) e[i] += carry ? eHigh[i] : eLow[i];
-      invW += carry ? dHigh : dLow;
-      for (int i = 0; i < N; ++i) num[i] += carry ? aHigh[i] : aLow[i];
+      if constexpr (kOnLine) {
+        for (int i = 0; i < N; ++i) num[i] += aLine[i];
+      } else {
+        invW += carry ? dHigh : dLow;
+        for (int i = 0; i < N; ++i) num[i] += carry ? aHigh[i] : aLow[i];
+      }
     };
     std::uint64_t visited = 0, written = 0;
     while (m <= me && !covered()) {
@@ -222,9 +241,16 @@ void rasterizeConstantDepth(const TriangleSetup<N>& t, Counters& counters, Fragm
     const double mMid = 0.5 * (ms + me + 1);
     const double nMid = static_cast<double>(k) + 0.5 + slopeF * mMid;
     const double lineInvW = planeAt(t.invW, mMid - 0.5, nMid - 0.5);
-    const int steps = newtonSteps(plan.deviation, lineInvW);
+    const int steps = kOnLine ? 0 : newtonSteps(plan.deviation, lineInvW);
     double r0 = 0;
-    if (steps >= 0) {
+    if constexpr (kOnLine) {
+      // The true iso-depth line through (m + 1/2, k + 1/2 + slope (m + 1/2)): 1/w constant.
+      const double nLine = static_cast<double>(k) + plan.slope * (m + 0.5);
+      invW = std::max(planeAt(t.invW, m, nLine), t.minInvW * 0.5);
+      for (int i = 0; i < N; ++i) num[i] = planeAt(t.attributes[i], m, nLine);
+      r0 = 1.0 / invW;
+      counters.division();
+    } else if (steps >= 0) {
       r0 = 1.0 / lineInvW;
       counters.division();
     }
@@ -234,7 +260,9 @@ void rasterizeConstantDepth(const TriangleSetup<N>& t, Counters& counters, Fragm
       if (!covered()) continue;
       ++written;
       double r;
-      if (steps < 0) {
+      if (kOnLine) {
+        r = r0;
+      } else if (steps < 0) {
         r = 1.0 / invW;
         counters.division();
       } else {
@@ -252,7 +280,7 @@ void rasterizeConstantDepth(const TriangleSetup<N>& t, Counters& counters, Fragm
       counters.visited(visited);
       counters.pixelsWritten += written;
       const std::uint64_t refine = steps > 0 ? static_cast<std::uint64_t>(steps) : 0;
-      counters.add(visited * (N + 1) + written * refine + 3);
+      counters.add(visited * (kOnLine ? N : N + 1) + written * refine + 3);
       counters.mul(written * (N + 2 * refine) + 3);
       if (steps < 0) {
         ++counters.steepLines;
