@@ -65,10 +65,14 @@ ConstantDepthPlan planConstantDepth(const TriangleSetup<N>& t) {
   p.xMajor = std::abs(a) <= std::abs(b);
   const double gm = p.xMajor ? a : b, gn = p.xMajor ? b : a;
   p.slope = gn != 0 ? std::clamp(-gm / gn, -1.0, 1.0) : 0.0;
-  p.P = std::llround(p.slope * static_cast<double>(kSlopeOne));
+  // Lines within half a pixel of a row (or column) over the whole triangle are walked as rows
+  // (P = 0, exact spans): floors and walls seen by a level camera, whose slope is zero but for
+  // the corners' snapping, and triangles parallel to the image plane.
+  const double span = p.xMajor ? t.x1 - t.x0 + 2 : t.y1 - t.y0 + 2;
+  p.P =
+      std::abs(p.slope) * span <= 0.5 ? 0 : std::llround(p.slope * static_cast<double>(kSlopeOne));
   // A pixel is within 1/2 of its digital line's centre line along the minor axis; the digital
   // slope's rounding adds |P / 2^24 - slope| per pixel of distance from the line's middle.
-  const double span = p.xMajor ? t.x1 - t.x0 + 2 : t.y1 - t.y0 + 2;
   const double slopeError = std::abs(static_cast<double>(p.P) / kSlopeOne - p.slope);
   // With P = 0 the digital lines are exact rows (or columns): no half-pixel offset at all.
   p.deviation = std::abs(gn) * ((p.P == 0 ? 0.0 : 0.5) + slopeError * span + 1e-9);
@@ -114,6 +118,91 @@ inline bool stripRange(const std::array<StripEdge, 3>& edges, double lo, double 
   return mMin <= mMax;
 }
 
+// Lines that are exact rows or columns (P = 0: a level camera's floors and walls, triangles
+// parallel to the image plane): each line's covered span is computed exactly from the edge
+// functions, as the scanline traversal does, so no pixel outside is visited; then one division
+// per line and the additions along it.
+template <bool kOnLine, int N, class Counters, class FragmentFn>
+void walkAxisLines(const TriangleSetup<N>& t, const ConstantDepthPlan& plan, Counters& counters,
+                   FragmentFn& fragment) {
+  const bool xm = plan.xMajor;
+  const int m0 = xm ? t.x0 : t.y0, m1 = xm ? t.x1 : t.y1;
+  const int n0 = xm ? t.y0 : t.x0, n1 = xm ? t.y1 : t.x1;
+  auto planeAt = [xm](const Plane& p, double m, double n) { return xm ? p.at(m, n) : p.at(n, m); };
+  const double dInvW = xm ? t.invW.dx : t.invW.dy;
+  std::array<double, N> dNum;  // along the row (exact), or along the true line (on-line)
+  for (int i = 0; i < N; ++i) {
+    const Plane& a = t.attributes[i];
+    dNum[i] = (xm ? a.dx : a.dy) + (kOnLine ? (xm ? a.dy : a.dx) * plan.slope : 0.0);
+  }
+  Fragment<N> f;
+  for (int n = n0; n <= n1; ++n) {
+    std::int64_t lo = m0, hi = m1;
+    const std::int64_t nc = n * kSubPixel + kSubPixel / 2;
+    for (const EdgeFunction& e : t.edges) {
+      const std::int64_t am = xm ? e.ax : e.ay, an = xm ? e.ay : e.ax;
+      const std::int64_t M = am * kSubPixel, R = am * (kSubPixel / 2) + an * nc + e.c;
+      if (M > 0) {
+        lo = std::max(lo, ceilDiv(-R, M));
+      } else if (M < 0) {
+        hi = std::min(hi, floorDiv(R, -M));
+      } else if (R < 0) {
+        hi = lo - 1;
+      }
+    }
+    if constexpr (Counters::kEnabled) counters.intOp(9);
+    if (lo > hi) continue;
+    const int ms = static_cast<int>(lo), me = static_cast<int>(hi);
+    const double lineInvW = planeAt(t.invW, 0.5 * (ms + me), n);
+    const int steps = kOnLine ? 0 : newtonSteps(plan.deviation, lineInvW);
+    double r0 = 0;
+    if (steps >= 0) {
+      r0 = 1.0 / lineInvW;
+      counters.division();
+    }
+    counters.line();
+    double invW = planeAt(t.invW, ms, n);
+    std::array<double, N> num;
+    for (int i = 0; i < N; ++i) num[i] = planeAt(t.attributes[i], ms, n);
+    if constexpr (kOnLine) {  // on the true iso-depth line through the line's middle
+      const double nStart = n + plan.slope * (ms - 0.5 * (ms + me));
+      for (int i = 0; i < N; ++i) num[i] = planeAt(t.attributes[i], ms, nStart);
+      invW = lineInvW;
+    }
+    for (int m = ms; m <= me; ++m) {
+      double r = r0;
+      if (kOnLine) {
+      } else if (steps < 0) {
+        r = 1.0 / invW;
+        counters.division();
+      } else {
+        for (int s = 0; s < steps; ++s) r = r * (2.0 - invW * r);
+      }
+      f.x = xm ? m : n;
+      f.y = xm ? n : m;
+      f.invW = invW;
+      f.w = r;
+      for (int i = 0; i < N; ++i) f.attributes[i] = num[i] * r;
+      fragment(static_cast<const Fragment<N>&>(f));
+      if constexpr (!kOnLine) invW += dInvW;
+      for (int i = 0; i < N; ++i) num[i] += dNum[i];
+    }
+    if constexpr (Counters::kEnabled) {
+      const std::uint64_t written = static_cast<std::uint64_t>(me - ms + 1);
+      const std::uint64_t refine = steps > 0 ? static_cast<std::uint64_t>(steps) : 0;
+      counters.visited(written);
+      counters.pixelsWritten += written;
+      counters.add(2 * (N + 1) + 2 + written * (N + 1 + refine));
+      counters.mul(2 * (N + 1) + 2 + written * (N + 2 * refine));
+      counters.intOp(2 * written);
+      if (steps < 0) {
+        ++counters.steepLines;
+        counters.steepPixels += written;
+      }
+    }
+  }
+}
+
 }  // namespace cd_detail
 
 // Where a line's pixels are sampled.
@@ -134,6 +223,10 @@ void rasterizeConstantDepth(const TriangleSetup<N>& t, Counters& counters, Fragm
   if (t.empty) return;
   const ConstantDepthPlan plan = planConstantDepth(t);
   if constexpr (Counters::kEnabled) counters.mul(7);
+  if (plan.P == 0) {
+    cd_detail::walkAxisLines<kOnLine>(t, plan, counters, fragment);
+    return;
+  }
   const bool xm = plan.xMajor;
   // Everything in (major m, minor n) coordinates.
   const int m0 = xm ? t.x0 : t.y0, m1 = xm ? t.x1 : t.y1;
