@@ -203,77 +203,117 @@ void walkAxisLines(const TriangleSetup<N>& t, const ConstantDepthPlan& plan, Cou
   }
 }
 
-}  // namespace cd_detail
+// The sloped constant-depth lines of one triangle: the walk's per-triangle state in (major m,
+// minor n) coordinates, and the walk of one line.
+template <bool kOnLine, int N>
+struct SlopedLines {
+  static constexpr std::int64_t kTwoQ = 2 * kSlopeOne;
+  const TriangleSetup<N>& t;
+  const ConstantDepthPlan& plan;
+  bool xm = true;
+  int m0 = 0, m1 = 0, n0 = 0, n1 = 0;
+  std::int64_t P = 0, low = 0, carryAdd = 0;  // slope P / 2^24; minor step -1/0/1; carry add
+  double slopeF = 0;
+  std::array<StripEdge, 3> strip{};
+  double tMin = 1e300, tMax = -1e300;  // the triangle's range of t = n - slopeF m
+  // Edge functions and planes: their steps to (m + 1, n + low [+ 1]); attribute/w steps along
+  // the true iso-depth line (on-line sampling).
+  std::array<std::int64_t, 3> em{}, en{}, eLow{}, eHigh{};
+  double dLow = 0, dHigh = 0;
+  std::array<double, N> aLow{}, aHigh{}, aLine{};
 
-// Where a line's pixels are sampled.
-//   PixelCentres  each pixel at its centre, exactly (the line's reciprocal refined per pixel);
-//   OnLine        the thesis' form: each pixel at the point of the line's true iso-depth line
-//                 nearest its centre along the minor axis (at most half a pixel away), where
-//                 1/w is the line's constant: one division per line, one addition per
-//                 attribute and one multiplication per attribute per pixel, no refinement. The
-//                 fragment's invW and w are the line's (the depth test is then half a pixel
-//                 off too). Coverage is the same exact test.
-enum class LineSampling { PixelCentres, OnLine };
+  SlopedLines(const TriangleSetup<N>& tri, const ConstantDepthPlan& p) : t(tri), plan(p) {
+    xm = plan.xMajor;
+    // Everything in (major m, minor n) coordinates.
+    m0 = xm ? t.x0 : t.y0;
+    m1 = xm ? t.x1 : t.y1;
+    n0 = xm ? t.y0 : t.x0;
+    n1 = xm ? t.y1 : t.x1;
+    auto pm = [this](const Plane& p) { return xm ? p.dx : p.dy; };
+    auto pn = [this](const Plane& p) { return xm ? p.dy : p.dx; };
+    P = plan.P;
+    low = floorDiv(P, kSlopeOne);    // minor step without carry: -1, 0 or 1
+    carryAdd = 2 * P - low * kTwoQ;  // in [0, 2Q)
+    slopeF = static_cast<double>(P) / kSlopeOne;
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      const double ma = static_cast<double>(xm ? t.X[i] : t.Y[i]) / kSubPixel;
+      const double na = static_cast<double>(xm ? t.Y[i] : t.X[i]) / kSubPixel;
+      const double mb = static_cast<double>(xm ? t.X[j] : t.Y[j]) / kSubPixel;
+      const double nb = static_cast<double>(xm ? t.Y[j] : t.X[j]) / kSubPixel;
+      const double ta = na - slopeF * ma, tb = nb - slopeF * mb;
+      strip[i] = {ma, ta, std::min(ta, tb), std::max(ta, tb), 0.0, ta == tb, mb};
+      if (ta != tb) strip[i].dmdt = (mb - ma) / (tb - ta);
+      tMin = std::min(tMin, ta);
+      tMax = std::max(tMax, ta);
+    }
+    // Edge functions and planes: value at (m, n), and their steps to (m + 1, n + low [+ 1]).
+    for (int i = 0; i < 3; ++i) {
+      em[i] = xm ? t.edges[i].ax : t.edges[i].ay;
+      en[i] = xm ? t.edges[i].ay : t.edges[i].ax;
+      eLow[i] = kSubPixel * (em[i] + en[i] * low);
+      eHigh[i] = eLow[i] + kSubPixel * en[i];
+    }
+    dLow = pm(t.invW) + pn(t.invW) * static_cast<double>(low);
+    dHigh = dLow + pn(t.invW);
+    for (int k = 0; k < N; ++k) {
+      aLow[k] = pm(t.attributes[k]) + pn(t.attributes[k]) * static_cast<double>(low);
+      aHigh[k] = aLow[k] + pn(t.attributes[k]);
+    }
+    for (int k = 0; k < N; ++k) aLine[k] = pm(t.attributes[k]) + pn(t.attributes[k]) * plan.slope;
+  }
 
-// Calls fragment(const Fragment<N>&) for every covered pixel of t, line by line.
-template <LineSampling kSampling = LineSampling::PixelCentres, int N, class Counters,
-          class FragmentFn>
-void rasterizeConstantDepth(const TriangleSetup<N>& t, Counters& counters, FragmentFn&& fragment) {
-  constexpr bool kOnLine = kSampling == LineSampling::OnLine;
-  if (t.empty) return;
-  const ConstantDepthPlan plan = planConstantDepth(t);
-  if constexpr (Counters::kEnabled) counters.mul(7);
-  if (plan.P == 0) {
-    cd_detail::walkAxisLines<kOnLine>(t, plan, counters, fragment);
-    return;
+  double planeAt(const Plane& p, double m, double n) const { return xm ? p.at(m, n) : p.at(n, m); }
+
+  // The walk's state at pixel (m, n = k + g(m)).
+  struct Cursor {
+    int m = 0;
+    std::int64_t n = 0, rem = 0;  // rem: Bresenham's remainder of P (2m + 1) + 2^24 by 2^25
+    std::array<std::int64_t, 3> e{};
+    double invW = 0;
+    std::array<double, N> num{};
+  };
+
+  [[gnu::always_inline]] Cursor start(std::int64_t k, int m) const {
+    Cursor c;
+    c.m = m;
+    const std::int64_t num0 = P * (2 * static_cast<std::int64_t>(m) + 1) + kSlopeOne;
+    const std::int64_t g = floorDiv(num0, kTwoQ);
+    c.rem = num0 - g * kTwoQ;
+    c.n = k + g;
+    const std::int64_t mc = m * kSubPixel + kSubPixel / 2, nc = c.n * kSubPixel + kSubPixel / 2;
+    for (int i = 0; i < 3; ++i) c.e[i] = em[i] * mc + en[i] * nc + t.edges[i].c;
+    c.invW = planeAt(t.invW, m, static_cast<double>(c.n));
+    for (int i = 0; i < N; ++i) c.num[i] = planeAt(t.attributes[i], m, static_cast<double>(c.n));
+    return c;
   }
-  const bool xm = plan.xMajor;
-  // Everything in (major m, minor n) coordinates.
-  const int m0 = xm ? t.x0 : t.y0, m1 = xm ? t.x1 : t.y1;
-  const int n0 = xm ? t.y0 : t.x0, n1 = xm ? t.y1 : t.x1;
-  auto pm = [xm](const Plane& p) { return xm ? p.dx : p.dy; };
-  auto pn = [xm](const Plane& p) { return xm ? p.dy : p.dx; };
-  const std::int64_t P = plan.P, twoQ = 2 * kSlopeOne;
-  const std::int64_t low = floorDiv(P, kSlopeOne);   // minor step without carry: -1, 0 or 1
-  const std::int64_t carryAdd = 2 * P - low * twoQ;  // in [0, 2Q)
-  const double slopeF = static_cast<double>(P) / kSlopeOne;
-  std::array<cd_detail::StripEdge, 3> strip;
-  double tMin = 1e300, tMax = -1e300;
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3;
-    const double ma = static_cast<double>(xm ? t.X[i] : t.Y[i]) / kSubPixel;
-    const double na = static_cast<double>(xm ? t.Y[i] : t.X[i]) / kSubPixel;
-    const double mb = static_cast<double>(xm ? t.X[j] : t.Y[j]) / kSubPixel;
-    const double nb = static_cast<double>(xm ? t.Y[j] : t.X[j]) / kSubPixel;
-    const double ta = na - slopeF * ma, tb = nb - slopeF * mb;
-    strip[i] = {ma, ta, std::min(ta, tb), std::max(ta, tb), 0.0, ta == tb, mb};
-    if (ta != tb) strip[i].dmdt = (mb - ma) / (tb - ta);
-    tMin = std::min(tMin, ta);
-    tMax = std::max(tMax, ta);
+
+  [[gnu::always_inline]] bool covered(const Cursor& c) const {
+    return (c.e[0] | c.e[1] | c.e[2]) >= 0 && c.n >= n0 && c.n <= n1;
   }
-  counters.setupDivision(3);
-  // Edge functions and planes: value at (m, n), and their steps to (m + 1, n + low [+ 1]).
-  std::array<std::int64_t, 3> em, en, eLow, eHigh;
-  for (int i = 0; i < 3; ++i) {
-    em[i] = xm ? t.edges[i].ax : t.edges[i].ay;
-    en[i] = xm ? t.edges[i].ay : t.edges[i].ax;
-    eLow[i] = kSubPixel * (em[i] + en[i] * low);
-    eHigh[i] = eLow[i] + kSubPixel * en[i];
+
+  // One pixel along the major axis; the minor axis by Bresenham's carry.
+  [[gnu::always_inline]] void step(Cursor& c) const {
+    ++c.m;
+    c.rem += carryAdd;
+    const bool carry = c.rem >= kTwoQ;
+    c.rem -= carry ? kTwoQ : 0;
+    c.n += low + (carry ? 1 : 0);
+    for (int i = 0; i < 3; ++i) c.e[i] += carry ? eHigh[i] : eLow[i];
+    if constexpr (kOnLine) {
+      for (int i = 0; i < N; ++i) c.num[i] += aLine[i];
+    } else {
+      c.invW += carry ? dHigh : dLow;
+      for (int i = 0; i < N; ++i) c.num[i] += carry ? aHigh[i] : aLow[i];
+    }
   }
-  const double dLow = pm(t.invW) + pn(t.invW) * static_cast<double>(low);
-  const double dHigh = dLow + pn(t.invW);
-  std::array<double, N> aLow, aHigh;
-  for (int k = 0; k < N; ++k) {
-    aLow[k] = pm(t.attributes[k]) + pn(t.attributes[k]) * static_cast<double>(low);
-    aHigh[k] = aLow[k] + pn(t.attributes[k]);
-  }
-  auto planeAt = [xm](const Plane& p, double m, double n) { return xm ? p.at(m, n) : p.at(n, m); };
-  std::array<double, N> aLine;  // attribute/w steps along the true iso-depth line (OnLine)
-  for (int k = 0; k < N; ++k) aLine[k] = pm(t.attributes[k]) + pn(t.attributes[k]) * plan.slope;
-  Fragment<N> f;
-  const auto kFirst = static_cast<std::int64_t>(std::floor(tMin)) - 1;
-  const auto kLast = static_cast<std::int64_t>(std::ceil(tMax));
-  for (std::int64_t k = kFirst; k <= kLast; ++k) {
+
+  // Line k: from its strip's range, the first covered pixel, the division, the rest.
+  template <class Counters, class FragmentFn>
+  // Always inlined into the triangle's loop, where this object is a local: its fields stay in
+  // registers across the fragment function's stores.
+  [[gnu::always_inline]] void walk(std::int64_t k, Counters& counters, FragmentFn& fragment) const {
+    Fragment<N> f;
     double mLo, mHi;
     if constexpr (Counters::kEnabled) {
       counters.add(12);
@@ -281,42 +321,22 @@ void rasterizeConstantDepth(const TriangleSetup<N>& t, Counters& counters, Fragm
     }
     if (!cd_detail::stripRange(strip, static_cast<double>(k) - 1e-7,
                                static_cast<double>(k) + 1 + 1e-7, mLo, mHi))
-      continue;
+      return;
     const int ms = std::max<int>(m0, static_cast<int>(std::ceil(mLo - 0.5)) - 1);
     const int me = std::min<int>(m1, static_cast<int>(std::floor(mHi - 0.5)) + 1);
-    if (ms > me) continue;
-    // The walk's state at pixel (m, n = k + g(m)).
-    int m = ms;
-    const std::int64_t num0 = P * (2 * static_cast<std::int64_t>(m) + 1) + kSlopeOne;
-    const std::int64_t g = floorDiv(num0, twoQ);
-    std::int64_t rem = num0 - g * twoQ;
-    std::int64_t n = k + g;
-    const std::int64_t mc = m * kSubPixel + kSubPixel / 2, nc = n * kSubPixel + kSubPixel / 2;
-    std::array<std::int64_t, 3> e;
-    for (int i = 0; i < 3; ++i) e[i] = em[i] * mc + en[i] * nc + t.edges[i].c;
-    double invW = planeAt(t.invW, m, static_cast<double>(n));
-    std::array<double, N> num;
-    for (int i = 0; i < N; ++i) num[i] = planeAt(t.attributes[i], m, static_cast<double>(n));
+    if (ms > me) return;
+    Cursor c = start(k, ms);
+    int& m = c.m;
+    const std::int64_t& n = c.n;
+    double& invW = c.invW;
+    std::array<double, N>& num = c.num;
     if constexpr (Counters::kEnabled) {
       counters.add(2 * (N + 1));
       counters.mul(2 * (N + 1));
       counters.intOp(12);
     }
-    auto covered = [&] { return (e[0] | e[1] | e[2]) >= 0 && n >= n0 && n <= n1; };
-    auto step = [&] {
-      ++m;
-      rem += carryAdd;
-      const bool carry = rem >= twoQ;
-      rem -= carry ? twoQ : 0;
-      n += low + (carry ? 1 : 0);
-      for (int i = 0; i < 3; ++i) e[i] += carry ? eHigh[i] : eLow[i];
-      if constexpr (kOnLine) {
-        for (int i = 0; i < N; ++i) num[i] += aLine[i];
-      } else {
-        invW += carry ? dHigh : dLow;
-        for (int i = 0; i < N; ++i) num[i] += carry ? aHigh[i] : aLow[i];
-      }
-    };
+    auto covered = [&] { return this->covered(c); };
+    auto step = [&] { this->step(c); };
     std::uint64_t visited = 0, written = 0;
     while (m <= me && !covered()) {
       step();
@@ -328,7 +348,7 @@ void rasterizeConstantDepth(const TriangleSetup<N>& t, Counters& counters, Fragm
         counters.add(visited * (N + 1));
         counters.intOp(visited * 9);
       }
-      continue;
+      return;
     }
     // The line's own 1/w, at the middle of its walk, and the one division of the line.
     const double mMid = 0.5 * (ms + me + 1);
@@ -382,6 +402,37 @@ void rasterizeConstantDepth(const TriangleSetup<N>& t, Counters& counters, Fragm
       counters.intOp(visited * 9);
     }
   }
+};
+
+}  // namespace cd_detail
+
+// Where a line's pixels are sampled.
+//   PixelCentres  each pixel at its centre, exactly (the line's reciprocal refined per pixel);
+//   OnLine        the thesis' form: each pixel at the point of the line's true iso-depth line
+//                 nearest its centre along the minor axis (at most half a pixel away), where
+//                 1/w is the line's constant: one division per line, one addition per
+//                 attribute and one multiplication per attribute per pixel, no refinement. The
+//                 fragment's invW and w are the line's (the depth test is then half a pixel
+//                 off too). Coverage is the same exact test.
+enum class LineSampling { PixelCentres, OnLine };
+
+// Calls fragment(const Fragment<N>&) for every covered pixel of t, line by line.
+template <LineSampling kSampling = LineSampling::PixelCentres, int N, class Counters,
+          class FragmentFn>
+void rasterizeConstantDepth(const TriangleSetup<N>& t, Counters& counters, FragmentFn&& fragment) {
+  constexpr bool kOnLine = kSampling == LineSampling::OnLine;
+  if (t.empty) return;
+  const ConstantDepthPlan plan = planConstantDepth(t);
+  if constexpr (Counters::kEnabled) counters.mul(7);
+  if (plan.P == 0) {
+    cd_detail::walkAxisLines<kOnLine>(t, plan, counters, fragment);
+    return;
+  }
+  const cd_detail::SlopedLines<kOnLine, N> lines(t, plan);
+  counters.setupDivision(3);
+  const auto kFirst = static_cast<std::int64_t>(std::floor(lines.tMin)) - 1;
+  const auto kLast = static_cast<std::int64_t>(std::ceil(lines.tMax));
+  for (std::int64_t k = kFirst; k <= kLast; ++k) lines.walk(k, counters, fragment);
 }
 
 }  // namespace tessera::raster
