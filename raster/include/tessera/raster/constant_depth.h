@@ -121,10 +121,11 @@ inline bool stripRange(const std::array<StripEdge, 3>& edges, double lo, double 
 // Lines that are exact rows or columns (P = 0: a level camera's floors and walls, triangles
 // parallel to the image plane): each line's covered span is computed exactly from the edge
 // functions, as the scanline traversal does, so no pixel outside is visited; then one division
-// per line and the additions along it.
+// per line and the additions along it. Kept out of line: inlined beside the sloped walk, its
+// loop lost its registers (2.5x slower per texel in bench_raster).
 template <bool kOnLine, int N, class Counters, class FragmentFn>
-void walkAxisLines(const TriangleSetup<N>& t, const ConstantDepthPlan& plan, Counters& counters,
-                   FragmentFn& fragment) {
+[[gnu::noinline]] void walkAxisLines(const TriangleSetup<N>& t, const ConstantDepthPlan& plan,
+                                     Counters& counters, FragmentFn& fragment) {
   const bool xm = plan.xMajor;
   const int m0 = xm ? t.x0 : t.y0, m1 = xm ? t.x1 : t.y1;
   const int n0 = xm ? t.y0 : t.x0, n1 = xm ? t.y1 : t.x1;
