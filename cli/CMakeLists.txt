@@ -12,6 +12,7 @@ add_library(tessera_cli STATIC
   src/render_interrupt.cpp
   src/scene_inputs.cpp
   src/texture_codec_command.cpp
+  src/texture_set_command.cpp
   src/version.cpp
 )
 add_library(tessera::cli ALIAS tessera_cli)

@@ -38,7 +38,9 @@ add_library(tessera_renderer STATIC
   src/scene/image_prefetch.cpp
   src/scene/parallax_heights.cpp
   src/scene/scene_textures.cpp
+  src/scene/scene_texture_sets.cpp
   src/scene/shape_types.cpp
+  src/scene/texture_set.cpp
   src/scene/texture_types.cpp
   src/scene/transform_parser.cpp
 )

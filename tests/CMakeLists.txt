@@ -62,3 +62,6 @@ tessera_add_test(hardening_output_test LABELS scene-errors hardening
 # Render regions: bit-identical to the whole frame, EXR data/display windows, bad regions.
 tessera_add_test(render_region_test LABELS determinism scene-errors SOURCES render_region_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
+# Texture sets: recognition of real-world file names, scene "texture_set", `tessera texture-set`.
+tessera_add_test(texture_set_test LABELS texture-set SOURCES texture_set_test.cpp
+  LIBS tessera_test_support OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)

@@ -13,6 +13,7 @@
 #include "tessera/cli/compare_filters_command.h"
 #include "tessera/cli/render_command.h"
 #include "tessera/cli/texture_codec_command.h"
+#include "tessera/cli/texture_set_command.h"
 #include "tessera/cli/version.h"
 #include "tessera/core/error.h"
 #include "texture_compare.h"
@@ -28,6 +29,7 @@ void printUsage(std::FILE* out) {
       "  bake SCENE.json [options]       bake texture maps of a shape (tessera bake --help)\n"
       "  texture compare [options]       compare texture filters (tessera texture compare --help)\n"
       "  texture encode|decode [options] map codecs (tessera texture encode --help)\n"
+      "  texture-set DIR [--json]        the maps a texture folder's file names give\n"
       "  compare-filters SCENE.json      render a scene with every texture filter against a "
       "reference\n"
       "  --help, --version\n");
@@ -64,6 +66,8 @@ int dispatch(const std::vector<std::string>& args, int argc, char** argv) {
   if (args[0] == "bake") return tessera::runBakeCommand({args.begin() + 1, args.end()});
   if (args[0] == "compare-filters")
     return tessera::runCompareFiltersCommand({args.begin() + 1, args.end()});
+  if (args[0] == "texture-set")
+    return tessera::runTextureSetCommand({args.begin() + 1, args.end()});
   if (args[0] == "texture") {
     if (args.size() >= 2 && args[1] == "compare") return textureCompare(argc - 2, argv + 2);
     if (args.size() >= 2 && args[1] == "encode")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene_texture_sets.h"
 #include "tessera/core/error.h"
 #include "tessera/renderer/render/layer_heights.h"
 
@@ -12,15 +13,17 @@ namespace {
 
 class MaterialParser : public MaskParseContext {
  public:
-  MaterialParser(const std::vector<std::string>& textures, std::string file)
-      : textures_(textures), file_(std::move(file)) {}
+  MaterialParser(const std::vector<std::string>& textures, std::string file,
+                 const SceneTextureSets* sets)
+      : textures_(textures), file_(std::move(file)), sets_(sets) {}
 
   Material parse(const std::string& name, JsonObject& o) {
     Material m;
     m.name = name;
     m.jsonPath = o.path();
+    // A texture set's maps need a principled surface: the default type with one.
     const std::string type =
-        o.getChoice("type", "diffuse",
+        o.getChoice("type", o.has("texture_set") ? "principled" : "diffuse",
                     {"diffuse", "principled", "conductor", "dielectric", "emissive", "layered"});
     m.emission = o.getVec3("emission", glm::vec3(0.0f)) * o.getFloat("emission_strength", 1.0);
     if (m.emission.x < 0 || m.emission.y < 0 || m.emission.z < 0)
@@ -44,6 +47,7 @@ class MaterialParser : public MaskParseContext {
       m.layers.push_back(surface(o, type, false));
     }
     m.alpha = alpha(o, m);
+    if (sets_) fillMaterialFromTextureSet(o, m, *sets_);
     o.finish();
     for (const auto& l : m.layers) noteUses(l, m);
     return m;
@@ -173,6 +177,7 @@ class MaterialParser : public MaskParseContext {
       s.specular.value = 0.0f;
       s.roughness.value = 1.0f;
       maps(o, s);
+      if (sets_) fillSurfaceFromTextureSet(o, type, s, *sets_);
       return s;
     }
     s.roughness = scalar(o, "roughness", type == "dielectric" ? 0.0f : 0.5f, 0.0f, 1.0f);
@@ -184,6 +189,7 @@ class MaterialParser : public MaskParseContext {
     if (s.ior < 1.0f || s.ior > 4.0f) o.fail("ior", "must be in [1, 4]");
     dielectricExtras(o, s);
     maps(o, s);
+    if (sets_) fillSurfaceFromTextureSet(o, type, s, *sets_);
     if (layer) s.mask = o.has("mask") ? parseMask(o.getObject("mask"), *this) : MaskInput{};
     return s;
   }
@@ -319,13 +325,15 @@ class MaterialParser : public MaskParseContext {
 
   const std::vector<std::string>& textures_;
   std::string file_;
+  const SceneTextureSets* sets_;  // null: no "texture_set" keys allowed
 };
 
 }  // namespace
 
 Material parseMaterial(const std::string& name, JsonObject object,
-                       const std::vector<std::string>& textureNames, const std::string& fileName) {
-  return MaterialParser(textureNames, fileName).parse(name, object);
+                       const std::vector<std::string>& textureNames, const std::string& fileName,
+                       const SceneTextureSets* textureSets) {
+  return MaterialParser(textureNames, fileName, textureSets).parse(name, object);
 }
 
 }  // namespace tessera

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "scene_texture_sets.h"
 #include "tessera/core/error.h"
 #include "tessera/renderer/render/aov.h"
 #include "tessera/renderer/scene/json_reader.h"
@@ -357,10 +358,14 @@ SceneDesc parseScene(const nlohmann::json& json, const std::string& fileName,
   p.eachNamed(root, "textures", [&](const std::string& n, JsonObject o) {
     s.textures.push_back(p.texture(n, std::move(o)));
   });
+  const SceneTextureSets sets =
+      json.is_object() && json.contains("materials")
+          ? declareTextureSets(json.at("materials"), p.context(), s.textures)
+          : SceneTextureSets{};
   std::vector<std::string> textureNames;
   for (const auto& t : s.textures) textureNames.push_back(t.name);
   p.eachNamed(root, "materials", [&](const std::string& n, JsonObject o) {
-    s.materials.push_back(parseMaterial(n, std::move(o), textureNames, fileName));
+    s.materials.push_back(parseMaterial(n, std::move(o), textureNames, fileName, &sets));
   });
   p.eachListed(root, "shapes",
                [&](JsonObject o) { s.shapes.push_back(p.shape(std::move(o), s.materials)); });

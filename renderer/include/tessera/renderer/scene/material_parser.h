@@ -10,7 +10,11 @@
 
 namespace tessera {
 
+struct SceneTextureSets;  // renderer/src/scene/scene_texture_sets.h
+
+// `textureSets`: the scanned sets the "texture_set" keys name (null: the key is unknown).
 Material parseMaterial(const std::string& name, JsonObject object,
-                       const std::vector<std::string>& textureNames, const std::string& fileName);
+                       const std::vector<std::string>& textureNames, const std::string& fileName,
+                       const SceneTextureSets* textureSets = nullptr);
 
 }  // namespace tessera
