@@ -4,10 +4,12 @@
 # A refactoring that must not change any pixel records the hashes before and checks them after.
 #
 #   scripts/image-hashes.sh record TESSERA [FILE]   write the hashes (default tests/golden/image-hashes.txt)
-#   scripts/image-hashes.sh check TESSERA [FILE]    exit 0 if every hash matches, 1 if one differs,
-#                                                   77 (skipped) on another CPU model, whose
-#                                                   fast reciprocal square root differs in the
-#                                                   last bits (docs/ARCHITECTURE.md)
+#   scripts/image-hashes.sh check TESSERA [FILE]    exit 0 if every hash matches, 1 if one differs
+#                                                   or is missing, 77 (skipped) on another CPU
+#                                                   model, whose fast reciprocal square root
+#                                                   differs in the last bits (docs/ARCHITECTURE.md);
+#                                                   images FILE does not list (scenes added after
+#                                                   it was recorded) are named, not compared
 set -euo pipefail
 
 mode=${1:?usage: image-hashes.sh record|check TESSERA [FILE]}
@@ -17,7 +19,7 @@ file=${3:-$root/tests/golden/image-hashes.txt}
 
 scenes=(cornell-box room outdoor sky materials layered displacement
         filtering/curved filtering/glossy filtering/grazing-plane filtering/mirror gltf-showcase
-        parallax parallax-displaced parallax-layered)
+        parallax parallax-displaced parallax-layered texture-set)
 cpu=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -46,7 +48,15 @@ case "$mode" in
       echo "image-hashes: recorded on '$(sed -n 's/^# cpu: //p' "$file")', this is '$cpu': skipped"
       exit 77
     fi
-    hashes >"$work/now.txt"
+    hashes >"$work/all.txt"
+    : >"$work/now.txt"
+    while read -r name hash; do
+      if [[ $name == "#" ]] || grep -q "^$name " "$file"; then
+        echo "$name $hash" >>"$work/now.txt"
+      else
+        echo "image-hashes: $name is not in $file: not compared"
+      fi
+    done <"$work/all.txt"
     if diff -u "$file" "$work/now.txt"; then
       echo "image-hashes: all $(grep -vc '^#' "$file") images bit-identical"
     else

@@ -14,7 +14,7 @@ namespace {
 constexpr const char* kKey = "texture_set";
 
 // The options of a "texture_set" value: a path, or {"path", "normal_convention", "height",
-// "bump_strength", "parallax_depth"}.
+// "bump_strength", "parallax_depth", "uv_set", "transform"}.
 struct SetOptions {
   std::string path;
   NormalConvention convention = NormalConvention::OpenGl;
@@ -22,6 +22,7 @@ struct SetOptions {
   std::string height = "auto";  // auto | bump | parallax | none
   float bumpStrength = 0.01f;
   float parallaxDepth = 0.02f;
+  TextureRef uv;  // the UV set and transform of every map
   std::string key() const { return path + "\n" + normalConventionName(convention); }
 };
 
@@ -43,6 +44,7 @@ SetOptions readOptions(JsonObject& o) {
     s.bumpStrength = t.getFloat("bump_strength", s.bumpStrength);
     s.parallaxDepth = t.getFloat("parallax_depth", s.parallaxDepth);
     if (!(s.parallaxDepth > 0.0f)) t.fail("parallax_depth", "must be > 0");
+    parseTextureUv(t, s.uv);
     t.finish();
   }
   if (s.path.empty()) o.fail(kKey, "the path is empty");
@@ -96,8 +98,11 @@ const SceneTextureSet* lookUp(JsonObject& o, const SceneTextureSets& sets, SetOp
   return &it->second;
 }
 
-TextureRef ref(const std::string& name) {
-  return TextureRef{name, -1};
+// A reference to a set's texture, in the set's UV set and transform.
+TextureRef ref(const SetOptions& options, const std::string& name) {
+  TextureRef r = options.uv;
+  r.name = name;
+  return r;
 }
 
 }  // namespace
@@ -129,23 +134,26 @@ void fillSurfaceFromTextureSet(JsonObject& o, const std::string& type, SurfaceIn
   if (!set) return;
   const auto has = [&](TextureMapKind k) { return !set->texture(k).empty(); };
   if (!o.has("base_color") && has(TextureMapKind::BaseColor))
-    s.baseColor = ColorInput{glm::vec3(1.0f), ref(set->texture(TextureMapKind::BaseColor))};
+    s.baseColor =
+        ColorInput{glm::vec3(1.0f), ref(options, set->texture(TextureMapKind::BaseColor))};
   if (type != "diffuse" && !o.has("roughness")) {
     if (has(TextureMapKind::Roughness))
-      s.roughness = ScalarInput{1.0f, ref(set->texture(TextureMapKind::Roughness)), 0, false};
+      s.roughness =
+          ScalarInput{1.0f, ref(options, set->texture(TextureMapKind::Roughness)), 0, false};
     else if (has(TextureMapKind::Gloss))
-      s.roughness = ScalarInput{1.0f, ref(set->texture(TextureMapKind::Gloss)), 0, true};
+      s.roughness = ScalarInput{1.0f, ref(options, set->texture(TextureMapKind::Gloss)), 0, true};
     else if (has(TextureMapKind::Orm))
-      s.roughness = ScalarInput{1.0f, ref(set->texture(TextureMapKind::Orm)), 1, false};
+      s.roughness = ScalarInput{1.0f, ref(options, set->texture(TextureMapKind::Orm)), 1, false};
   }
   if (type != "diffuse" && type != "conductor" && !o.has("metallic")) {
     if (has(TextureMapKind::Metallic))
-      s.metallic = ScalarInput{1.0f, ref(set->texture(TextureMapKind::Metallic)), 0, false};
+      s.metallic =
+          ScalarInput{1.0f, ref(options, set->texture(TextureMapKind::Metallic)), 0, false};
     else if (has(TextureMapKind::Orm))
-      s.metallic = ScalarInput{1.0f, ref(set->texture(TextureMapKind::Orm)), 2, false};
+      s.metallic = ScalarInput{1.0f, ref(options, set->texture(TextureMapKind::Orm)), 2, false};
   }
   if (!o.has("normal_map") && has(TextureMapKind::Normal)) {
-    s.normalMap.texture = ref(set->texture(TextureMapKind::Normal));
+    s.normalMap.texture = ref(options, set->texture(TextureMapKind::Normal));
     const NormalConvention named = set->set.map(TextureMapKind::Normal)->id.convention;
     s.normalMap.directX = options.conventionGiven ? options.convention == NormalConvention::DirectX
                                                   : named == NormalConvention::DirectX;
@@ -153,7 +161,7 @@ void fillSurfaceFromTextureSet(JsonObject& o, const std::string& type, SurfaceIn
   const bool bump =
       options.height == "bump" || (options.height == "auto" && !has(TextureMapKind::Normal));
   if (bump && !o.has("bump_map") && has(TextureMapKind::Height)) {
-    s.bump.texture = ref(set->texture(TextureMapKind::Height));
+    s.bump.texture = ref(options, set->texture(TextureMapKind::Height));
     s.bump.strength = options.bumpStrength;
   }
 }
@@ -165,21 +173,22 @@ void fillMaterialFromTextureSet(JsonObject& o, Material& m, const SceneTextureSe
   const auto has = [&](TextureMapKind k) { return !set->texture(k).empty(); };
   if (!o.has("occlusion")) {
     if (has(TextureMapKind::Occlusion))
-      m.occlusion = OcclusionInput{ref(set->texture(TextureMapKind::Occlusion)), 1.0f, 0};
+      m.occlusion = OcclusionInput{ref(options, set->texture(TextureMapKind::Occlusion)), 1.0f, 0};
     else if (has(TextureMapKind::Orm))
-      m.occlusion = OcclusionInput{ref(set->texture(TextureMapKind::Orm)), 1.0f, 0};
+      m.occlusion = OcclusionInput{ref(options, set->texture(TextureMapKind::Orm)), 1.0f, 0};
   }
   if (!o.has("alpha") && has(TextureMapKind::Opacity)) {
-    m.alpha.alpha = ScalarInput{1.0f, ref(set->texture(TextureMapKind::Opacity)), 0, false};
+    m.alpha.alpha =
+        ScalarInput{1.0f, ref(options, set->texture(TextureMapKind::Opacity)), 0, false};
     if (!o.has("alpha_mode")) m.alpha.mode = AlphaMode::Mask;
   }
   if (!o.has("emission_texture") && has(TextureMapKind::Emission)) {
-    m.emissionTexture = ref(set->texture(TextureMapKind::Emission));
+    m.emissionTexture = ref(options, set->texture(TextureMapKind::Emission));
     if (!o.has("emission")) m.emission = glm::vec3(1.0f);
   }
   if (options.height == "parallax" && !o.has("parallax") && has(TextureMapKind::Height)) {
     if (m.kind == MaterialKind::Emissive) o.fail(kKey, "an emissive material has no parallax");
-    m.parallax.texture = ref(set->texture(TextureMapKind::Height));
+    m.parallax.texture = ref(options, set->texture(TextureMapKind::Height));
     m.parallax.depth = options.parallaxDepth;
   }
   m.usesTextures = m.usesTextures || m.occlusion.texture.present() ||
