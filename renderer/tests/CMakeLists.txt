@@ -22,3 +22,6 @@ tessera_add_test(embree_quads_test LABELS unit SOURCES embree_quads_test.cpp
   LIBS tessera::renderer tessera::geometry tessera::embree)
 tessera_add_test(embree_alpha_test LABELS unit gltf SOURCES embree_alpha_test.cpp
   LIBS tessera::renderer tessera::geometry)
+# Per-layer normal maps of a layered material, blended as surface gradients.
+tessera_add_test(layer_normals_test LABELS unit SOURCES layer_normals_test.cpp
+  LIBS tessera_test_support)
