@@ -43,6 +43,7 @@ add_library(tessera_renderer STATIC
   src/scene/texture_set.cpp
   src/scene/texture_types.cpp
   src/scene/transform_parser.cpp
+  src/scene/variety.cpp
 )
 add_library(tessera::renderer ALIAS tessera_renderer)
 target_include_directories(tessera_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

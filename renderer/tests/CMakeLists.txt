@@ -25,3 +25,6 @@ tessera_add_test(embree_alpha_test LABELS unit gltf SOURCES embree_alpha_test.cp
 # Per-layer normal maps of a layered material, blended as surface gradients.
 tessera_add_test(layer_normals_test LABELS unit SOURCES layer_normals_test.cpp
   LIBS tessera_test_support)
+# The Variety map: seeds, per-cell bounds, zero amplitude, footprint rotation.
+tessera_add_test(variety_test LABELS unit variety SOURCES variety_test.cpp
+  LIBS tessera_test_support)

@@ -138,6 +138,8 @@ void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& 
   const Material& m = scene_.materials[hit.material];
   tex::Footprint set0, set1;  // the footprints of both UV sets
   if (m.usesTextures) footprintsAt(hit.uv, hit.uv1, sd, set0, set1);
+  if (m.variety.movesLookups())  // as shading moved them (scene/variety.h)
+    varyFootprint(m.variety, varietySeed(m.variety, hit.shape, hit.instance), set0);
   if (s.parallax.input != nullptr) {  // at a parallax-mapped surface's offset point
     set0.u += s.parallax.uvOffsets[0].x;
     set0.v += s.parallax.uvOffsets[0].y;

@@ -53,6 +53,11 @@ class SurfaceShader {
     footprint_.random = footprint1_.random = ctx.textureRandom;
   }
 
+  // The Variety map's per-cell offset and rotation of every UV-set-0 lookup.
+  void varyLookups(const VarietyInput& v, std::uint32_t seed) {
+    varyFootprint(v, seed, footprint_);
+  }
+
   ShadedSurface shade(const Material& m) {
     ShadedSurface out;
     if (m.kind == MaterialKind::Emissive) {
@@ -374,7 +379,9 @@ mat::TangentFrame normalMapFrame(const HitTriangle& tri, const SurfaceHit& hit, 
 }
 
 bool constantBsdf(const Material& m, mat::Bsdf& out) {
-  if (m.kind == MaterialKind::Emissive || m.layers.size() != 1 || m.usesTextures) return false;
+  if (m.kind == MaterialKind::Emissive || m.layers.size() != 1 || m.usesTextures ||
+      m.variety.active())
+    return false;
   const SurfaceInputs& s = m.layers[0];
   bool textured = false;
   forEachTexture(s,
@@ -385,7 +392,23 @@ bool constantBsdf(const Material& m, mat::Bsdf& out) {
   return true;
 }
 
+// A material with a Variety map: its lookups moved per tile cell, its surface shifted.
+[[gnu::noinline]] static ShadedSurface shadeVaried(const Material& m, const ShadingContext& ctx) {
+  const VarietyInput& v = m.variety;
+  const std::uint32_t seed = varietySeed(v, ctx.hit.shape, ctx.hit.instance);
+  SurfaceShader shader(ctx);
+  if (v.movesLookups()) shader.varyLookups(v, seed);
+  ShadedSurface out = shader.shade(m);
+  if (v.shiftsSurface() && m.kind != MaterialKind::Emissive) {
+    const glm::vec3 p =
+        v.space == VarietyInput::Space::Uv ? glm::vec3(ctx.hit.uv, 0.0f) : ctx.hit.position;
+    varySurface(v, varietyNoise(v, seed, p), out.bsdf);
+  }
+  return out;
+}
+
 ShadedSurface shadeSurface(const Material& material, const ShadingContext& ctx) {
+  if (material.variety.active()) return shadeVaried(material, ctx);
   return SurfaceShader(ctx).shade(material);
 }
 

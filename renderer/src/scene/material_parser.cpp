@@ -47,6 +47,7 @@ class MaterialParser : public MaskParseContext {
       m.layers.push_back(surface(o, type, false));
     }
     m.alpha = alpha(o, m);
+    if (o.has("variety")) variety(o, m);
     if (sets_) fillMaterialFromTextureSet(o, m, *sets_);
     o.finish();
     for (const auto& l : m.layers) noteUses(l, m);
@@ -313,6 +314,13 @@ class MaterialParser : public MaskParseContext {
     p.upsample = t.getInt("upsample", 1);
     if (p.upsample < 1 || p.upsample > 16) t.fail("upsample", "must be in [1, 16]");
     t.finish();
+  }
+
+  // "variety" (scene/variety.h); its per-cell UV moves do not combine with parallax.
+  static void variety(JsonObject& o, Material& m) {
+    m.variety = parseVariety(o.getObject("variety"));
+    if (m.variety.movesLookups() && o.has("parallax"))
+      o.fail("variety", "\"tile\" does not combine with \"parallax\"");
   }
 
   static void noteUses(const SurfaceInputs& s, Material& m) {

@@ -13,6 +13,7 @@
 
 #include "tessera/renderer/scene/layer_mask.h"
 #include "tessera/renderer/scene/texture_ref.h"
+#include "tessera/renderer/scene/variety.h"
 #include "tessera/texturing/height_field.h"
 
 namespace tessera {
@@ -131,7 +132,8 @@ struct Material {
   bool energyCompensation = true;
   // The height field every layer's lookups are offset by.
   ParallaxInput parallax;
-  AlphaInput alpha;  // coverage; applied by the ray tracer's hit filter (render/alpha.h)
+  AlphaInput alpha;      // coverage; applied by the ray tracer's hit filter (render/alpha.h)
+  VarietyInput variety;  // hue/value/roughness noise and per-cell UV moves (scene/variety.h)
   // glTF doubleSided, carried for information: both sides of every surface are rendered and
   // shaded alike, as in Blender Cycles (docs/gltf.md).
   bool doubleSided = true;
