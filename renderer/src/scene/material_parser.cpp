@@ -47,8 +47,8 @@ class MaterialParser : public MaskParseContext {
       m.layers.push_back(surface(o, type, false));
     }
     m.alpha = alpha(o, m);
-    if (o.has("variety")) variety(o, m);
     if (sets_) fillMaterialFromTextureSet(o, m, *sets_);
+    if (o.has("variety")) variety(o, m);
     o.finish();
     for (const auto& l : m.layers) noteUses(l, m);
     return m;
@@ -178,7 +178,7 @@ class MaterialParser : public MaskParseContext {
       s.specular.value = 0.0f;
       s.roughness.value = 1.0f;
       maps(o, s);
-      if (sets_) fillSurfaceFromTextureSet(o, type, s, *sets_);
+      if (sets_) fillSurfaceFromTextureSet(o, type, layer, s, *sets_);
       return s;
     }
     s.roughness = scalar(o, "roughness", type == "dielectric" ? 0.0f : 0.5f, 0.0f, 1.0f);
@@ -190,7 +190,7 @@ class MaterialParser : public MaskParseContext {
     if (s.ior < 1.0f || s.ior > 4.0f) o.fail("ior", "must be in [1, 4]");
     dielectricExtras(o, s);
     maps(o, s);
-    if (sets_) fillSurfaceFromTextureSet(o, type, s, *sets_);
+    if (sets_) fillSurfaceFromTextureSet(o, type, layer, s, *sets_);
     if (layer) s.mask = o.has("mask") ? parseMask(o.getObject("mask"), *this) : MaskInput{};
     return s;
   }
@@ -316,11 +316,14 @@ class MaterialParser : public MaskParseContext {
     t.finish();
   }
 
-  // "variety" (scene/variety.h); its per-cell UV moves do not combine with parallax.
+  // "variety" (scene/variety.h); its per-cell UV moves reach neither the parallax trace nor
+  // the ray tracer's alpha test, so they are refused with either.
   static void variety(JsonObject& o, Material& m) {
     m.variety = parseVariety(o.getObject("variety"));
-    if (m.variety.movesLookups() && o.has("parallax"))
+    if (m.variety.movesLookups() && (m.parallax.texture.present() || m.parallax.layered))
       o.fail("variety", "\"tile\" does not combine with \"parallax\"");
+    if (m.variety.movesLookups() && m.alpha.alpha.texture.present())
+      o.fail("variety", "\"tile\" does not combine with a textured \"alpha\"");
   }
 
   static void noteUses(const SurfaceInputs& s, Material& m) {

@@ -127,11 +127,13 @@ SceneTextureSets declareTextureSets(const nlohmann::json& materials, const Parse
   return sets;
 }
 
-void fillSurfaceFromTextureSet(JsonObject& o, const std::string& type, SurfaceInputs& s,
+void fillSurfaceFromTextureSet(JsonObject& o, const std::string& type, bool layer, SurfaceInputs& s,
                                const SceneTextureSets& sets) {
   SetOptions options;
   const SceneTextureSet* set = lookUp(o, sets, options);
   if (!set) return;
+  if (layer && options.height == "parallax")
+    o.fail(kKey, "\"height\": \"parallax\" belongs on the material's texture_set, not a layer's");
   const auto has = [&](TextureMapKind k) { return !set->texture(k).empty(); };
   if (!o.has("base_color") && has(TextureMapKind::BaseColor))
     s.baseColor =

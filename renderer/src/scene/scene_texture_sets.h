@@ -38,8 +38,9 @@ SceneTextureSets declareTextureSets(const nlohmann::json& materials, const Parse
 // A surface's inputs from the "texture_set" of `o` (a material or a layer), each only where `o`
 // gives no key of its own: base_color, roughness (or inverted gloss, or the ORM file's G),
 // metallic (or the ORM's B; not for diffuse and conductor), normal_map, bump_map (from the
-// height map: with "height": "bump", or "auto" when the set has no normal map).
-void fillSurfaceFromTextureSet(JsonObject& o, const std::string& type, SurfaceInputs& s,
+// height map: with "height": "bump", or "auto" when the set has no normal map). `layer`: `o` is
+// a layer ("height": "parallax" is refused there).
+void fillSurfaceFromTextureSet(JsonObject& o, const std::string& type, bool layer, SurfaceInputs& s,
                                const SceneTextureSets& sets);
 
 // A material's own inputs from its "texture_set": occlusion (or the ORM's R), alpha (mode mask

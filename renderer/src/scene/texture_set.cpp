@@ -268,8 +268,10 @@ void noteUses(TextureSet& set) {
                    ? "convention not in the name: opengl unless the material says"
                    : std::string(normalConventionName(f.id.convention)) + " (from the name)";
     } else if (kind == TextureMapKind::Height) {
-      f.note = has(TextureMapKind::Normal) ? "bump_map only if asked (the normal map is taken)"
-                                           : "bump_map (parallax if asked)";
+      f.used = !has(TextureMapKind::Normal);
+      f.note = f.used ? "bump_map unless \"height\" says otherwise"
+                      : "unused unless \"height\": \"bump\" or \"parallax\" (the normal map "
+                        "is taken)";
     } else if (kind == TextureMapKind::Orm) {
       std::string parts;
       const auto part = [&](TextureMapKind own, const char* what) {
@@ -280,7 +282,7 @@ void noteUses(TextureSet& set) {
       part(TextureMapKind::Roughness, "roughness G");
       part(TextureMapKind::Metallic, "metallic B");
       f.used = !parts.empty();
-      f.note = parts.empty() ? "unused: every channel has its own map" : "only " + parts;
+      f.note = parts.empty() ? "unused: every channel has its own map" : parts;
     }
   }
 }
@@ -371,7 +373,10 @@ std::string textureSetTable(const TextureSet& set) {
   for (const auto& f : set.files) {
     const std::string fills(textureMapKindInfo(f.id.kind).fills);
     row(std::string(textureMapKindInfo(f.id.kind).name), f.name, set.colorSpace(f),
-        f.used ? "-> " + fills + (f.note.empty() ? "" : "; " + f.note) : f.note);
+        !f.used ? f.note
+        : f.id.kind == TextureMapKind::Orm || f.id.kind == TextureMapKind::Height
+            ? "-> " + f.note
+            : "-> " + fills + (f.note.empty() ? "" : "; " + f.note));
   }
   for (const auto& n : set.unrecognised) row("-", n, "", "unrecognised");
   return out.str();
