@@ -295,6 +295,21 @@ TEST(TextureSet, OrmChannelsAndLayers) {
   EXPECT_FALSE(m.occlusion.texture.present());  // a layer's set fills the layer's inputs only
 }
 
+TEST(TextureSet, HeightAsParallaxOnTheMaterialOnly) {
+  TempDir dir;
+  writeSet(dir);
+  const Scene scene = sceneWith(dir, R"({"texture_set": {"path": "set", "height": "parallax",
+                                        "parallax_depth": 0.05}})");
+  const Material& m = scene.materials.at(0);
+  EXPECT_EQ(m.parallax.texture.name, "texture_set:set/Rock_Height.png");
+  EXPECT_FLOAT_EQ(m.parallax.depth, 0.05f);
+  EXPECT_TRUE(m.parallax.active());
+  EXPECT_FALSE(m.layers.at(0).bump.texture.present());
+  EXPECT_THROW(sceneWith(dir, R"({"type": "layered", "layers": [
+      {"texture_set": {"path": "set", "height": "parallax"}}]})"),
+               InputError);
+}
+
 TEST(TextureSet, SceneErrorNamesKeyAndPath) {
   TempDir dir;
   std::filesystem::create_directories(dir.file("empty"));

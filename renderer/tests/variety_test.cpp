@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "tessera/core/error.h"
 #include "tessera/renderer/render/aov.h"
 #include "tessera/renderer/render/shading.h"
 #include "tessera/renderer/scene/variety.h"
@@ -155,6 +156,14 @@ TEST(Variety, ZeroAmplitudeIsBitIdenticalToNone) {
   EXPECT_EQ(none.aovs, zero.aovs);
   const Film shifted = render(R"(, "variety": {"seed": 9, "scale": 0.3, "value": 0.3})");
   EXPECT_NE(none.beauty, shifted.beauty);
+}
+
+TEST(Variety, TileRefusedWithParallaxOrTexturedAlpha) {
+  EXPECT_THROW(render(R"(, "parallax": {"texture": "c"}, "variety": {"tile": {"offset": 0.5}})"),
+               InputError);
+  EXPECT_THROW(render(R"(, "alpha": "c", "alpha_mode": "mask", "variety": {"tile": {}})"),
+               InputError);
+  EXPECT_THROW(render(R"(, "variety": {"hue": 0.7})"), InputError);  // at most half a turn
 }
 
 TEST(Variety, TileRotationTurnsTheFootprintKeepingTheMipLevel) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "tessera/core/error.h"
+#include "tessera/renderer/scene/scene_limits.h"
 
 namespace tessera {
 
@@ -29,13 +30,13 @@ struct SetOptions {
 SetOptions readOptions(JsonObject& o) {
   SetOptions s;
   if (o.raw(kKey).is_string()) {
-    s.path = o.requireString(kKey);
+    s.path = requireFileName(o, kKey);
   } else {
     if (!o.raw(kKey).is_object())
       o.fail(kKey,
              "expected a folder (or folder/prefix) or {\"path\", \"normal_convention\", ...}");
     JsonObject t = o.getObject(kKey);
-    s.path = t.requireString("path");
+    s.path = requireFileName(t, "path");
     s.conventionGiven = t.has("normal_convention");
     s.convention = t.getChoice("normal_convention", "opengl", {"opengl", "directx"}) == "directx"
                        ? NormalConvention::DirectX

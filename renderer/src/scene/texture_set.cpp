@@ -123,6 +123,43 @@ std::string trimSeparators(std::string s) {
   return s;
 }
 
+// The kind one of whose phrases is tokens[begin, end), or -1.
+int kindSpelled(const std::vector<Token>& tokens, std::size_t begin, std::size_t end) {
+  static const auto kPhrases = [] {
+    std::array<std::vector<std::vector<std::string>>, kTextureMapKindCount> p;
+    for (const auto& info : kTextureMapKinds)
+      p[static_cast<int>(info.kind)] = phrasesOf(info.phrases);
+    return p;
+  }();
+  for (int k = 0; k < kTextureMapKindCount; ++k) {
+    for (const auto& phrase : kPhrases[k]) {
+      if (phrase.size() != end - begin) continue;
+      bool same = true;
+      for (std::size_t i = 0; i < phrase.size() && same; ++i)
+        same = tokens[begin + i].text == phrase[i];
+      if (same) return k;
+    }
+  }
+  return -1;
+}
+
+// The reading of a name whose map phrase is tokens[begin, end): the prefix before it, the
+// normal convention after it, a resolution anywhere else.
+TextureFileName nameWith(std::string_view stem, const std::vector<Token>& tokens,
+                         TextureMapKind kind, std::size_t begin, std::size_t end) {
+  TextureFileName id;
+  id.kind = kind;
+  id.prefix = trimSeparators(std::string(stem.substr(0, tokens[begin].begin)));
+  for (std::size_t i = 0; i < tokens.size(); ++i) {
+    const NormalConvention c = conventionOf(tokens[i].text);
+    if (kind == TextureMapKind::Normal && i >= begin && c != NormalConvention::Unnamed)
+      id.convention = c;
+    if ((i < begin || i >= end) && resolutionOf(tokens[i].text) > 0)
+      id.resolution = resolutionOf(tokens[i].text);
+  }
+  return id;
+}
+
 }  // namespace
 
 const char* normalConventionName(NormalConvention c) {
@@ -149,38 +186,12 @@ std::optional<TextureFileName> classifyTextureFileName(std::string_view fileName
     return std::nullopt;
   const std::string_view stem = fileName.substr(0, dot);
   const std::vector<Token> tokens = tokenize(stem);
-  static const auto kPhrases = [] {
-    std::array<std::vector<std::vector<std::string>>, kTextureMapKindCount> p;
-    for (const auto& info : kTextureMapKinds)
-      p[static_cast<int>(info.kind)] = phrasesOf(info.phrases);
-    return p;
-  }();
   // The rightmost phrase end, the longest phrase ending there.
   for (std::size_t end = tokens.size(); end > 0; --end) {
     for (std::size_t length = std::min<std::size_t>(end, 3); length > 0; --length) {
-      const std::size_t begin = end - length;
-      for (int k = 0; k < kTextureMapKindCount; ++k) {
-        for (const auto& phrase : kPhrases[k]) {
-          if (phrase.size() != length) continue;
-          bool same = true;
-          for (std::size_t i = 0; i < length && same; ++i)
-            same = tokens[begin + i].text == phrase[i];
-          if (!same) continue;
-          TextureFileName id;
-          id.kind = static_cast<TextureMapKind>(k);
-          id.prefix = trimSeparators(std::string(stem.substr(0, tokens[begin].begin)));
-          for (std::size_t i = begin; i < tokens.size(); ++i) {
-            if (id.kind == TextureMapKind::Normal &&
-                conventionOf(tokens[i].text) != NormalConvention::Unnamed)
-              id.convention = conventionOf(tokens[i].text);
-          }
-          for (std::size_t i = 0; i < tokens.size(); ++i) {
-            if ((i < begin || i >= end) && resolutionOf(tokens[i].text) > 0)
-              id.resolution = resolutionOf(tokens[i].text);
-          }
-          return id;
-        }
-      }
+      const int kind = kindSpelled(tokens, end - length, end);
+      if (kind >= 0)
+        return nameWith(stem, tokens, static_cast<TextureMapKind>(kind), end - length, end);
     }
   }
   return std::nullopt;
