@@ -14,6 +14,7 @@
 #include "tessera/cli/preview_command.h"
 #include "tessera/cli/render_command.h"
 #include "tessera/cli/texture_codec_command.h"
+#include "tessera/cli/texture_set_command.h"
 #include "tessera/cli/version.h"
 #include "tessera/core/error.h"
 #include "texture_compare.h"
@@ -30,6 +31,7 @@ void printUsage(std::FILE* out) {
       "  preview SCENE.json -o OUT       rasterized first-hit preview (tessera preview --help)\n"
       "  texture compare [options]       compare texture filters (tessera texture compare --help)\n"
       "  texture encode|decode [options] map codecs (tessera texture encode --help)\n"
+      "  texture-set DIR [--json]        the maps a texture folder's file names give\n"
       "  compare-filters SCENE.json      render a scene with every texture filter against a "
       "reference\n"
       "  --help, --version\n");
@@ -67,6 +69,8 @@ int dispatch(const std::vector<std::string>& args, int argc, char** argv) {
   if (args[0] == "preview") return tessera::runPreviewCommand({args.begin() + 1, args.end()});
   if (args[0] == "compare-filters")
     return tessera::runCompareFiltersCommand({args.begin() + 1, args.end()});
+  if (args[0] == "texture-set")
+    return tessera::runTextureSetCommand({args.begin() + 1, args.end()});
   if (args[0] == "texture") {
     if (args.size() >= 2 && args[1] == "compare") return textureCompare(argc - 2, argv + 2);
     if (args.size() >= 2 && args[1] == "encode")
