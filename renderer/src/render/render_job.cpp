@@ -13,6 +13,7 @@
 #include <ctime>
 #include <mutex>
 
+#include "tessera/core/error.h"
 #include "tessera/core/memory_budget.h"
 #include "tessera/renderer/render/camera.h"
 #include "tessera/renderer/render/denormals.h"
@@ -39,9 +40,9 @@ bool finite(const glm::vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-// Samples per pixel in one pass over the image: one packet, so that a pixel's samples reach
-// the integrator in the same packets (and its sums in the same order) however many passes
-// there are, and an interrupted render still has the same number of samples in every pixel.
+// Samples per pass over the image: one packet, so that a pixel's samples reach the integrator
+// in the same packets however many passes there are, and an interrupted render still has the
+// same number of samples in every pixel.
 constexpr int kPassSamples = PathIntegrator::kPacketSize;
 
 // Rays traced and dropped samples of some tiles, added to the render's totals at the end.
@@ -49,36 +50,31 @@ struct SampleCounts {
   uint64_t rays = 0, invalid = 0;
 };
 
-// Running sums of one pixel's samples (beauty and AOVs), in sample order.
-struct PixelSums {
-  glm::dvec3 beauty{0.0};
-  std::array<double, kAovFloats> aovs{};  // at the offsets of render/aov.h
-
-  void add(const PathResult& r, SampleCounts& counts) {
-    counts.rays += r.rays;
-    if (!finite(r.radiance)) {  // dropped and counted (stats.invalidSamples)
-      ++counts.invalid;
-      return;
-    }
-    beauty += glm::dvec3(r.radiance);
-    for (int k = 0; k < kAovFloats; ++k) aovs[k] += r.aovs[k];
+// Adds one path's result to a pixel's sums; a non-finite radiance is dropped and counted
+// (stats.invalidSamples), but still a sample of the pixel's mean.
+void addResult(PixelSums& pixel, const PathResult& r, SampleCounts& counts) {
+  counts.rays += r.rays;
+  if (!finite(r.radiance)) {
+    ++counts.invalid;
+    return;
   }
+  pixel.add(r.radiance, r.aovs.data());
+}
 
-  void store(Film& film, std::size_t i, int spp) const {
-    const double inv = 1.0 / spp;
-    film.beauty[i] = glm::vec3(beauty * inv);
-    for (const AovInfo& a : kAovs) {
-      const double* sum = aovs.data() + a.offset;
-      if (a.mean == AovMean::UnitVector) {
-        const glm::dvec3 v(sum[0], sum[1], sum[2]);
-        const double length = glm::length(v);
-        film.setVec3(a.id, i, length > 0.0 ? glm::vec3(v / length) : glm::vec3(0.0f));
-      } else {
-        for (int c = 0; c < a.floats; ++c)
-          film.plane(a.id, c)[i] = static_cast<float>(sum[c] * inv);
-      }
-    }
-  }
+// The passes of a render of samples [range.first, range.end): pass p takes the part of
+// [aligned + 16 p, aligned + 16 (p + 1)) inside the range, aligned = range.first rounded down to
+// the 16-sample grid.
+struct PassPlan {
+  SampleRange range;
+  int aligned = 0;
+  int count = 0;
+
+  explicit PassPlan(SampleRange r)
+      : range(r),
+        aligned(r.first / kPassSamples * kPassSamples),
+        count((r.end - aligned + kPassSamples - 1) / kPassSamples) {}
+  int first(int pass) const { return std::max(range.first, aligned + pass * kPassSamples); }
+  int end(int pass) const { return std::min(range.end, aligned + (pass + 1) * kPassSamples); }
 };
 
 struct TileRenderer {
@@ -87,14 +83,15 @@ struct TileRenderer {
   const PathIntegrator& integrator;
   Film& film;
   int spp;
-  int passes;
-  std::vector<PixelSums>& sums;  // one per pixel, kept between passes; empty for one pass
+  PassPlan plan;
+  int heldFirst;                 // the first sample the sums hold (plan.range.first if new)
+  std::vector<PixelSums>* sums;  // one per pixel, kept between passes; null: one pass, none held
   float differentialScale;
   bool needsDifferentials;  // false: no texture needs footprints, camera rays skip them
 
   // Adds samples [first, end) of frame pixel (x, y) to its sums, in packets of coherent camera
-  // rays. The random numbers are keyed by the pixel's index in the whole frame, so a pixel of a
-  // region render is the same pixel of a render of the whole frame, bit for bit.
+  // rays on the 16-sample grid. The random numbers are keyed by the pixel's index in the whole
+  // frame, so a pixel of a region render is the same pixel of a render of the whole frame.
   void addSamples(int x, int y, int first, int end, PixelSums& pixel, SampleCounts& counts) const {
     const uint64_t pixelIndex = static_cast<uint64_t>(y) * film.frameWidth + x;
     constexpr int kPacket = PathIntegrator::kPacketSize;
@@ -102,8 +99,8 @@ struct TileRenderer {
     std::array<RayDifferential, kPacket> rds;
     std::array<PathSampler, kPacket> samplers;
     std::array<PathResult, kPacket> results;
-    for (int packet = first; packet < end; packet += kPacket) {
-      const int count = std::min(kPacket, end - packet);
+    for (int packet = first; packet < end;) {
+      const int count = std::min(end, (packet / kPacket + 1) * kPacket) - packet;
       for (int k = 0; k < count; ++k) {
         samplers[k] = PathSampler(scene.render.sampler, scene.render.seed, pixelIndex,
                                   static_cast<uint32_t>(packet + k), static_cast<uint32_t>(spp));
@@ -121,46 +118,45 @@ struct TileRenderer {
                                            : camera.generateRay(raster, lens);
       }
       integrator.tracePacket(cameraRays.data(), rds.data(), samplers.data(), count, results.data());
-      for (int k = 0; k < count; ++k) pixel.add(results[k], counts);
+      for (int k = 0; k < count; ++k) addResult(pixel, results[k], counts);
+      packet += count;
     }
   }
 
   // One pass over one tile of the film (tiles are laid over the film, i.e. the rendered
-  // rectangle, from its top-left pixel): samples [pass * kPassSamples, ...) of each of its pixels.
-  // Before a later pass adds its samples, the film gets the means of the passes before it: the film
-  // then holds whole passes in every pixel whenever the render stops between two tiles. (With
-  // several passes the final means are stored once all passes are done: storeTile.)
+  // rectangle, from its top-left pixel). Before a pass adds its samples, the film gets the means
+  // of the samples held so far: the film then holds whole passes in every pixel whenever the
+  // render stops between two tiles. (With sums the final means are stored once all passes are
+  // done: storeTile.)
   void renderTilePass(int tile, int tilesX, int pass, SampleCounts& counts) const {
     const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
     const int x1 = std::min(x0 + kTileSize, film.width), y1 = std::min(y0 + kTileSize, film.height);
-    const int first = pass * kPassSamples;
-    const int end = std::min(spp, first + kPassSamples);
+    const int first = plan.first(pass), end = plan.end(pass);
     const int frameX = film.dataWindow.x0, frameY = film.dataWindow.y0;  // film (0, 0)
     for (int y = y0; y < y1; ++y) {
       for (int x = x0; x < x1; ++x) {
         const std::size_t i = film.index(x, y);
-        if (passes == 1) {
+        if (!sums) {
           PixelSums pixel;
-          addSamples(frameX + x, frameY + y, 0, spp, pixel, counts);
-          pixel.store(film, i, spp);
+          addSamples(frameX + x, frameY + y, first, end, pixel, counts);
+          pixel.store(film, i, end - first);
           continue;
         }
-        PixelSums& pixel = sums[i];
-        if (pass > 0) pixel.store(film, i, first);
+        PixelSums& pixel = (*sums)[i];
+        if (first > heldFirst) pixel.store(film, i, first - heldFirst);
         addSamples(frameX + x, frameY + y, first, end, pixel, counts);
       }
     }
   }
 
-  // The means of the first `samples` samples of each pixel of a tile whose sums hold just
-  // those (it has not started the next pass).
+  // The means of the `samples` samples the sums of each pixel of a tile hold.
   void storeTile(int tile, int tilesX, int samples) const {
     const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
     const int x1 = std::min(x0 + kTileSize, film.width), y1 = std::min(y0 + kTileSize, film.height);
     for (int y = y0; y < y1; ++y) {
       for (int x = x0; x < x1; ++x) {
         const std::size_t i = film.index(x, y);
-        sums[i].store(film, i, samples);
+        (*sums)[i].store(film, i, samples);
       }
     }
   }
@@ -174,7 +170,8 @@ int renderPasses(tbb::task_arena& arena, const TileRenderer& tiles, const Render
   const int tilesX = (film.width + kTileSize - 1) / kTileSize;
   const int tilesY = (film.height + kTileSize - 1) / kTileSize;
   const int tileCount = tilesX * tilesY;
-  const double totalTiles = static_cast<double>(tileCount) * tiles.passes;
+  const int passes = tiles.plan.count;
+  const double totalTiles = static_cast<double>(tileCount) * passes;
   auto cancelled = [&] {
     return control.cancel && control.cancel->load(std::memory_order_relaxed);
   };
@@ -182,7 +179,7 @@ int renderPasses(tbb::task_arena& arena, const TileRenderer& tiles, const Render
   std::atomic<uint64_t> rays{0}, invalid{0};
   std::mutex progressMutex;
   int pass = 0;
-  for (; pass < tiles.passes; ++pass) {
+  for (; pass < passes; ++pass) {
     std::fill(started.begin(), started.end(), 0);
     std::atomic<int> done{0};
     arena.execute([&] {
@@ -207,23 +204,25 @@ int renderPasses(tbb::task_arena& arena, const TileRenderer& tiles, const Render
   }
   totals.rays = rays.load();
   totals.invalid = invalid.load();
-  if (pass == tiles.passes) {
-    if (tiles.passes > 1) {
+  const int heldEnd = pass == passes ? tiles.plan.range.end : tiles.plan.first(pass);
+  const int held = heldEnd - tiles.heldFirst;
+  if (pass == passes) {
+    if (tiles.sums) {
       arena.execute([&] {
-        tbb::parallel_for(0, tileCount, [&](int t) { tiles.storeTile(t, tilesX, tiles.spp); });
+        tbb::parallel_for(0, tileCount, [&](int t) { tiles.storeTile(t, tilesX, held); });
       });
     }
     return pass;
   }
-  // Interrupted during `pass`: tiles that started it stored the earlier passes' means in the
-  // film; the others get them now.
-  if (pass == 0) {
+  // Interrupted during `pass`: tiles that started it stored the means held before it in the
+  // film; the others get them now (a black film if nothing is held).
+  if (held == 0) {
     std::fill(tiles.film.beauty.begin(), tiles.film.beauty.end(), glm::vec3(0.0f));
     std::fill(tiles.film.aovs.begin(), tiles.film.aovs.end(), 0.0f);
-    return 0;
+    return pass;
   }
   for (int t = 0; t < tileCount; ++t) {
-    if (!started[t]) tiles.storeTile(t, tilesX, pass * kPassSamples);
+    if (!started[t]) tiles.storeTile(t, tilesX, held);
   }
   return pass;
 }
@@ -279,8 +278,28 @@ Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& co
   const PathIntegrator integrator(scene, *embree, lights, camera, settings);
   Film film(rect, scene.camera.width, scene.camera.height);
   const int spp = scene.render.spp;
-  const int passes = (spp + kPassSamples - 1) / kPassSamples;
-  std::vector<PixelSums> sums(passes > 1 ? film.beauty.size() : 0);
+  const SampleRange range{control.samples.first,
+                          control.samples.end > 0 ? control.samples.end : spp};
+  if (range.first < 0 || range.end > spp || range.count() <= 0)
+    throw InputError(scene.fileName + ": the sample range " + std::to_string(range.first) + ":" +
+                     std::to_string(range.end) + " is not inside 0:" + std::to_string(spp));
+  const PassPlan plan(range);
+  std::vector<PixelSums> localSums;
+  std::vector<PixelSums>* sums = nullptr;
+  int heldFirst = range.first;
+  if (control.sums) {
+    sums = &control.sums->pixels;
+    if (sums->empty()) {
+      sums->resize(film.beauty.size());
+    } else {
+      if (sums->size() != film.beauty.size() || control.sums->held.end != range.first)
+        throw InputError(scene.fileName + ": the sums to resume from do not fit this render");
+      heldFirst = control.sums->held.first;
+    }
+  } else if (plan.count > 1) {
+    localSums.resize(film.beauty.size());
+    sums = &localSums;
+  }
   const bool needsDifferentials = std::any_of(scene.materials.begin(), scene.materials.end(),
                                               [](const Material& m) { return m.usesTextures; });
   const TileRenderer tiles{scene,
@@ -288,24 +307,26 @@ Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& co
                            integrator,
                            film,
                            spp,
-                           passes,
+                           plan,
+                           heldFirst,
                            sums,
                            settings.differentialScale,
                            needsDifferentials};
   if (control.started) control.started();
   SampleCounts totals;
   const int complete = renderPasses(arena, tiles, control, totals);
-  const int sppReached = complete == passes ? spp : complete * kPassSamples;
+  const int reached = complete == plan.count ? range.end : plan.first(complete);
+  if (control.sums) control.sums->held = {heldFirst, reached};
   const auto t2 = std::chrono::steady_clock::now();
   stats.cpuSeconds = processCpuSeconds() - cpu1;
   stats.buildSeconds = std::chrono::duration<double>(t1 - t0).count();
   stats.seconds = std::chrono::duration<double>(t2 - t1).count();
-  stats.paths = static_cast<uint64_t>(film.width) * film.height * sppReached;
+  stats.paths = static_cast<uint64_t>(film.width) * film.height * (reached - range.first);
   stats.rays = totals.rays;
   stats.invalidSamples = totals.invalid;
-  stats.spp = sppReached;
-  stats.sppRequested = spp;
-  stats.interrupted = sppReached < spp;
+  stats.spp = reached - heldFirst;
+  stats.sppRequested = range.end - heldFirst;
+  stats.interrupted = reached < range.end;
   stats.threads = threads;
   const SceneTriangleCounts counts = countTriangles(scene);
   stats.uniqueTriangles = counts.unique;

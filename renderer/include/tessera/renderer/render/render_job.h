@@ -4,14 +4,18 @@
 // tiles; a render stopped through RenderControl::cancel keeps the passes complete so far.
 // With render.region set only that rectangle of the frame is rendered (the film holds it,
 // Film::dataWindow), each of its pixels bit-identical to the same pixel of the whole frame;
-// progress and RenderStats count its pixels only.
+// progress and RenderStats count its pixels only. RenderControl::samples renders a range of
+// each pixel's samples; the sums are exact (pixel_sums.h), so split or resumed renders add up to
+// the same image bit for bit.
 #pragma once
 
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "tessera/renderer/render/film.h"
+#include "tessera/renderer/render/pixel_sums.h"
 #include "tessera/renderer/scene/scene.h"
 
 namespace tessera {
@@ -39,6 +43,21 @@ struct RenderStats {
   uint64_t triangles = 0;
 };
 
+// Samples [first, end) of each pixel, by sample index (the random streams are keyed by it).
+struct SampleRange {
+  int first = 0;
+  int end = 0;
+  int count() const { return end - first; }
+  bool operator==(const SampleRange&) const = default;
+};
+
+// The exact sums of a film's pixels (render/pixel_sums.h, in Film::index order) and the samples
+// every one of them holds.
+struct FilmSums {
+  std::vector<PixelSums> pixels;
+  SampleRange held;
+};
+
 // Called from worker threads, serialised, with the fraction of work done (0..1].
 using ProgressCallback = std::function<void(double fraction)>;
 
@@ -53,10 +72,20 @@ struct RenderControl {
   // every pixel (RenderStats::spp of them, a multiple of 16; 0 and a black film if the first
   // pass was not complete). May be set from a signal handler (it is lock-free).
   const std::atomic<bool>* cancel = nullptr;
+  // The samples to take of every pixel; end 0 means the scene's render.spp. Passes stay on the
+  // 16-sample grid of sample indices (a range 10..40 takes 10..16, 16..32, 32..40), so a pass
+  // boundary of a split render is one of the whole render's.
+  SampleRange samples;
+  // When set, the render keeps its exact sums here (allocated if empty). Sums given on entry
+  // (a resumed render: the same rectangle, held.end == samples.first) are added to, and the film
+  // gets the means of everything held. On return `held` says which samples the sums hold: all
+  // of them unless cancelled (then whole passes).
+  FilmSums* sums = nullptr;
 };
 
-// Memory of a render's film in bytes, including the per-pixel sums in double that a render of
-// more than one pass (spp > 16) keeps between passes (saturating, see core/memory_budget.h).
+// Memory of a render's film in bytes, including the exact per-pixel sums (pixel_sums.h) that a
+// render of more than one pass (spp > 16) keeps between passes (saturating, see
+// core/memory_budget.h).
 std::uint64_t filmMemoryBytes(int width, int height, int spp);
 
 Film renderScene(const Scene& scene, RenderStats& stats, const ProgressCallback& progress = {});

@@ -1,0 +1,99 @@
+// Exact per-pixel sums of a render's samples: every sample value (the beauty's RGB and each AOV
+// float) is quantised to fixed point, units of 2^-kSumFractionBits, and added as a 128-bit
+// integer. Integer addition is associative, so the sums of samples 0..31 plus those of 32..63
+// equal the sums of 0..63 taken in sequence bit for bit: a frame split into regions or sample
+// ranges (partial renders, `tessera merge`) or interrupted and resumed gives the same image as
+// one uninterrupted render, which uses these same sums. The mean is computed once, at the end.
+//
+// Quantisation: a float v with 2^-17 <= |v| < 2^60 is exact (its ulp is at least 2^-40); a
+// smaller one is rounded to the nearest unit (half away from zero), an absolute error of at most
+// 2^-41 ~ 4.5e-13 per sample and so in the mean. |v| >= 2^60 (~1.15e18) saturates at +-2^60,
+// NaN counts as 0 (non-finite radiance is dropped before this, RenderStats::invalidSamples).
+// With |v| < 2^60 and at most 2^20 samples per pixel (the --spp limit) a sum stays below
+// 2^120, well inside the 127 bits: no overflow.
+//
+// Thread-safety: plain values; a pixel's sums are written by one task at a time.
+// Allocation: none (fixed-size arrays).
+#pragma once
+
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <glm/glm.hpp>
+
+#include "tessera/renderer/render/aov.h"
+#include "tessera/renderer/render/film.h"
+
+namespace tessera {
+
+__extension__ typedef __int128 FixedSum;  // GCC/Clang extension, silenced for -Wpedantic
+
+inline constexpr int kSumFractionBits = 40;
+// Sum channels of a pixel: the beauty's R, G, B, then the AOV floats (render/aov.h offsets).
+inline constexpr int kSumChannels = 3 + kAovFloats;
+
+// v in units of 2^-kSumFractionBits, rounded to the nearest (see the header comment), from
+// the float's bits so that no floating-point rounding is involved.
+inline FixedSum quantiseSample(float v) noexcept {
+  const uint32_t bits = std::bit_cast<uint32_t>(v);
+  const int exponent = static_cast<int>((bits >> 23) & 0xffu);
+  if (exponent == 0) return 0;  // zero and subnormals (< 1.2e-38): below the resolution
+  if (exponent == 0xff && (bits & 0x7fffffu) != 0) return 0;  // NaN
+  constexpr int kLimitExponent = 127 + 60;                    // |v| >= 2^60 saturates
+  FixedSum q;
+  if (exponent >= kLimitExponent) {
+    q = FixedSum(1) << (60 + kSumFractionBits);
+  } else {
+    const uint64_t mantissa = (bits & 0x7fffffu) | 0x800000u;  // v = mantissa * 2^(e - 150)
+    const int shift = exponent - 150 + kSumFractionBits;
+    if (shift >= 0) {
+      q = FixedSum(mantissa) << shift;
+    } else if (shift < -25) {
+      q = 0;  // below half a unit
+    } else {
+      q = static_cast<FixedSum>((mantissa + (uint64_t(1) << (-shift - 1))) >> -shift);
+    }
+  }
+  return (bits >> 31) != 0 ? -q : q;
+}
+
+// A sum as a double (rounded to nearest), in the samples' own units.
+inline double sumValue(FixedSum s) noexcept {
+  return static_cast<double>(s) * 0x1p-40;
+}
+static_assert(kSumFractionBits == 40, "sumValue's scale");
+
+// The sums of one pixel's samples, and how many samples they hold (dropped non-finite samples
+// included: a mean divides by the samples taken).
+struct PixelSums {
+  std::array<FixedSum, kSumChannels> sums{};
+
+  void add(const glm::vec3& radiance, const float* aovs) noexcept {
+    for (int c = 0; c < 3; ++c) sums[c] += quantiseSample(radiance[c]);
+    for (int k = 0; k < kAovFloats; ++k) sums[3 + k] += quantiseSample(aovs[k]);
+  }
+  void add(const PixelSums& other) noexcept {
+    for (int k = 0; k < kSumChannels; ++k) sums[k] += other.sums[k];
+  }
+
+  // The means over `samples` samples (> 0) into pixel i of the film: per channel, except the
+  // unit-vector AOVs (the normal), whose sum is normalised.
+  void store(Film& film, std::size_t i, int samples) const {
+    const double inv = 1.0 / samples;
+    const glm::dvec3 beauty(sumValue(sums[0]), sumValue(sums[1]), sumValue(sums[2]));
+    film.beauty[i] = glm::vec3(beauty * inv);
+    for (const AovInfo& a : kAovs) {
+      const FixedSum* sum = sums.data() + 3 + a.offset;
+      if (a.mean == AovMean::UnitVector) {
+        const glm::dvec3 v(sumValue(sum[0]), sumValue(sum[1]), sumValue(sum[2]));
+        const double length = glm::length(v);
+        film.setVec3(a.id, i, length > 0.0 ? glm::vec3(v / length) : glm::vec3(0.0f));
+      } else {
+        for (int c = 0; c < a.floats; ++c)
+          film.plane(a.id, c)[i] = static_cast<float>(sumValue(sum[c]) * inv);
+      }
+    }
+  }
+};
+
+}  // namespace tessera
