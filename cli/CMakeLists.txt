@@ -6,10 +6,12 @@ add_library(tessera_cli STATIC
   src/compare_filters_command.cpp
   src/contact_sheet.cpp
   src/default_scene.cpp
+  src/merge_command.cpp
   src/progress_reporter.cpp
   src/reference_cache.cpp
   src/render_command.cpp
   src/render_interrupt.cpp
+  src/render_partial.cpp
   src/scene_inputs.cpp
   src/texture_codec_command.cpp
   src/version.cpp

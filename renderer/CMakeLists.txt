@@ -4,6 +4,7 @@
 add_library(tessera_renderer STATIC
   src/io/atomic_output.cpp
   src/io/image_output.cpp
+  src/io/partial_exr.cpp
   src/io/output_file.cpp
   src/render/alpha.cpp
   src/render/aov.cpp

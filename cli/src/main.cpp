@@ -11,6 +11,7 @@
 #include "tessera/cli/bake_command.h"
 #include "tessera/cli/cli_args.h"
 #include "tessera/cli/compare_filters_command.h"
+#include "tessera/cli/merge_command.h"
 #include "tessera/cli/render_command.h"
 #include "tessera/cli/texture_codec_command.h"
 #include "tessera/cli/version.h"
@@ -26,6 +27,7 @@ void printUsage(std::FILE* out) {
       "commands:\n"
       "  render [SCENE.json] [options]   render a scene to EXR (tessera render --help)\n"
       "  bake SCENE.json [options]       bake texture maps of a shape (tessera bake --help)\n"
+      "  merge PART.exr... -o OUT.exr    merge partial renders (tessera merge --help)\n"
       "  texture compare [options]       compare texture filters (tessera texture compare --help)\n"
       "  texture encode|decode [options] map codecs (tessera texture encode --help)\n"
       "  compare-filters SCENE.json      render a scene with every texture filter against a "
@@ -61,6 +63,7 @@ int dispatch(const std::vector<std::string>& args, int argc, char** argv) {
     return 0;
   }
   if (args[0] == "render") return tessera::runRenderCommand({args.begin() + 1, args.end()});
+  if (args[0] == "merge") return tessera::runMergeCommand({args.begin() + 1, args.end()});
   if (args[0] == "bake") return tessera::runBakeCommand({args.begin() + 1, args.end()});
   if (args[0] == "compare-filters")
     return tessera::runCompareFiltersCommand({args.begin() + 1, args.end()});

@@ -14,9 +14,12 @@
 #include "tessera/cli/default_scene.h"
 #include "tessera/cli/progress_reporter.h"
 #include "tessera/cli/render_interrupt.h"
+#include "tessera/cli/render_partial.h"
+#include "tessera/cli/version.h"
 #include "tessera/core/error.h"
 #include "tessera/renderer/io/atomic_output.h"
 #include "tessera/renderer/io/image_output.h"
+#include "tessera/renderer/io/partial_exr.h"
 #include "tessera/renderer/render/memory_estimate.h"
 #include "tessera/renderer/render/pixel_rect.h"
 #include "tessera/renderer/render/render_job.h"
@@ -30,6 +33,9 @@ namespace tessera {
 
 namespace {
 
+// Exit status of a render stopped by --time-limit (EX_TEMPFAIL: resume it with --resume).
+constexpr int kExitTimeLimit = 75;
+
 struct RenderOptions {
   std::string scenePath;  // empty = the embedded default scene
   std::string output;
@@ -38,7 +44,14 @@ struct RenderOptions {
   std::string statsJson;
   std::string filter;
   std::optional<SamplerKind> sampler;
-  std::optional<PixelRect> region;  // --region
+  std::optional<PixelRect> region;         // --region
+  std::optional<SampleRange> sampleRange;  // --sample-range
+  bool partial = false;                    // --partial, or implied by --sample-range
+  std::string resume;                      // --resume STATE
+  double timeLimit = 0.0;                  // --time-limit seconds; 0 = none
+  // The arguments that decide the image (all but --resume, --time-limit, --threads, --quiet),
+  // recorded in partial EXRs for --resume.
+  std::vector<std::string> recorded;
   std::string lodPng;
   std::string camera;  // --camera: a glTF camera's name or index; empty = the scene's camera
   std::optional<std::string> maxMemory;  // --max-memory, as given
@@ -55,7 +68,19 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw InputError(a + ": missing value");
       return args[++i];
     };
-    if (a == "-o" || a == "--output") {
+    const std::size_t first = i;
+    const bool record =
+        a != "--resume" && a != "--time-limit" && a != "--threads" && a != "-q" && a != "--quiet";
+    if (record) o.recorded.push_back(a);
+    if (a == "--sample-range") {
+      o.sampleRange = parseSampleRange(value(), a);
+    } else if (a == "--partial") {
+      o.partial = true;
+    } else if (a == "--resume") {
+      o.resume = value();
+    } else if (a == "--time-limit") {
+      o.timeLimit = static_cast<double>(parseIntegerOption(a, value(), 1, 1ll << 31));
+    } else if (a == "-o" || a == "--output") {
       o.output = value();
     } else if (a == "--spp") {
       o.spp = static_cast<int>(parseIntegerOption(a, value(), 1, 1 << 20));
@@ -116,7 +141,9 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
       throw InputError("more than one scene given: '" + excerptForMessage(o.scenePath) + "' and '" +
                        excerptForMessage(a) + "'");
     }
+    if (record && i > first) o.recorded.push_back(args[i]);  // the option's value
   }
+  if (o.sampleRange) o.partial = true;
   return o;
 }
 
@@ -246,6 +273,10 @@ std::string previewPath(const std::string& out) {
 // (exit 2) rather than after the whole render.
 // A PNG is written through the OpenImageIO module: checking its path loads the module now.
 void checkOutputs(const RenderOptions& o, const std::string& out, const std::string& ext) {
+  if (o.partial && (ext != ".exr" || o.preview || !o.lodPng.empty()))
+    throw InputError(
+        "--partial / --sample-range: the output is a partial EXR (.exr), without "
+        "--preview or --lod-png");
   if (ext != ".exr" && ext != ".png") {
     checkOutputPath(out);
     throw InputError(excerptForMessage(out) + ": output must end in .exr or .png");
@@ -337,13 +368,91 @@ void printRenderUsage(std::FILE* out) {
       "  --exposure E           preview exposure in stops\n"
       "%s"
       "  -q, --quiet            no progress output\n"
+      "  --sample-range A:B     take samples A .. B-1 of each pixel only, and write a partial\n"
+      "                         EXR (exact sums) for `tessera merge` (docs/scale-out.md)\n"
+      "  --partial              write a partial EXR of all samples (of --region, say)\n"
+      "  --time-limit S         stop after S seconds as Ctrl-C would, exit 75\n"
+      "  --resume STATE         continue the render STATE was written by (its scene and\n"
+      "                         options; only --threads, -q, --time-limit may be added)\n"
       "  Ctrl-C (SIGINT) or SIGTERM while rendering writes the samples so far (whole passes\n"
       "  of 16 samples per pixel, noted in the EXR's tessera:spp_reached) and exits 130 or\n"
-      "  143; a second one exits at once without writing.\n"
-      "exit status: 0 written, 2 bad input or output path, 130/143 interrupted, 1 internal\n"
-      "  error\n",
+      "  143; a second one exits at once without writing. Beyond 16 spp it also writes\n"
+      "  OUT.resume.exr for --resume (a partial render's own output is its state), and the\n"
+      "  resumed image equals the uninterrupted one bit for bit.\n"
+      "exit status: 0 written, 2 bad input or output path, 130/143 interrupted, 75 stopped\n"
+      "  at --time-limit, 1 internal error\n",
       samplerHelp().c_str(), tex::filterModeHelp("    ", true).c_str(), maxMemoryHelp().c_str());
 }
+
+namespace {
+
+// The options of `tessera render --resume STATE`: the ones recorded in the state, in the
+// working directory it was rendered in, with this command's --threads, --quiet, --time-limit.
+RenderOptions resumedOptions(const RenderOptions& now) {
+  if (!now.recorded.empty())
+    throw InputError(
+        "--resume: the scene and its options come from the state; only --threads, "
+        "--quiet and --time-limit may be given with it");
+  const std::string state = std::filesystem::absolute(now.resume).string();
+  const PartialInfo info = readPartialInfo(state);
+  std::error_code ec;
+  std::filesystem::current_path(info.cwd, ec);
+  if (ec)
+    throw InputError(excerptForMessage(now.resume) + ": cannot enter the render's directory '" +
+                     excerptForMessage(info.cwd) + "' (" + ec.message() + ")");
+  RenderOptions o = parseOptions(info.args);
+  if (now.threads) o.threads = now.threads;
+  o.quiet = now.quiet;
+  o.timeLimit = now.timeLimit;
+  o.resume = state;
+  return o;
+}
+
+// The samples asked for: --sample-range, else all of them.
+SampleRange requestedSamples(const RenderOptions& o, const SceneDesc& desc) {
+  if (!o.sampleRange) return {0, desc.render.spp};
+  if (o.sampleRange->end > desc.render.spp)
+    throw InputError("--sample-range: " + std::to_string(o.sampleRange->first) + ":" +
+                     std::to_string(o.sampleRange->end) + " goes past the " +
+                     std::to_string(desc.render.spp) + " samples per pixel of the render");
+  return *o.sampleRange;
+}
+
+// Writes the partial EXR, or the image and (when interrupted) the state to resume from.
+void writeRender(const RenderOptions& o, const std::string& out, const Scene& scene,
+                 const Film& film, const RenderStats& stats, const tex::FilterOptions& filter,
+                 uint64_t memoryLimitBytes, const FilmSums* sums, const PartialInfo* part) {
+  PartialInfo info = part ? *part : PartialInfo{};
+  if (sums) info.held = sums->held;
+  if (o.partial) {
+    writePartialExr(out, *sums, info);
+    if (!o.statsJson.empty()) writeStats(o.statsJson, stats, memoryLimitBytes, scene);
+    return;
+  }
+  writeOutputs(o, out, scene, film, stats, filter, memoryLimitBytes);
+  if (stats.interrupted && sums) {
+    const std::string state = resumeStatePath(out);
+    writePartialExr(state, *sums, info);
+    std::fprintf(stderr, "wrote the state to resume from: tessera render --resume %s\n",
+                 state.c_str());
+  }
+}
+
+void printStart(const Scene& scene, const RenderOptions& o) {
+  const PixelRect rect = renderedRect(scene.camera, scene.render);
+  const std::string what = scene.render.region
+                               ? "region " + rectText(rect) + " (" + std::to_string(rect.width()) +
+                                     "x" + std::to_string(rect.height()) + ") of "
+                               : "";
+  std::string samples = std::to_string(scene.render.spp) + " samples per pixel";
+  if (o.sampleRange)
+    samples = "samples " + std::to_string(o.sampleRange->first) + ":" +
+              std::to_string(o.sampleRange->end) + " of " + samples;
+  std::fprintf(stderr, "rendering %s%dx%d at %s%s\n", what.c_str(), scene.camera.width,
+               scene.camera.height, samples.c_str(), o.resume.empty() ? "" : " (resumed)");
+}
+
+}  // namespace
 
 int runRenderCommand(const std::vector<std::string>& args) {
   for (const auto& a : args) {
@@ -353,7 +462,10 @@ int runRenderCommand(const std::vector<std::string>& args) {
     }
   }
   RenderInterrupt interrupt;  // before any work: a signal while loading exits at once
-  const RenderOptions options = parseOptions(args);
+  RenderOptions options = parseOptions(args);
+  if (!options.resume.empty()) options = resumedOptions(options);
+  std::optional<TimeLimit> timeLimit;
+  if (options.timeLimit > 0) timeLimit.emplace(options.timeLimit, [&] { interrupt.stop(); });
   const uint64_t memoryLimitBytes = applyMemoryLimit(options.maxMemory);
   const auto loadStart = std::chrono::steady_clock::now();
   SceneDesc desc = loadDesc(options);
@@ -361,10 +473,19 @@ int runRenderCommand(const std::vector<std::string>& args) {
   const std::string out = outputPath(options, desc);
   checkOutputs(options, out, extensionOf(out));
   checkRenderMemory(options, desc, extensionOf(out));
+  const SampleRange requested = requestedSamples(options, desc);
 
   tex::FilterOptions filter;
   if (!options.filter.empty()) tex::parseFilterMode(options.filter, filter.mode);
   Scene scene = buildScene(desc, filter);
+  // Sums are kept whenever they can be written: a partial render's, a state to resume from.
+  FilmSums sums;
+  const bool keepSums = options.partial || !options.resume.empty() || desc.render.spp > 16;
+  std::optional<PartialInfo> info;
+  if (options.partial || !options.resume.empty())
+    info = describePart(desc, scene, readSceneText(options.scenePath), options.camera,
+                        options.filter, requested, options.recorded);
+  if (!options.resume.empty()) loadResumeState(options.resume, *info, sums);
   const double loadSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - loadStart).count();
 
@@ -373,45 +494,48 @@ int runRenderCommand(const std::vector<std::string>& args) {
   RenderControl control;
   control.progress = [&](double f) { progress.update(f); };
   control.cancel = &interrupt.cancel();
+  control.samples = options.resume.empty() ? requested : SampleRange{sums.held.end, requested.end};
+  control.sums = keepSums ? &sums : nullptr;
   control.started = [&] {
     interrupt.renderingStarted();
-    if (!options.quiet) {
-      const PixelRect rect = renderedRect(scene.camera, scene.render);
-      if (scene.render.region) {
-        std::fprintf(stderr, "rendering region %s (%dx%d) of %dx%d at %d samples per pixel\n",
-                     rectText(rect).c_str(), rect.width(), rect.height(), scene.camera.width,
-                     scene.camera.height, scene.render.spp);
-      } else {
-        std::fprintf(stderr, "rendering %dx%d at %d samples per pixel\n", scene.camera.width,
-                     scene.camera.height, scene.render.spp);
-      }
-    }
+    if (!options.quiet) printStart(scene, options);
   };
   const Film film = renderScene(scene, stats, control);
   stats.loadSeconds = loadSeconds;
   stats.textureLoadSeconds = scene.textureLoadSeconds;
+  const bool limitReached = timeLimit && timeLimit->reached() && stats.interrupted;
+  timeLimit.reset();
   interrupt.writingStarted();
   progress.finish();
-  if (interrupt.signal() != 0 && stats.spp == 0) {
+  const int stopped = interrupt.signal() != 0 ? RenderInterrupt::exitStatus(interrupt.signal())
+                      : limitReached          ? kExitTimeLimit
+                                              : 0;
+  if (stopped != 0 && stats.spp == 0) {
     std::fprintf(stderr,
-                 "tessera: interrupted before the first pass of samples was complete: nothing "
-                 "written\n");
-    return RenderInterrupt::exitStatus(interrupt.signal());
+                 "tessera: %s before the first pass of samples was complete: nothing written\n",
+                 interrupt.signal() != 0 ? "interrupted" : "stopped at the time limit");
+    return stopped;
   }
-  writeOutputs(options, out, scene, film, stats, filter, memoryLimitBytes);
-  if (const int sig = interrupt.signal(); sig != 0) {
+  if (stats.interrupted && keepSums && !info)
+    info = describePart(desc, scene, readSceneText(options.scenePath), options.camera,
+                        options.filter, requested, options.recorded);
+  writeRender(options, out, scene, film, stats, filter, memoryLimitBytes,
+              keepSums ? &sums : nullptr, info ? &*info : nullptr);
+  if (stopped != 0) {
     if (stats.interrupted) {
-      std::fprintf(stderr, "interrupted: wrote %d of %d samples per pixel to %s\n", stats.spp,
+      std::fprintf(stderr, "%s: wrote %d of %d samples per pixel to %s\n",
+                   limitReached ? "time limit reached" : "interrupted", stats.spp,
                    stats.sppRequested, out.c_str());
     } else {
       std::fprintf(stderr, "interrupted after the render was complete: wrote %s\n", out.c_str());
     }
-    return RenderInterrupt::exitStatus(sig);
+    return stopped;
   }
   if (!options.quiet) {
-    std::fprintf(stderr, "wrote %s (%dx%d, %d spp, %.2f s, %.3g paths/s, %d threads)\n",
-                 out.c_str(), film.width, film.height, stats.spp, stats.seconds,
-                 stats.seconds > 0 ? stats.paths / stats.seconds : 0.0, stats.threads);
+    std::fprintf(stderr, "wrote %s%s (%dx%d, %d spp, %.2f s, %.3g paths/s, %d threads)\n",
+                 options.partial ? "partial render " : "", out.c_str(), film.width, film.height,
+                 stats.spp, stats.seconds, stats.seconds > 0 ? stats.paths / stats.seconds : 0.0,
+                 stats.threads);
   }
   return 0;
 }

@@ -102,6 +102,10 @@ void RenderInterrupt::writingStarted() {
   gPhase.store(kWriting);
 }
 
+void RenderInterrupt::stop() {
+  gCancel.store(true);
+}
+
 const std::atomic<bool>& RenderInterrupt::cancel() const {
   return gCancel;
 }

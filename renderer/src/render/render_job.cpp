@@ -280,7 +280,8 @@ Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& co
   const int spp = scene.render.spp;
   const SampleRange range{control.samples.first,
                           control.samples.end > 0 ? control.samples.end : spp};
-  if (range.first < 0 || range.end > spp || range.count() <= 0)
+  const bool resumed = control.sums && !control.sums->pixels.empty();
+  if (range.first < 0 || range.end > spp || range.count() < (resumed ? 0 : 1))
     throw InputError(scene.fileName + ": the sample range " + std::to_string(range.first) + ":" +
                      std::to_string(range.end) + " is not inside 0:" + std::to_string(spp));
   const PassPlan plan(range);

@@ -22,7 +22,9 @@ class RenderInterrupt {
   void renderingStarted();  // the first signal now cancels the render
   void writingStarted();    // the first signal now waits for the files to be written
 
-  // Set by the first signal while rendering or writing (RenderControl::cancel).
+  // Cancels the render as a first signal would, without one (--time-limit); thread-safe.
+  void stop();
+  // Set by the first signal while rendering or writing, or by stop() (RenderControl::cancel).
   const std::atomic<bool>& cancel() const;
   // The first signal received (SIGINT, SIGTERM), 0 if none.
   int signal() const;

@@ -6,7 +6,7 @@
 // one uninterrupted render, which uses these same sums. The mean is computed once, at the end.
 //
 // Quantisation: a float v with 2^-17 <= |v| < 2^60 is exact (its ulp is at least 2^-40); a
-// smaller one is rounded to the nearest unit (half away from zero), an absolute error of at most
+// smaller one is rounded to the nearest unit (ties to even), an absolute error of at most
 // 2^-41 ~ 4.5e-13 per sample and so in the mean. |v| >= 2^60 (~1.15e18) saturates at +-2^60,
 // NaN counts as 0 (non-finite radiance is dropped before this, RenderStats::invalidSamples).
 // With |v| < 2^60 and at most 2^20 samples per pixel (the --spp limit) a sum stays below
@@ -18,8 +18,12 @@
 
 #include <array>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "tessera/renderer/render/aov.h"
 #include "tessera/renderer/render/film.h"
@@ -32,29 +36,36 @@ inline constexpr int kSumFractionBits = 40;
 // Sum channels of a pixel: the beauty's R, G, B, then the AOV floats (render/aov.h offsets).
 inline constexpr int kSumChannels = 3 + kAovFloats;
 
-// v in units of 2^-kSumFractionBits, rounded to the nearest (see the header comment), from
-// the float's bits so that no floating-point rounding is involved.
-inline FixedSum quantiseSample(float v) noexcept {
+namespace pixel_sums_detail {
+// |v| >= 2^22, infinities and NaN, from the float's bits: v's multiples of 2^-40 are exact
+// integers there (shift >= 11), so nothing is rounded.
+inline FixedSum quantiseLarge(float v) noexcept {
   const uint32_t bits = std::bit_cast<uint32_t>(v);
   const int exponent = static_cast<int>((bits >> 23) & 0xffu);
-  if (exponent == 0) return 0;  // zero and subnormals (< 1.2e-38): below the resolution
   if (exponent == 0xff && (bits & 0x7fffffu) != 0) return 0;  // NaN
   constexpr int kLimitExponent = 127 + 60;                    // |v| >= 2^60 saturates
-  FixedSum q;
-  if (exponent >= kLimitExponent) {
-    q = FixedSum(1) << (60 + kSumFractionBits);
-  } else {
-    const uint64_t mantissa = (bits & 0x7fffffu) | 0x800000u;  // v = mantissa * 2^(e - 150)
-    const int shift = exponent - 150 + kSumFractionBits;
-    if (shift >= 0) {
-      q = FixedSum(mantissa) << shift;
-    } else if (shift < -25) {
-      q = 0;  // below half a unit
-    } else {
-      q = static_cast<FixedSum>((mantissa + (uint64_t(1) << (-shift - 1))) >> -shift);
-    }
-  }
+  const FixedSum q = exponent >= kLimitExponent ? FixedSum(1) << (60 + kSumFractionBits)
+                                                : FixedSum((bits & 0x7fffffu) | 0x800000u)
+                                                      << (exponent - 150 + kSumFractionBits);
   return (bits >> 31) != 0 ? -q : q;
+}
+}  // namespace pixel_sums_detail
+
+// v in units of 2^-kSumFractionBits, rounded to the nearest (ties to even; the default rounding
+// mode, which the render never changes). The common case |v| < 2^22 is one exact multiplication
+// by a power of two in double and one rounding conversion to int64 (|v| 2^40 < 2^62); the rest
+// goes by the float's bits. Subnormal floats (< 1.2e-38) give 0 either way (also when the
+// render's denormals-are-zero mode reads them as 0).
+inline FixedSum quantiseSample(float v) noexcept {
+  if (std::fabs(v) < 0x1p22f) [[likely]] {
+    const double scaled = static_cast<double>(v) * 0x1p40;
+#if defined(__SSE2__)
+    return _mm_cvtsd_si64(_mm_set_sd(scaled));  // rounds by MXCSR: to nearest, ties to even
+#else
+    return std::llrint(scaled);
+#endif
+  }
+  return pixel_sums_detail::quantiseLarge(v);
 }
 
 // A sum as a double (rounded to nearest), in the samples' own units.
