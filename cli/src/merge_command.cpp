@@ -88,7 +88,8 @@ void checkSameRender(const std::vector<std::string>& names, const std::vector<Pa
 
 // Throws unless the parts' regions and sample ranges cover every sample of every pixel exactly
 // once: visiting the parts in order of their first sample, each pixel's ranges must continue
-// where the previous one ended (an earlier end is a gap, a later one an overlap).
+// where the previous one ended (an earlier end is a gap, a later one an overlap). A pixel's
+// range ends where its own count says (an interrupted part's can be uneven).
 void checkCoverage(const std::vector<std::string>& names, const std::vector<PartialInfo>& info) {
   const int w = info[0].frameWidth, h = info[0].frameHeight, spp = info[0].spp;
   std::vector<int> next(static_cast<std::size_t>(w) * h, 0), owner(next.size(), -1);
@@ -102,23 +103,26 @@ void checkCoverage(const std::vector<std::string>& names, const std::vector<Part
   };
   for (const std::size_t k : order) {
     const PartialInfo& p = info[k];
-    if (p.held.count() == 0) continue;  // an interrupted part with no samples adds nothing
+    const std::vector<uint32_t> counts = readPartialCounts(names[k]);
     for (int y = p.region.y0; y < p.region.y1; ++y) {
       for (int x = p.region.x0; x < p.region.x1; ++x) {
         const std::size_t i = static_cast<std::size_t>(y) * w + x;
+        const uint32_t count =
+            counts[static_cast<std::size_t>(y - p.region.y0) * p.region.width() + x - p.region.x0];
+        if (count == 0) continue;  // nothing of this pixel in the part (interrupted early)
+        const SampleRange held{p.held.first, p.held.first + static_cast<int>(count)};
         const std::string before = owner[i] < 0 ? "no part before it" : names[owner[i]];
         if (next[i] > p.held.first)
           throw InputError("parts " + excerptForMessage(before) + " and " +
                            excerptForMessage(names[k]) + " overlap: both hold samples of " +
                            where(x, y) + " (" + excerptForMessage(names[k]) + ": samples " +
-                           rangeText(p.held) + ", the other up to " + std::to_string(next[i]) +
-                           ")");
+                           rangeText(held) + ", the other up to " + std::to_string(next[i]) + ")");
         if (next[i] < p.held.first)
           throw InputError("gap: samples " + rangeText({next[i], p.held.first}) + " of " +
                            where(x, y) + " are in no part (" + excerptForMessage(names[k]) +
                            " starts at " + std::to_string(p.held.first) + ", after " +
                            excerptForMessage(before) + ")");
-        next[i] = p.held.end;
+        next[i] = held.end;
         owner[i] = static_cast<int>(k);
       }
     }
@@ -146,7 +150,6 @@ std::vector<PixelSums> addParts(const std::vector<std::string>& names,
   std::vector<PixelSums> total(static_cast<std::size_t>(w) * h);
   FilmSums part;
   for (std::size_t k = 0; k < names.size(); ++k) {
-    if (info[k].held.count() == 0) continue;
     const PartialInfo read = readPartialExr(names[k], part);
     if (read.held != info[k].held || read.region != info[k].region)
       throw InputError(excerptForMessage(names[k]) + ": changed while being merged");

@@ -11,6 +11,7 @@
 #include <ImfStringAttribute.h>
 #include <ImfStringVectorAttribute.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 
@@ -162,6 +163,12 @@ void writePartialExr(const std::string& path, const FilmSums& sums, const Partia
     for (int w = 0; w < 4; ++w) header.channels().insert(wordChannel(name, w), Imf::UINT);
   header.channels().insert(kCountChannel, Imf::UINT);
   std::vector<uint32_t> count(sums.pixels.size(), static_cast<uint32_t>(sums.held.count()));
+  if (!sums.ends.empty()) {
+    if (sums.ends.size() != count.size())
+      throw InputError(excerptForMessage(path) + ": the sample ends do not fit the region");
+    for (std::size_t i = 0; i < count.size(); ++i)
+      count[i] = static_cast<uint32_t>(sums.ends[i] - sums.held.first);
+  }
   // The slices only read through these pointers (OpenEXR's Slice takes them as char*).
   PixelSums* pixels = const_cast<PixelSums*>(sums.pixels.data());
   const Imf::FrameBuffer fb = sumSlices(window, r.width(), pixels, count.data());
@@ -192,6 +199,27 @@ PartialInfo readPartialInfo(const std::string& path) {
   }
 }
 
+std::vector<uint32_t> readPartialCounts(const std::string& path) {
+  try {
+    Imf::InputFile file(path.c_str());
+    const PartialInfo info = infoOf(file.header(), path);
+    if (!file.header().channels().findChannel(kCountChannel))
+      notPartial(path, std::string("no channel ") + kCountChannel);
+    std::vector<uint32_t> count(info.region.pixelCount());
+    Imf::FrameBuffer fb;
+    const std::size_t stride = sizeof(uint32_t);
+    fb.insert(kCountChannel, Imf::Slice::Make(Imf::UINT, count.data(), file.header().dataWindow(),
+                                              stride, stride * info.region.width()));
+    file.setFrameBuffer(fb);
+    file.readPixels(file.header().dataWindow().min.y, file.header().dataWindow().max.y);
+    return count;
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(excerptForMessage(path) + ": cannot read EXR: " + e.what());
+  }
+}
+
 PartialInfo readPartialExr(const std::string& path, FilmSums& sums) {
   try {
     Imf::InputFile file(path.c_str());
@@ -207,9 +235,17 @@ PartialInfo readPartialExr(const std::string& path, FilmSums& sums) {
     file.setFrameBuffer(sumSlices(file.header().dataWindow(), info.region.width(),
                                   sums.pixels.data(), count.data()));
     file.readPixels(file.header().dataWindow().min.y, file.header().dataWindow().max.y);
-    for (uint32_t c : count)
-      if (c != static_cast<uint32_t>(info.held.count())) notPartial(path, "sample counts differ");
     sums.held = info.held;
+    sums.ends.clear();
+    const auto held = static_cast<uint32_t>(info.held.count());
+    const auto most = static_cast<uint32_t>(info.requested.count());
+    if (std::any_of(count.begin(), count.end(), [&](uint32_t c) { return c < held || c > most; }))
+      notPartial(path, "sample counts outside the ranges");
+    if (std::any_of(count.begin(), count.end(), [&](uint32_t c) { return c != held; })) {
+      sums.ends.resize(count.size());
+      for (std::size_t i = 0; i < count.size(); ++i)
+        sums.ends[i] = info.held.first + static_cast<int>(count[i]);
+    }
     return info;
   } catch (const InputError&) {
     throw;

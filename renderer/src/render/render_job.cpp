@@ -86,6 +86,7 @@ struct TileRenderer {
   PassPlan plan;
   int heldFirst;                 // the first sample the sums hold (plan.range.first if new)
   std::vector<PixelSums>* sums;  // one per pixel, kept between passes; null: one pass, none held
+  const std::vector<int>* heldEnds;  // resumed: each pixel's end (FilmSums::ends); else null
   float differentialScale;
   bool needsDifferentials;  // false: no texture needs footprints, camera rays skip them
 
@@ -123,6 +124,12 @@ struct TileRenderer {
     }
   }
 
+  // Where pixel i's samples continue from in a pass starting at `first`: later for a pixel a
+  // resumed state holds more samples of.
+  int startOf(std::size_t i, int first) const {
+    return heldEnds ? std::max(first, (*heldEnds)[i]) : first;
+  }
+
   // One pass over one tile of the film (tiles are laid over the film, i.e. the rendered
   // rectangle, from its top-left pixel). Before a pass adds its samples, the film gets the means
   // of the samples held so far: the film then holds whole passes in every pixel whenever the
@@ -143,20 +150,23 @@ struct TileRenderer {
           continue;
         }
         PixelSums& pixel = (*sums)[i];
-        if (first > heldFirst) pixel.store(film, i, first - heldFirst);
-        addSamples(frameX + x, frameY + y, first, end, pixel, counts);
+        const int from = startOf(i, first);
+        if (from > heldFirst) pixel.store(film, i, from - heldFirst);
+        if (from < end) addSamples(frameX + x, frameY + y, from, end, pixel, counts);
       }
     }
   }
 
-  // The means of the `samples` samples the sums of each pixel of a tile hold.
-  void storeTile(int tile, int tilesX, int samples) const {
+  // The means of the samples the sums of each pixel of a tile hold: up to `heldEnd` (later
+  // where a resumed state holds more).
+  void storeTile(int tile, int tilesX, int heldEnd) const {
     const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
     const int x1 = std::min(x0 + kTileSize, film.width), y1 = std::min(y0 + kTileSize, film.height);
     for (int y = y0; y < y1; ++y) {
       for (int x = x0; x < x1; ++x) {
         const std::size_t i = film.index(x, y);
-        (*sums)[i].store(film, i, samples);
+        const int samples = startOf(i, heldEnd) - heldFirst;
+        if (samples > 0) (*sums)[i].store(film, i, samples);
       }
     }
   }
@@ -164,8 +174,9 @@ struct TileRenderer {
 
 // Renders the tiles pass after pass (all tiles of a pass in parallel) until every pass is done
 // or control.cancel is set; returns the number of passes complete in every pixel of the film.
+// `ends`: where each pixel's samples end when that is not the same everywhere (cleared if it is).
 int renderPasses(tbb::task_arena& arena, const TileRenderer& tiles, const RenderControl& control,
-                 SampleCounts& totals) {
+                 SampleCounts& totals, std::vector<int>* ends) {
   const Film& film = tiles.film;
   const int tilesX = (film.width + kTileSize - 1) / kTileSize;
   const int tilesY = (film.height + kTileSize - 1) / kTileSize;
@@ -209,20 +220,34 @@ int renderPasses(tbb::task_arena& arena, const TileRenderer& tiles, const Render
   if (pass == passes) {
     if (tiles.sums) {
       arena.execute([&] {
-        tbb::parallel_for(0, tileCount, [&](int t) { tiles.storeTile(t, tilesX, held); });
+        tbb::parallel_for(0, tileCount, [&](int t) { tiles.storeTile(t, tilesX, heldEnd); });
       });
     }
+    if (ends) ends->clear();
     return pass;
   }
-  // Interrupted during `pass`: tiles that started it stored the means held before it in the
-  // film; the others get them now (a black film if nothing is held).
-  if (held == 0) {
+  // Interrupted during `pass`: the tiles that started it finished it, so their pixels' sums hold
+  // its samples too, which `ends` records (the film gets the means before it, whole passes).
+  if (ends) {
+    std::vector<int> now(film.beauty.size());
+    for (int y = 0; y < film.height; ++y) {
+      for (int x = 0; x < film.width; ++x) {
+        const std::size_t i = film.index(x, y);
+        const bool done = started[(y / kTileSize) * tilesX + x / kTileSize] != 0;
+        now[i] = tiles.startOf(i, done ? tiles.plan.end(pass) : heldEnd);
+      }
+    }
+    *ends = std::move(now);
+  }
+  // Tiles that started the pass stored the means held before it in the film; the others get
+  // them now (a black film if nothing is held).
+  if (held == 0 && !tiles.heldEnds) {
     std::fill(tiles.film.beauty.begin(), tiles.film.beauty.end(), glm::vec3(0.0f));
     std::fill(tiles.film.aovs.begin(), tiles.film.aovs.end(), 0.0f);
     return pass;
   }
   for (int t = 0; t < tileCount; ++t) {
-    if (!started[t]) tiles.storeTile(t, tilesX, held);
+    if (!started[t]) tiles.storeTile(t, tilesX, heldEnd);
   }
   return pass;
 }
@@ -288,6 +313,7 @@ Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& co
   std::vector<PixelSums> localSums;
   std::vector<PixelSums>* sums = nullptr;
   int heldFirst = range.first;
+  const std::vector<int>* heldEnds = nullptr;
   if (control.sums) {
     sums = &control.sums->pixels;
     if (sums->empty()) {
@@ -296,6 +322,11 @@ Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& co
       if (sums->size() != film.beauty.size() || control.sums->held.end != range.first)
         throw InputError(scene.fileName + ": the sums to resume from do not fit this render");
       heldFirst = control.sums->held.first;
+      if (!control.sums->ends.empty()) {
+        if (control.sums->ends.size() != sums->size())
+          throw InputError(scene.fileName + ": the sums to resume from do not fit this render");
+        heldEnds = &control.sums->ends;
+      }
     }
   } else if (plan.count > 1) {
     localSums.resize(film.beauty.size());
@@ -311,11 +342,14 @@ Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& co
                            plan,
                            heldFirst,
                            sums,
+                           heldEnds,
                            settings.differentialScale,
                            needsDifferentials};
   if (control.started) control.started();
   SampleCounts totals;
-  const int complete = renderPasses(arena, tiles, control, totals);
+  std::vector<int> ends;  // renderPasses reads heldEnds (control.sums->ends) before setting it
+  const int complete = renderPasses(arena, tiles, control, totals, control.sums ? &ends : nullptr);
+  if (control.sums) control.sums->ends = std::move(ends);
   const int reached = complete == plan.count ? range.end : plan.first(complete);
   if (control.sums) control.sums->held = {heldFirst, reached};
   const auto t2 = std::chrono::steady_clock::now();

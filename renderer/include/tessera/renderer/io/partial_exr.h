@@ -6,8 +6,10 @@
 // each AOV float under its EXR name (albedo.R, mask.layer0, ...) — four channels
 // "partial.<name>.w0" .. ".w3", the 32-bit words of the 128-bit two's-complement sum, least
 // significant first; and "partial.count", the samples each pixel holds (every AOV's mean divides
-// by it: dropped non-finite samples are samples too). Every AOV is there whatever output.aovs
-// asks for, so a merge or a resume can write any layer.
+// by it: dropped non-finite samples are samples too). The counts are the same everywhere except
+// in the state of a render cancelled in a pass: there the tiles that started the pass hold it
+// too, and the count says so (tessera:sample_range then gives the fewest samples any pixel has).
+// Every AOV is there whatever output.aovs asks for, so a merge or a resume can write any layer.
 //
 // Attributes: tessera:partial (int 1, the format version), tessera:version, tessera:scene_hash,
 // tessera:settings (the render settings a merge requires to be equal, as text), tessera:spp,
@@ -55,7 +57,10 @@ void writePartialExr(const std::string& path, const FilmSums& sums, const Partia
 // The header of a partial EXR (the sums are not read).
 PartialInfo readPartialInfo(const std::string& path);
 
-// The header and the sums of a partial EXR.
+// The samples each pixel of a partial EXR holds (partial.count), Film::index order of its region.
+std::vector<std::uint32_t> readPartialCounts(const std::string& path);
+
+// The header and the sums of a partial EXR (FilmSums::ends set when the counts are uneven).
 PartialInfo readPartialExr(const std::string& path, FilmSums& sums);
 
 }  // namespace tessera

@@ -70,7 +70,10 @@ inline FixedSum quantiseSample(float v) noexcept {
 
 // A sum as a double (rounded to nearest), in the samples' own units.
 inline double sumValue(FixedSum s) noexcept {
-  return static_cast<double>(s) * 0x1p-40;
+  // Through int64 when it fits (one instruction instead of the 128-bit conversion's library
+  // call); both round to nearest, so the value is the same.
+  const auto small = static_cast<int64_t>(s);
+  return (small == s ? static_cast<double>(small) : static_cast<double>(s)) * 0x1p-40;
 }
 static_assert(kSumFractionBits == 40, "sumValue's scale");
 

@@ -56,6 +56,9 @@ struct SampleRange {
 struct FilmSums {
   std::vector<PixelSums> pixels;
   SampleRange held;
+  // Empty: every pixel holds exactly `held`. Otherwise each pixel's samples end here (>=
+  // held.end): a render cancelled in a pass leaves the tiles that started it one pass ahead.
+  std::vector<int> ends;
 };
 
 // Called from worker threads, serialised, with the fraction of work done (0..1].
@@ -79,7 +82,7 @@ struct RenderControl {
   // When set, the render keeps its exact sums here (allocated if empty). Sums given on entry
   // (a resumed render: the same rectangle, held.end == samples.first) are added to, and the film
   // gets the means of everything held. On return `held` says which samples the sums hold: all
-  // of them unless cancelled (then whole passes).
+  // of them unless cancelled (then whole passes, and `ends` the pixels one pass further on).
   FilmSums* sums = nullptr;
 };
 
