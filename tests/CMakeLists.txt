@@ -62,3 +62,6 @@ tessera_add_test(hardening_output_test LABELS scene-errors hardening
 # Render regions: bit-identical to the whole frame, EXR data/display windows, bad regions.
 tessera_add_test(render_region_test LABELS determinism scene-errors SOURCES render_region_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
+# Partial renders, tessera merge, checkpoints and --resume (docs/scale-out.md).
+tessera_add_test(merge_test LABELS merge SOURCES merge_test.cpp
+  LIBS tessera_test_support tessera::cli)
