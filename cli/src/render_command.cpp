@@ -44,11 +44,12 @@ struct RenderOptions {
   std::string statsJson;
   std::string filter;
   std::optional<SamplerKind> sampler;
-  std::optional<PixelRect> region;         // --region
-  std::optional<SampleRange> sampleRange;  // --sample-range
-  bool partial = false;                    // --partial, or implied by --sample-range
-  std::string resume;                      // --resume STATE
-  double timeLimit = 0.0;                  // --time-limit seconds; 0 = none
+  std::optional<PixelRect> region;                   // --region
+  std::optional<SampleRange> sampleRange;            // --sample-range
+  std::optional<RenderPart> samplePart, regionPart;  // --sample-part, --region-part K/N
+  bool partial = false;                              // --partial, or implied by --sample-range
+  std::string resume;                                // --resume STATE
+  double timeLimit = 0.0;                            // --time-limit seconds; 0 = none
   // The arguments that decide the image (all but --resume, --time-limit, --threads, --quiet),
   // recorded in partial EXRs for --resume.
   std::vector<std::string> recorded;
@@ -99,6 +100,8 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
       o.height = static_cast<int>(parseIntegerOption(a, v.substr(x + 1), 1, 32768));
     } else if (a == "--region") {
       o.region = parseRegion(value(), "--region");
+    } else if (a == "--sample-part" || a == "--region-part") {
+      (a == "--sample-part" ? o.samplePart : o.regionPart) = parseRenderPart(value(), a);
     } else if (a == "--stats-json") {
       o.statsJson = value();
     } else if (a == "--filter") {
@@ -143,7 +146,7 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
     }
     if (record && i > first) o.recorded.push_back(args[i]);  // the option's value
   }
-  if (o.sampleRange) o.partial = true;
+  if (o.sampleRange || o.samplePart || o.regionPart) o.partial = true;
   return o;
 }
 
@@ -173,6 +176,12 @@ void applyOverrides(const RenderOptions& o, SceneDesc& d) {
     d.camera.height = *o.height;
   }
   if (o.region) d.render.region = *o.region;
+  if (o.regionPart) {  // rows K H / N .. (K + 1) H / N of the frame (of --region if given)
+    const PixelRect r = d.render.region.value_or(PixelRect::frame(d.camera.width, d.camera.height));
+    const SampleRange rows = o.regionPart->of(r.y0, r.y1);
+    if (rows.count() <= 0) throw InputError("--region-part: more parts than rows");
+    d.render.region = PixelRect{r.x0, rows.first, r.x1, rows.end};
+  }
   // The region against the final frame (the scene's was checked against its own resolution).
   if (d.render.region) {
     checkRegionInFrame(*d.render.region, d.camera.width, d.camera.height,
@@ -370,6 +379,8 @@ void printRenderUsage(std::FILE* out) {
       "  -q, --quiet            no progress output\n"
       "  --sample-range A:B     take samples A .. B-1 of each pixel only, and write a partial\n"
       "                         EXR (exact sums) for `tessera merge` (docs/scale-out.md)\n"
+      "  --sample-part K/N      --sample-range of part K of N equal ones (0 <= K < N)\n"
+      "  --region-part K/N      --region of band K of N of the frame's rows (a partial EXR)\n"
       "  --partial              write a partial EXR of all samples (of --region, say)\n"
       "  --time-limit S         stop after S seconds as Ctrl-C would, exit 75\n"
       "  --resume STATE         continue the render STATE was written by (its scene and\n"
@@ -408,16 +419,6 @@ RenderOptions resumedOptions(const RenderOptions& now) {
   return o;
 }
 
-// The samples asked for: --sample-range, else all of them.
-SampleRange requestedSamples(const RenderOptions& o, const SceneDesc& desc) {
-  if (!o.sampleRange) return {0, desc.render.spp};
-  if (o.sampleRange->end > desc.render.spp)
-    throw InputError("--sample-range: " + std::to_string(o.sampleRange->first) + ":" +
-                     std::to_string(o.sampleRange->end) + " goes past the " +
-                     std::to_string(desc.render.spp) + " samples per pixel of the render");
-  return *o.sampleRange;
-}
-
 // Writes the partial EXR, or the image and (when interrupted) the state to resume from.
 void writeRender(const RenderOptions& o, const std::string& out, const Scene& scene,
                  const Film& film, const RenderStats& stats, const tex::FilterOptions& filter,
@@ -436,20 +437,6 @@ void writeRender(const RenderOptions& o, const std::string& out, const Scene& sc
     std::fprintf(stderr, "wrote the state to resume from: tessera render --resume %s\n",
                  state.c_str());
   }
-}
-
-void printStart(const Scene& scene, const RenderOptions& o) {
-  const PixelRect rect = renderedRect(scene.camera, scene.render);
-  const std::string what = scene.render.region
-                               ? "region " + rectText(rect) + " (" + std::to_string(rect.width()) +
-                                     "x" + std::to_string(rect.height()) + ") of "
-                               : "";
-  std::string samples = std::to_string(scene.render.spp) + " samples per pixel";
-  if (o.sampleRange)
-    samples = "samples " + std::to_string(o.sampleRange->first) + ":" +
-              std::to_string(o.sampleRange->end) + " of " + samples;
-  std::fprintf(stderr, "rendering %s%dx%d at %s%s\n", what.c_str(), scene.camera.width,
-               scene.camera.height, samples.c_str(), o.resume.empty() ? "" : " (resumed)");
 }
 
 }  // namespace
@@ -473,7 +460,8 @@ int runRenderCommand(const std::vector<std::string>& args) {
   const std::string out = outputPath(options, desc);
   checkOutputs(options, out, extensionOf(out));
   checkRenderMemory(options, desc, extensionOf(out));
-  const SampleRange requested = requestedSamples(options, desc);
+  const SampleRange requested =
+      requestedSamples(options.samplePart, options.sampleRange, desc.render.spp);
 
   tex::FilterOptions filter;
   if (!options.filter.empty()) tex::parseFilterMode(options.filter, filter.mode);
@@ -498,7 +486,7 @@ int runRenderCommand(const std::vector<std::string>& args) {
   control.sums = keepSums ? &sums : nullptr;
   control.started = [&] {
     interrupt.renderingStarted();
-    if (!options.quiet) printStart(scene, options);
+    if (!options.quiet) printRenderStart(scene, requested, !options.resume.empty());
   };
   const Film film = renderScene(scene, stats, control);
   stats.loadSeconds = loadSeconds;

@@ -62,6 +62,51 @@ SampleRange parseSampleRange(const std::string& text, const std::string& source)
   return r;
 }
 
+RenderPart parseRenderPart(const std::string& text, const std::string& source) {
+  RenderPart part;
+  const char* end = text.data() + text.size();
+  const auto [p, ec] = std::from_chars(text.data(), end, part.index);
+  bool ok = ec == std::errc() && p != text.data() && p != end && *p == '/';
+  if (ok) {
+    const auto [q, ec2] = std::from_chars(p + 1, end, part.count);
+    ok = ec2 == std::errc() && q == end && part.index >= 0 && part.index < part.count &&
+         part.count <= 65536;
+  }
+  if (!ok)
+    throw InputError(source + ": expected K/N (part K of N, 0 <= K < N <= 65536), got '" +
+                     excerptForMessage(text) + "'");
+  return part;
+}
+
+SampleRange requestedSamples(const std::optional<RenderPart>& part,
+                             const std::optional<SampleRange>& range, int spp) {
+  if (part) {
+    const SampleRange r = part->of(0, spp);
+    if (r.count() <= 0) throw InputError("--sample-part: more parts than samples per pixel");
+    return r;
+  }
+  if (!range) return {0, spp};
+  if (range->end > spp)
+    throw InputError("--sample-range: " + std::to_string(range->first) + ":" +
+                     std::to_string(range->end) + " goes past the " + std::to_string(spp) +
+                     " samples per pixel of the render");
+  return *range;
+}
+
+void printRenderStart(const Scene& scene, SampleRange requested, bool resumed) {
+  const PixelRect rect = renderedRect(scene.camera, scene.render);
+  const std::string what = scene.render.region
+                               ? "region " + rectText(rect) + " (" + std::to_string(rect.width()) +
+                                     "x" + std::to_string(rect.height()) + ") of "
+                               : "";
+  std::string samples = std::to_string(scene.render.spp) + " samples per pixel";
+  if (requested.count() != scene.render.spp)
+    samples = "samples " + std::to_string(requested.first) + ":" + std::to_string(requested.end) +
+              " of " + samples;
+  std::fprintf(stderr, "rendering %s%dx%d at %s%s\n", what.c_str(), scene.camera.width,
+               scene.camera.height, samples.c_str(), resumed ? " (resumed)" : "");
+}
+
 std::string readSceneText(const std::string& scenePath) {
   if (scenePath.empty()) return kDefaultSceneJson;
   std::ifstream in(scenePath, std::ios::binary);

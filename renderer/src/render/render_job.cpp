@@ -50,15 +50,21 @@ struct SampleCounts {
   uint64_t rays = 0, invalid = 0;
 };
 
-// Adds one path's result to a pixel's sums; a non-finite radiance is dropped and counted
+// Adds a packet's path results to a pixel's sums; a non-finite radiance is dropped and counted
 // (stats.invalidSamples), but still a sample of the pixel's mean.
-void addResult(PixelSums& pixel, const PathResult& r, SampleCounts& counts) {
-  counts.rays += r.rays;
-  if (!finite(r.radiance)) {
-    ++counts.invalid;
-    return;
+void addResults(PixelSums& pixel, const PathResult* results, int count, SampleCounts& counts) {
+  static_assert(PathIntegrator::kPacketSize <= PacketSums::kMaxSamples);
+  PacketSums packet;
+  for (int k = 0; k < count; ++k) {
+    const PathResult& r = results[k];
+    counts.rays += r.rays;
+    if (!finite(r.radiance)) {
+      ++counts.invalid;
+      continue;
+    }
+    packet.add(pixel, r.radiance, r.aovs.data());
   }
-  pixel.add(r.radiance, r.aovs.data());
+  packet.flush(pixel);
 }
 
 // The passes of a render of samples [range.first, range.end): pass p takes the part of
@@ -119,7 +125,7 @@ struct TileRenderer {
                                            : camera.generateRay(raster, lens);
       }
       integrator.tracePacket(cameraRays.data(), rds.data(), samplers.data(), count, results.data());
-      for (int k = 0; k < count; ++k) addResult(pixel, results[k], counts);
+      addResults(pixel, results.data(), count, counts);
       packet += count;
     }
   }

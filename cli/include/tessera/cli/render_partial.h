@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -34,6 +35,27 @@ std::string renderSettingsText(const SceneDesc& desc, const std::string& camera,
 
 // "A:B" (0 <= A < B): samples A .. B-1. Throws InputError naming `source`.
 SampleRange parseSampleRange(const std::string& text, const std::string& source);
+
+// Part K of N equal parts of a range (--sample-part, --region-part "K/N").
+struct RenderPart {
+  int index = 0, count = 1;
+  // Part `index` of [first, end): first + index (end - first) / count .. (index + 1) ...
+  SampleRange of(int first, int end) const {
+    const long long n = end - first;
+    return {first + static_cast<int>(n * index / count),
+            first + static_cast<int>(n * (index + 1) / count)};
+  }
+};
+// "K/N" with 0 <= K < N <= 65536. Throws InputError naming `source`.
+RenderPart parseRenderPart(const std::string& text, const std::string& source);
+
+// The samples a render asks for: --sample-part, else --sample-range (checked against spp),
+// else all of them.
+SampleRange requestedSamples(const std::optional<RenderPart>& part,
+                             const std::optional<SampleRange>& range, int spp);
+
+// The "rendering ..." line: the frame or region, the samples, whether resumed.
+void printRenderStart(const Scene& scene, SampleRange requested, bool resumed);
 
 // The scene file's bytes (the embedded default scene's text for an empty path).
 std::string readSceneText(const std::string& scenePath);

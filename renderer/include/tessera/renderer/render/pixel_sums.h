@@ -110,4 +110,36 @@ struct PixelSums {
   }
 };
 
+// The sums of up to kMaxSamples samples of one pixel in 64-bit integers, added to its
+// PixelSums once (flush): in the common case of every value below 2^11 a sample costs an
+// exact multiply, a rounding by the 1.5 * 2^52 trick and an int64 add per channel, in a loop
+// the compiler can vectorise, instead of 128-bit adds in memory. Larger values go straight to
+// the PixelSums' 128-bit sums. kMaxSamples values below 2^11 * 2^40 = 2^51 sum below 2^55:
+// no overflow. The rounding is the same as quantiseSample's (nearest, ties to even), so the
+// sums are the same whichever way a sample goes.
+struct PacketSums {
+  static constexpr int kMaxSamples = 16;
+  std::array<int64_t, kSumChannels> sums{};
+
+  void add(PixelSums& pixel, const glm::vec3& radiance, const float* aovs) noexcept {
+    std::array<float, kSumChannels> v;
+    for (int c = 0; c < 3; ++c) v[c] = radiance[c];
+    for (int k = 0; k < kAovFloats; ++k) v[3 + k] = aovs[k];
+    bool small = true;
+    for (int k = 0; k < kSumChannels; ++k) small &= std::fabs(v[k]) < 0x1p11f;  // NaN: false
+    if (!small) {
+      pixel.add(radiance, aovs);
+      return;
+    }
+    constexpr double kRound = 0x1.8p52;  // x + 1.5 * 2^52 rounds x (|x| < 2^51) to an integer
+    for (int k = 0; k < kSumChannels; ++k) {
+      const double rounded = static_cast<double>(v[k]) * 0x1p40 + kRound;
+      sums[k] += std::bit_cast<int64_t>(rounded) - std::bit_cast<int64_t>(kRound);
+    }
+  }
+  void flush(PixelSums& pixel) const noexcept {
+    for (int k = 0; k < kSumChannels; ++k) pixel.sums[k] += sums[k];
+  }
+};
+
 }  // namespace tessera
