@@ -22,6 +22,9 @@ PACKAGES=(
   # --no-install-recommends skips) for `make fuzz` (fuzz/); `make sanitize` uses the default
   # compiler.
   clang libclang-rt-14-dev
+  # The farm workflow (scripts/slurm/tessera-farm.sh) and its test (tests/slurm, label slurm),
+  # which brings up a single-node Slurm on this machine.
+  slurm-wlm munge
 )
 
 missing=()

@@ -65,3 +65,8 @@ tessera_add_test(render_region_test LABELS determinism scene-errors SOURCES rend
 # Partial renders, tessera merge, checkpoints and --resume (docs/scale-out.md).
 tessera_add_test(merge_test LABELS merge SOURCES merge_test.cpp
   LIBS tessera_test_support tessera::cli)
+# The Slurm farm on a real single-node Slurm brought up by the test (root; skipped, exit 77,
+# without slurm-wlm and munge or where the daemons cannot start).
+add_test(NAME slurm_farm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_farm_test.sh
+  $<TARGET_FILE:tessera>)
+set_tests_properties(slurm_farm PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 300)
