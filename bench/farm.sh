@@ -44,7 +44,9 @@ done
 s=$(median "${single[@]}")
 echo "{\"scene\": \"$SCENE\", \"spp\": $SPP, \"resolution\": \"$RES\", \"split\": \"$SPLIT\", \"single_s\": $s}"
 for n in 1 2 4; do
+  # shellcheck disable=SC2086  # the lists of figures split into arguments
+  f=$(median ${farm[$n]})
   # shellcheck disable=SC2086
-  f=$(median ${farm[$n]}); m=$(median ${merge[$n]})
+  m=$(median ${merge[$n]})
   echo "{\"parts\": $n, \"farm_s\": $f, \"merge_s\": $m, \"farm_over_single\": $(echo "scale=3; $f / $s" | bc)}"
 done

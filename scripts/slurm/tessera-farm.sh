@@ -47,7 +47,7 @@ while [ $# -gt 0 ]; do
        scene=$1; shift ;;
   esac
 done
-[ -n "$scene" ] && [ -n "$jobs" ] || usage
+if [ -z "$scene" ] || [ -z "$jobs" ]; then usage; fi
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || { echo "tessera-farm: --jobs: expected N >= 1" >&2; exit 2; }
 case "$split" in samples) part_option=--sample-part ;; regions) part_option=--region-part ;;
   *) echo "tessera-farm: --split: samples or regions" >&2; exit 2 ;; esac
@@ -118,15 +118,15 @@ EOF
 chmod +x "$work/task.sh" "$work/retry.sh" "$work/merge.sh"
 rm -f "$work"/part-*.ok "$work"/injected-*
 
-# shellcheck disable=SC2086  # sbatch_args is a list of options
-array=$(sbatch --parsable --array=0-$((jobs - 1)) --job-name=tessera-part $sbatch_args \
+read -r -a sbargs <<<"$sbatch_args"
+array=$(sbatch --parsable --array=0-$((jobs - 1)) --job-name=tessera-part "${sbargs[@]}" \
   --output="$work/task-%a.log" "$work/task.sh")
 array=${array%%;*}
 retry=$(sbatch --parsable --dependency=afterany:"$array" --job-name=tessera-retry \
-  $sbatch_args --output="$work/retry.log" "$work/retry.sh")
+  "${sbargs[@]}" --output="$work/retry.log" "$work/retry.sh")
 retry=${retry%%;*}
 merge=$(sbatch --parsable --dependency=afterok:"$retry" --kill-on-invalid-dep=yes \
-  --job-name=tessera-merge $sbatch_args --output="$work/merge.log" "$work/merge.sh")
+  --job-name=tessera-merge "${sbargs[@]}" --output="$work/merge.log" "$work/merge.sh")
 merge=${merge%%;*}
 echo "tessera-farm: array $array ($jobs parts, split by $split), retry $retry, merge $merge"
 echo "tessera-farm: parts and logs in $work; the image will be $out"

@@ -25,7 +25,7 @@ chmod 755 "$tmp"
 pids=()
 cleanup() {
   local status=$?
-  [ -n "${SLURM_CONF:-}" ] && scancel --quiet --user=root 2>/dev/null || true
+  if [ -n "${SLURM_CONF:-}" ]; then scancel --quiet --user=root 2>/dev/null || true; fi
   for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done
   for p in "${pids[@]}"; do
     for _ in $(seq 50); do kill -0 "$p" 2>/dev/null || break; sleep 0.1; done
