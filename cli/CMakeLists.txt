@@ -8,10 +8,12 @@ add_library(tessera_cli STATIC
   src/default_scene.cpp
   src/preview_command.cpp
   src/preview_gbuffer.cpp
+  src/merge_command.cpp
   src/progress_reporter.cpp
   src/reference_cache.cpp
   src/render_command.cpp
   src/render_interrupt.cpp
+  src/render_partial.cpp
   src/scene_inputs.cpp
   src/texture_codec_command.cpp
   src/texture_set_command.cpp
