@@ -14,6 +14,7 @@ add_library(tessera_renderer STATIC
   src/render/environment_light.cpp
   src/render/image_metrics.cpp
   src/render/light_sampler.cpp
+  src/render/mapped_lookup.cpp
   src/render/lights.cpp
   src/render/memory_estimate.cpp
   src/render/path_integrator.cpp
@@ -39,6 +40,7 @@ add_library(tessera_renderer STATIC
   src/scene/parallax_heights.cpp
   src/scene/scene_textures.cpp
   src/scene/shape_types.cpp
+  src/scene/texture_mapping.cpp
   src/scene/texture_types.cpp
   src/scene/transform_parser.cpp
 )

@@ -85,7 +85,7 @@ float LayerHeights::mask(int layer, const tex::Footprint& at0, const tex::Footpr
   const MaskHit hit{
       *scene,          at0,     at1,           glm::vec3(1.0f), glm::vec3(0.0f), glm::vec3(0.0f),
       glm::vec3(0.0f), nullptr, glm::uvec3(0), glm::vec2(0.0f), nullptr,         nullptr,
-      fileOcclusion};
+      fileOcclusion,   nullptr};
   int cursor = start_[static_cast<std::size_t>(layer)];
   return chainValue(material->layers[static_cast<std::size_t>(layer)].mask, hit, readings,
                     cached_.data(), nullptr, cursor);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "tessera/materials/microfacet.h"
+#include "tessera/renderer/render/mapped_lookup.h"
 
 namespace tessera {
 
@@ -126,6 +127,24 @@ void PathIntegrator::directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf, c
   if (shadow.test) shadow.ray = shadowRay(hit, ls);
 }
 
+// The footprint the level-of-detail AOVs report for texture `r`: its UV set's, or that of its
+// projection's lookup of largest weight (render/mapped_lookup.h).
+namespace {
+tex::Footprint firstHitFootprint(const Scene& scene, const SurfaceHit& hit, const Ray& ray,
+                                 const SurfaceDifferentials& sd, const TextureRef& r,
+                                 const tex::Footprint& set0, const tex::Footprint& set1) {
+  if (!r.mapping.projected()) return r.footprint(set0, set1);
+  MappingHit at;
+  at.position = hit.position;
+  at.normal =
+      glm::dot(hit.shadingNormal, ray.direction) > 0.0f ? -hit.shadingNormal : hit.shadingNormal;
+  at.dpdx = sd.dpdx;
+  at.dpdy = sd.dpdy;
+  at.worldToObject = &scene.shapes[hit.shape].worldToObject;
+  return dominantLookup(projectLookups(r, at)).footprint;
+}
+}  // namespace
+
 void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& s, const Ray& ray,
                                     const SurfaceDifferentials* sd, PathResult& result) const {
   result.setAov(Aov::Albedo, mat::albedoOf(s.bsdf));
@@ -153,7 +172,8 @@ void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& 
     if (found || r.index < 0) return;
     found = true;
     const SceneTexture& t = scene_.textures[r.index];
-    const tex::FootprintLod lod = tex::footprintLod(*t.image, r.footprint(set0, set1), t.filter);
+    const tex::FootprintLod lod = tex::footprintLod(
+        *t.image, firstHitFootprint(scene_, hit, ray, *sd, r, set0, set1), t.filter);
     result.setAov(Aov::MipLevel, lod.mipLevel);
     result.setAov(Aov::Anisotropy, lod.anisotropy);
   });

@@ -8,6 +8,7 @@
 
 #include "tessera/materials/layering.h"
 #include "tessera/materials/normal_mapping.h"
+#include "tessera/renderer/render/mapped_lookup.h"
 #include "tessera/texturing/map_codec.h"
 
 namespace tessera {
@@ -51,6 +52,14 @@ class SurfaceShader {
       : ctx_(ctx), tri_(hitTriangle(ctx.scene, ctx.hit)), base_(ctx.normal) {
     footprintsAt(ctx.hit.uv, ctx.hit.uv1, ctx.differentials, footprint_, footprint1_);
     footprint_.random = footprint1_.random = ctx.textureRandom;
+    mapping_.position = ctx.hit.position;
+    mapping_.normal = ctx.normal;
+    if (ctx.differentials) {
+      mapping_.dpdx = ctx.differentials->dpdx;
+      mapping_.dpdy = ctx.differentials->dpdy;
+    }
+    mapping_.worldToObject = &ctx.scene.shapes[ctx.hit.shape].worldToObject;
+    mapping_.random = ctx.textureRandom;
   }
 
   ShadedSurface shade(const Material& m) {
@@ -194,8 +203,9 @@ class SurfaceShader {
                               glm::vec2(footprint1_.u - before1.u, footprint1_.v - before1.v)};
   }
 
-  // The texture's filtered value at its UV set's footprint, transformed.
+  // The texture's filtered value at its UV set's footprint, transformed, or of its projection.
   glm::vec4 texel(const TextureRef& r) const {
+    if (r.mapping.projected()) return lookupProjected(ctx_.scene, r, mapping_);
     return lookup(ctx_.scene, r.index, r.footprint(footprint_, footprint1_));
   }
 
@@ -268,18 +278,55 @@ class SurfaceShader {
   glm::vec3 shadingNormal(const SurfaceInputs& s) const {
     if (s.normalMap.texture.index < 0 && s.bump.texture.index < 0) return base_;
     glm::vec3 n = base_;
-    if (s.normalMap.texture.index >= 0 && tri_.hasUvs(s.normalMap.texture.uvSet)) {
-      const glm::vec4 c = texel(s.normalMap.texture);
-      const auto convention = s.normalMap.directX ? mat::NormalMapConvention::DirectX
-                                                  : mat::NormalMapConvention::OpenGL;
+    const TextureRef& normalMap = s.normalMap.texture;
+    if (normalMap.index >= 0 && normalMap.mapping.projected()) {
+      n = projectedNormalMap(s.normalMap);
+    } else if (normalMap.index >= 0 && tri_.hasUvs(normalMap.uvSet)) {
+      const glm::vec4 c = texel(normalMap);
       const glm::vec3 nt = mat::scaleNormalStrength(
-          tangentNormal(s.normalMap.texture, c, convention), s.normalMap.strength);
-      const mat::TangentFrame frame = tangentFrame(n, s.normalMap.texture);
+          tangentNormal(normalMap, c, convention(s.normalMap)), s.normalMap.strength);
+      const mat::TangentFrame frame = tangentFrame(n, normalMap);
       n = mat::perturbNormal(n, frame.tangent, frame.bitangentSign, nt);
     }
-    if (s.bump.texture.index >= 0 && tri_.hasUvs(s.bump.texture.uvSet)) n = bumped(s.bump, n);
+    if (s.bump.texture.index >= 0 && s.bump.texture.mapping.projected()) {
+      n = projectedBump(s.bump, n);
+    } else if (s.bump.texture.index >= 0 && tri_.hasUvs(s.bump.texture.uvSet)) {
+      n = bumped(s.bump, n);
+    }
     const bool finite = std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z);
     return finite && glm::dot(n, n) > 0.0f ? glm::normalize(n) : base_;
+  }
+
+  static mat::NormalMapConvention convention(const NormalMapInput& m) {
+    return m.directX ? mat::NormalMapConvention::DirectX : mat::NormalMapConvention::OpenGL;
+  }
+
+  // A projected normal map: each lookup's tangent-space normal reoriented by the whiteout blend
+  // (Golus 2017) in the mapping space, blended by the lookups' weights, back to world space.
+  glm::vec3 projectedNormalMap(const NormalMapInput& m) const {
+    const ProjectedLookups lookups = projectLookups(m.texture, mapping_);
+    glm::vec3 sum(0.0f);
+    for (int i = 0; i < lookups.count; ++i) {
+      const ProjectedLookup& l = lookups.lookup[i];
+      const glm::vec3 nt = mat::scaleNormalStrength(
+          tangentNormal(m.texture, lookup(ctx_.scene, m.texture.index, l.footprint), convention(m)),
+          m.strength);
+      sum += l.weight * whiteoutNormal(l, lookups.normal, nt);
+    }
+    return normalToWorld(lookups, sum, base_);
+  }
+
+  // A projected bump map: each lookup's bumped normal (below, with the projection's steps per
+  // unit of u and v taken to world space), blended by the lookups' weights.
+  glm::vec3 projectedBump(const BumpInput& b, const glm::vec3& n) const {
+    const ProjectedLookups lookups = projectLookups(b.texture, mapping_);
+    const glm::mat3 toWorld = glm::inverse(lookups.toMapping);
+    glm::vec3 sum(0.0f);
+    for (int i = 0; i < lookups.count; ++i) {
+      const ProjectedLookup& l = lookups.lookup[i];
+      sum += l.weight * bumpedAt(b, l.footprint, toWorld * l.dqdu, toWorld * l.dqdv, n);
+    }
+    return sum;
   }
 
   // Bump mapping: height differences over about half the footprint (pbrt-v4's choice of
@@ -287,8 +334,12 @@ class SurfaceShader {
   glm::vec3 bumped(const BumpInput& b, const glm::vec3& n) const {
     glm::vec3 dpdu, dpdv;
     surfaceTangents(b.texture, dpdu, dpdv);
+    return bumpedAt(b, b.texture.footprint(footprint_, footprint1_), dpdu, dpdv, n);
+  }
+
+  glm::vec3 bumpedAt(const BumpInput& b, const tex::Footprint& fp, const glm::vec3& dpdu,
+                     const glm::vec3& dpdv, const glm::vec3& n) const {
     const tex::Texture& image = *ctx_.scene.textures[b.texture.index].image;
-    const tex::Footprint fp = b.texture.footprint(footprint_, footprint1_);
     float du = 0.5f * (std::abs(fp.dudx) + std::abs(fp.dudy));
     float dv = 0.5f * (std::abs(fp.dvdx) + std::abs(fp.dvdy));
     du = std::max(du, 0.5f / image.width());
@@ -310,7 +361,7 @@ class SurfaceShader {
             ctx_.normal,       &ctx_.scene.shapes[ctx_.hit.shape].curvature,
             tri_.corners,      ctx_.hit.barycentrics,
             ctx_.query,        ctx_.sampler,
-            fileOcclusion()};
+            fileOcclusion(),   &mapping_};
   }
 
   // The mask's source (scene/layer_mask.h) through its operators, times its multiply chain
@@ -338,6 +389,7 @@ class SurfaceShader {
   MaskReadings readings_;                // the masks' AO and cavity values, for the AOVs
   tex::Footprint footprint_;             // of UV set 0
   tex::Footprint footprint1_;            // of UV set 1
+  MappingHit mapping_;                   // for projected mappings
 };
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tessera/renderer/render/mapped_lookup.h"
 #include "tessera/renderer/render/sampler.h"
 #include "tessera/renderer/render/shading.h"
 #include "tessera/renderer/render/surface_hit.h"
@@ -18,6 +19,7 @@
 namespace tessera {
 
 glm::vec4 MaskHit::texture(const TextureRef& r) const {
+  if (r.mapping.projected() && mapping) return lookupProjected(scene, r, *mapping);
   return lookupTexture(scene, r, footprint, footprint1);
 }
 
@@ -41,6 +43,7 @@ glm::vec2 transformPair(JsonObject& t, const std::string& key, const glm::vec2& 
 
 void parseTextureUv(JsonObject& o, TextureRef& r) {
   r.uvSet = parseUvSet(o);
+  parseTextureMapping(o, r.mapping);
   if (!o.has("transform")) return;
   JsonObject t = o.getObject("transform");
   const glm::vec2 offset = transformPair(t, "offset", glm::vec2(0.0f));

@@ -44,6 +44,7 @@ class MaterialParser : public MaskParseContext {
       m.layers.push_back(surface(o, type, false));
     }
     m.alpha = alpha(o, m);
+    refuseProjections(o, m);
     o.finish();
     for (const auto& l : m.layers) noteUses(l, m);
     return m;
@@ -307,6 +308,20 @@ class MaterialParser : public MaskParseContext {
     p.upsample = t.getInt("upsample", 1);
     if (p.upsample < 1 || p.upsample > 16) t.fail("upsample", "must be in [1, 16]");
     t.finish();
+  }
+
+  // Projected mappings need the hit's position and normal, which the ray tracer's coverage test,
+  // the emitters' light samples and the parallax trace do not have: their textures read UVs.
+  static void refuseProjections(JsonObject& o, const Material& m) {
+    const auto check = [&](const TextureRef& r, const char* key) {
+      if (r.mapping.projected())
+        o.fail(key, "a projected \"mapping\" is not supported here (only UVs)");
+    };
+    check(m.alpha.alpha.texture, o.has("alpha") ? "alpha" : "alpha_mode");
+    check(m.emissionTexture, "emission_texture");
+    check(m.occlusion.texture, "occlusion");
+    if (!o.has("parallax")) return;
+    forEachTexture(m, [&](const TextureRef& r) { check(r, "parallax"); });
   }
 
   static void noteUses(const SurfaceInputs& s, Material& m) {

@@ -320,6 +320,7 @@ class Builder {
       }
       Shape world;
       world.jsonPath = s.jsonPath;
+      world.worldToObject = glm::inverse(s.transform);
       for (const glm::mat4& m : placements) {
         TriangleMesh copy = shape.mesh;
         transformMesh(copy, m);
@@ -338,6 +339,7 @@ class Builder {
     Shape shape;
     shape.jsonPath = s.jsonPath;
     shape.mesh = std::move(mesh);
+    shape.worldToObject = glm::inverse(s.transform);
     try {
       if (toWorld) transformMesh(shape.mesh, *toWorld);
       validateMesh(shape.mesh, meshLabel(s));

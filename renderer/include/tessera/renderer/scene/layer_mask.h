@@ -29,6 +29,7 @@ namespace tessera {
 
 struct Scene;
 struct OcclusionInput;
+struct MappingHit;
 class PathSampler;
 
 // What a mask may read at a surface hit.
@@ -46,9 +47,11 @@ struct MaskHit {
   const mat::SceneQuery* query;         // ambient-occlusion rays (null: AO = 1)
   PathSampler* sampler;                 // ... and their random numbers (null: AO = 1)
   const OcclusionInput* fileOcclusion;  // the mesh file's occlusion map here (null: none)
+  const MappingHit* mapping;            // for projected mappings (null: they read the UVs)
 
-  glm::vec4 texture(const TextureRef& r) const;  // filtered value at r's (UV set's) footprint
-  float interpolatedCurvature() const;           // mean curvature at the hit (0 without curvature)
+  // Filtered value at r's (UV set's) footprint, or of r's projected mapping.
+  glm::vec4 texture(const TextureRef& r) const;
+  float interpolatedCurvature() const;  // mean curvature at the hit (0 without curvature)
 };
 
 // Values some sources leave for the AOVs: the last ambient-occlusion and cavity/curvature
@@ -191,9 +194,9 @@ bool readsFileOcclusion(const MaskInput& mask);
 
 // The optional "uv_set" key of a texture input: 0 (default) or 1.
 int parseUvSet(JsonObject& o);
-// A texture input's UV keys into r: "uv_set" and the optional "transform" {"offset": [u, v],
-// "rotation": radians, "scale": [su, sv]} (KHR_texture_transform's T · R · S, UvTransform);
-// each value within ±kMaxUvTransformValue.
+// A texture input's UV keys into r: "uv_set", the optional "mapping" (scene/texture_mapping.h)
+// and the optional "transform" {"offset": [u, v], "rotation": radians, "scale": [su, sv]}
+// (KHR_texture_transform's T · R · S, UvTransform); each value within ±kMaxUvTransformValue.
 inline constexpr double kMaxUvTransformValue = 1e6;
 void parseTextureUv(JsonObject& o, TextureRef& r);
 

@@ -46,6 +46,9 @@ struct Shape {
   // mesh.triangleMaterial): its baked occlusion map. Filled only when the shape's scene
   // material has an `ao` mask reading it (layer_mask.h, "source": "mesh").
   std::vector<OcclusionInput> fileOcclusion;
+  // World to the shape's object space (the inverse of its "transform"; instances and
+  // subdivided shapes too): what object-space texture mappings read (render/mapped_lookup.h).
+  glm::mat4 worldToObject{1.0f};
 };
 
 // One emissive triangle of positive area: an area light, in world space.

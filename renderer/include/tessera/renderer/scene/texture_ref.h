@@ -1,7 +1,8 @@
 // A material's reference to a scene texture: the name the scene file gives, the index into
-// Scene::textures the scene builder resolves it to, the UV set it reads and the affine
-// transform of those UVs (glTF KHR_texture_transform, or a scene texture object's "transform"),
-// which applies to the lookup point and to its footprint alike.
+// Scene::textures the scene builder resolves it to, its mapping (scene/texture_mapping.h), the
+// UV set it reads and the affine transform of those UVs (glTF KHR_texture_transform, or a
+// scene texture object's "transform"), which applies to the lookup point and to its footprint
+// alike.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "tessera/renderer/scene/texture_mapping.h"
 #include "tessera/texturing/texture.h"
 
 namespace tessera {
@@ -55,6 +57,9 @@ struct TextureRef {
   int index = -1;    // resolved by the scene builder
   int uvSet = 0;     // 0: the mesh's first UV set, 1: its second (TriangleMesh::uvs1)
   UvTransform transform;
+  // Where the UVs come from: the mesh's (uv, the default) or a projection of the hit
+  // (render/mapped_lookup.h); `uvSet` is not read by a projection, `transform` applies after it.
+  TextureMapping mapping;
   bool present() const { return !name.empty(); }
   // The texture's footprint given those of the two UV sets at the hit.
   tex::Footprint footprint(const tex::Footprint& set0, const tex::Footprint& set1) const {
