@@ -22,3 +22,5 @@ tessera_add_test(embree_quads_test LABELS unit SOURCES embree_quads_test.cpp
   LIBS tessera::renderer tessera::geometry tessera::embree)
 tessera_add_test(embree_alpha_test LABELS unit gltf SOURCES embree_alpha_test.cpp
   LIBS tessera::renderer tessera::geometry)
+tessera_add_test(texture_mapping_test LABELS unit mapping SOURCES texture_mapping_test.cpp
+  LIBS tessera_test_support)
