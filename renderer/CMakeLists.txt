@@ -24,6 +24,7 @@ add_library(tessera_renderer STATIC
   src/render/parallax.cpp
   src/render/shading.cpp
   src/render/surface_hit.cpp
+  src/scene/decal.cpp
   src/scene/json_reader.cpp
   src/scene/layer_mask.cpp
   src/scene/light_types.cpp

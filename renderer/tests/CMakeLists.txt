@@ -24,3 +24,4 @@ tessera_add_test(embree_alpha_test LABELS unit gltf SOURCES embree_alpha_test.cp
   LIBS tessera::renderer tessera::geometry)
 tessera_add_test(texture_mapping_test LABELS unit mapping SOURCES texture_mapping_test.cpp
   LIBS tessera_test_support)
+tessera_add_test(decal_test LABELS unit decals SOURCES decal_test.cpp LIBS tessera_test_support)

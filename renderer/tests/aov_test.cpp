@@ -46,7 +46,7 @@ TEST(AovTable, OffsetsFollowTheRowsAndNameEveryChannel) {
   EXPECT_EQ(findAov("beauty"), nullptr);
   EXPECT_EQ(outputLayerNames(),
             (std::vector<std::string>{"beauty", "albedo", "normal", "depth", "mask", "ao", "cavity",
-                                      "mip_level", "anisotropy", "occlusion"}));
+                                      "mip_level", "anisotropy", "occlusion", "decal"}));
 }
 
 TEST(AovTable, TheParserAcceptsAndListsTheTablesNames) {

@@ -154,6 +154,7 @@ void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& 
   std::copy(s.masks.begin(), s.masks.end(), result.aov(Aov::Mask));
   result.setAov(Aov::AmbientOcclusion, s.ambientOcclusion);
   result.setAov(Aov::Cavity, s.cavity);
+  result.setAov(Aov::Decal, s.decal);
   const Material& m = scene_.materials[hit.material];
   tex::Footprint set0, set1;  // the footprints of both UV sets
   if (m.usesTextures) footprintsAt(hit.uv, hit.uv1, sd, set0, set1);

@@ -63,6 +63,14 @@ class SurfaceShader {
   }
 
   ShadedSurface shade(const Material& m) {
+    if (m.decals.empty()) return shadeMaterial(m);
+    ShadedSurface out = shadeMaterial(m);
+    applyDecals(m, out);
+    return out;
+  }
+
+ private:
+  ShadedSurface shadeMaterial(const Material& m) {
     ShadedSurface out;
     if (m.kind == MaterialKind::Emissive) {
       out.bsdf = mat::makeDiffuse(glm::vec3(0.0f));
@@ -113,7 +121,32 @@ class SurfaceShader {
     return out;
   }
 
- private:
+  // The material's decals (scene/decal.h), each over the surface so far as a top layer of
+  // its coverage (alpha x edge and angle fades), blended as layers are (mat::blendLayers).
+  [[gnu::noinline]] void applyDecals(const Material& m, ShadedSurface& out) const {
+    float uncovered = 1.0f;
+    for (int k : m.decals) {
+      const Decal& d = ctx_.scene.decals[k];
+      float c = decalCoverage(d, ctx_.hit.position, ctx_.hit.shadingNormal);
+      if (c <= 0.0f) continue;
+      c *= scalar(d.alpha);
+      if (c <= 0.0f) continue;
+      std::array<mat::MaterialLayer, 2> layers;  // top first
+      layers[0].bsdf = parameters(d.surface, false);
+      layers[0].bsdf.energyCompensation = m.energyCompensation;
+      layers[0].normal = shadingNormal(d.surface);
+      layers[0].mask = c;
+      layers[1].bsdf = out.bsdf;
+      layers[1].normal = out.normal;
+      const mat::BlendedSurface blended = mat::blendLayers(layers, base_);
+      out.bsdf = blended.bsdf;
+      out.normal = blended.normal;
+      uncovered *= 1.0f - c;
+    }
+    if (glm::dot(out.normal, ctx_.geometricNormal) <= 0.0f) out.normal = ctx_.normal;
+    out.decal = 1.0f - uncovered;
+  }
+
   // Parallax occlusion mapping: the view ray traced through the height field moves the
   // footprints of both UV sets to the offset point (their derivatives carried along unchanged),
   // so that every lookup of the material reads there, and the height field's normal becomes the

@@ -69,6 +69,7 @@ class Builder {
     frameSceneCamera(scene_);
     if (const std::string problem = cameraProblem(scene_.camera); !problem.empty())
       fail("camera", "the camera cannot be rendered: " + problem);
+    attachDecals(scene_, desc_);
     assignEmitters(scene_);
     return std::move(scene_);
   }

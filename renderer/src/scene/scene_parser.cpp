@@ -212,6 +212,7 @@ struct Parser {
     ShapeDecl s;
     s.jsonPath = o.path();
     s.source = KindTable<ShapeSource>::parse(o, "", context());
+    s.name = o.getString("name", "");
     if (o.has("material")) {
       s.material = o.requireString("material");
       requireMaterial(o, "material", s.material, materials);
@@ -344,6 +345,20 @@ struct Parser {
 
 }  // namespace
 
+// The top-level "decals" list (scene/decal.h), after the shapes their "targets" name.
+static void parseDecals(JsonObject& root, const std::vector<std::string>& textureNames,
+                        SceneDesc& s) {
+  const auto& list = root.raw("decals");
+  if (!list.is_array()) root.fail("decals", "expected an array of decals");
+  std::vector<std::string> shapeNames;
+  for (const ShapeDecl& shape : s.shapes)
+    if (!shape.name.empty()) shapeNames.push_back(shape.name);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    s.decals.push_back(parseDecal(list[i], "decals[" + std::to_string(i) + "]", textureNames,
+                                  shapeNames, s.fileName));
+  }
+}
+
 SceneDesc parseScene(const nlohmann::json& json, const std::string& fileName,
                      const std::string& baseDir) {
   Parser p{fileName, baseDir};
@@ -365,6 +380,7 @@ SceneDesc parseScene(const nlohmann::json& json, const std::string& fileName,
   p.eachListed(root, "shapes",
                [&](JsonObject o) { s.shapes.push_back(p.shape(std::move(o), s.materials)); });
   p.eachListed(root, "lights", [&](JsonObject o) { s.lights.push_back(p.light(std::move(o))); });
+  if (root.has("decals")) parseDecals(root, textureNames, s);
   root.finish();
   if (s.render.region) {
     checkRegionInFrame(*s.render.region, s.camera.width, s.camera.height,

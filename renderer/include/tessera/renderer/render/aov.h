@@ -27,6 +27,7 @@ enum class Aov {
   MipLevel,          // mip_level.Y: MIP level the filter uses at the first hit's first texture
   Anisotropy,        // anisotropy.Y: that footprint's anisotropy (0: no texture)
   Occlusion,  // occlusion.Y: the first hit's baked occlusion map, 1 + strength (t - 1) (1: none)
+  Decal,      // decal.Y: the first hit's decal coverage, 1 - prod (1 - coverage_i) (0: none)
 };
 
 // How a pixel's samples make its value.
@@ -67,6 +68,7 @@ inline constexpr auto kAovs = aov_detail::withOffsets(std::to_array<AovInfo>({
     {Aov::MipLevel, "mip_level", "Y", "", 1, AovMean::Plain},
     {Aov::Anisotropy, "anisotropy", "Y", "", 1, AovMean::Plain},
     {Aov::Occlusion, "occlusion", "Y", "", 1, AovMean::Plain},
+    {Aov::Decal, "decal", "Y", "", 1, AovMean::Plain},
 }));
 
 // All AOV floats of one sample or pixel.

@@ -42,6 +42,7 @@ struct ShadedSurface {
   // bottom to top, a mask's multiply chain before the mask), if any (scene/layer_mask.h).
   float ambientOcclusion = 1.0f;
   float cavity = 0.0f;
+  float decal = 0.0f;  // the decals' total coverage, 1 - prod (1 - coverage_i)
   // The offset point of a parallax-mapped material, for the self-shadow test of next-event
   // directions (input null otherwise).
   ParallaxPoint parallax;

@@ -139,6 +139,9 @@ struct Material {
   bool usesCurvature = false;      // needs per-vertex curvature on its meshes
   bool usesFileOcclusion = false;  // a mask reads the mesh file's occlusion maps
   bool transmissive = false;       // some layer transmits (its shading frame is not flipped)
+  // Scene::decals that may cover this material's surfaces (scene/decal.h, attachDecals: a
+  // copy of the material for the shapes a decal's box meets), applied over it in this order.
+  std::vector<int> decals;
   bool isEmissive() const { return emission.x > 0.0f || emission.y > 0.0f || emission.z > 0.0f; }
 };
 

@@ -70,6 +70,7 @@ struct Scene {
   std::vector<Shape> shapes;
   std::vector<LightDecl> lights;      // declared lights (light_types.h), in file order
   std::vector<AreaEmitter> emitters;  // emissive triangles, shape by shape, triangle order
+  std::vector<Decal> decals;          // resolved; Material::decals index them
   std::shared_ptr<const tex::Texture> environmentMap;  // for the environment light, if any
   glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
   // Wall-clock seconds buildScene spent loading textures (decoding or rasterising, colour

@@ -16,6 +16,7 @@
 #include "tessera/geometry/subdivision.h"
 #include "tessera/renderer/render/pixel_rect.h"
 #include "tessera/renderer/render/sampler_kind.h"
+#include "tessera/renderer/scene/decal.h"
 #include "tessera/renderer/scene/light_types.h"
 #include "tessera/renderer/scene/material.h"
 #include "tessera/renderer/scene/shape_types.h"
@@ -89,6 +90,7 @@ struct DisplacementDecl {
 struct ShapeDecl {
   ShapeSource source;    // mesh file or built-in (shape_types.h)
   std::string jsonPath;  // e.g. "shapes[2]"
+  std::string name;      // "name": optional, what decals' "targets" refer to
   std::string material;  // empty = the mesh file's materials, or the default grey
   glm::mat4 transform{1.0f};
   bool flipNormals = false;  // reverse winding and normals (e.g. to light a room from inside)
@@ -123,6 +125,7 @@ struct SceneDesc {
   std::vector<Material> materials;  // texture names not yet resolved
   std::vector<ShapeDecl> shapes;
   std::vector<LightDecl> lights;
+  std::vector<Decal> decals;  // texture names not yet resolved (scene/decal.h)
 };
 
 }  // namespace tessera
