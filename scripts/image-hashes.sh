@@ -17,7 +17,7 @@ file=${3:-$root/tests/golden/image-hashes.txt}
 
 scenes=(cornell-box room outdoor sky materials layered displacement
         filtering/curved filtering/glossy filtering/grazing-plane filtering/mirror gltf-showcase
-        parallax parallax-displaced parallax-layered triplanar)
+        parallax parallax-displaced parallax-layered triplanar decals)
 cpu=$(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
