@@ -78,7 +78,7 @@ void expectContains(const std::string& output, const std::vector<std::string>& p
 }
 
 TEST(MemoryLimit, FilmOfTheLargestResolutionIsRefusedAtOnce) {
-  // 32768 x 32768 is inside the documented range but needs 80 GiB of film.
+  // 32768 x 32768 is inside the documented range but needs 84 GiB of film.
   TempDir dir;
   const std::string scene = dir.write("big.json", sceneJson(32768, 32768));
   const LimitedResult r =
@@ -86,7 +86,7 @@ TEST(MemoryLimit, FilmOfTheLargestResolutionIsRefusedAtOnce) {
   ASSERT_FALSE(r.timedOut);
   EXPECT_EQ(r.exitCode, 2) << r.output;
   expectContains(r.output, {"big.json: camera.resolution: rendering 32768 x 32768 pixels",
-                            "needs 80 GiB", "more than the memory limit"});
+                            "needs 84 GiB", "more than the memory limit"});
   EXPECT_EQ(r.output.find("bad_alloc"), std::string::npos) << r.output;
 }
 
@@ -108,9 +108,9 @@ TEST(MemoryLimit, FilmWithAovsAgainstAnExplicitLimit) {
       {"render", big, "--max-memory", "64M", "-q", "-o", dir.file("o.exr")}, kLimits);
   EXPECT_EQ(r.exitCode, 2) << r.output;
   expectContains(r.output, {"aovs.json: camera.resolution: rendering 2048 x 2048 pixels",
-                            "5 EXR layers written", "needs 320 MiB",
+                            "5 EXR layers written", "needs 336 MiB",
                             "memory limit of 64 MiB (set with --max-memory)"});
-  // 512 x 512 needs 20 MiB of film: refused under 16 MiB, rendered under 24 MiB.
+  // 512 x 512 needs 21 MiB of film: refused under 16 MiB, rendered under 24 MiB.
   const std::string small = dir.write("small.json", sceneJson(512, 512, "", aovs));
   r = runTesseraLimited({"render", small, "--max-memory", "16M", "-q", "-o", dir.file("o.exr")},
                         kLimits);
@@ -129,7 +129,7 @@ TEST(MemoryLimit, FilmWithAovsAgainstAnExplicitLimit) {
 TEST(MemoryLimit, PreviewAndLodPngAreCounted) {
   TempDir dir;
   const std::string scene = dir.write("s.json", sceneJson(512, 512));
-  // 20 MiB of film and a 1.5 MiB level-of-detail PNG: 21.5 MiB, more than 21 MiB.
+  // 21 MiB of film and a 1.5 MiB level-of-detail PNG: 22.5 MiB, more than 21 MiB.
   const LimitedResult r = runTesseraLimited({"render", scene, "--max-memory", "21M", "--lod-png",
                                              dir.file("lod.png"), "-q", "-o", dir.file("o.exr")},
                                             kLimits);
