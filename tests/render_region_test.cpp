@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tessera/renderer/scene/decal.h"
 #include "tessera/renderer/scene/scene.h"
 #include "tessera/renderer/scene/scene_parser.h"
 #include "test_support.h"
@@ -20,8 +21,9 @@
 namespace tessera::test {
 namespace {
 
-// scenes/layered.json small: textures (MIP level, anisotropy), layer masks, AO and cavity, so
-// every AOV has content. 70 x 45 is not a multiple of the 16-pixel tiles.
+// scenes/layered.json small: textures (MIP level, anisotropy), layer masks, AO and cavity, and
+// a decal over the ground around the block, so every AOV has content. 70 x 45 is not a
+// multiple of the 16-pixel tiles.
 constexpr int kWidth = 70, kHeight = 45;
 
 Film renderLayered(int threads, int spp, std::optional<PixelRect> region, RenderStats& stats) {
@@ -31,6 +33,9 @@ Film renderLayered(int threads, int spp, std::optional<PixelRect> region, Render
   desc.render.spp = spp;
   desc.render.threads = threads;
   desc.render.region = region;
+  desc.decals.push_back(parseDecal(nlohmann::json::parse(R"({"base_color": [0.6, 0.2, 0.1],
+      "transform": {"rotation_deg": [-90, 0, 0], "scale": [3, 3, 1]}})"),
+                                   "decals[0]", {}, {}, "layered.json"));
   Scene scene = buildScene(desc, tex::FilterOptions{});
   return renderScene(scene, stats);
 }
