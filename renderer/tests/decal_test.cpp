@@ -202,8 +202,9 @@ TEST(Decals, LeaveShapesOutsideTheirTargetsAlone) {
 
 TEST(Decals, TheParserNamesBadKeys) {
   const auto error = [](const std::string& decal) {
-    const std::string text =
-        join({R"({"shapes": [{"type": "quad", "name": "floor"}], "decals": [)", decal, "]}"});
+    const std::string text = join({R"({"textures": {"t": {"type": "checker"}},
+                  "shapes": [{"type": "quad", "name": "floor"}], "decals": [)",
+                                   decal, "]}"});
     try {
       parseScene(parseJsonText(text, "s.json"), "s.json", ".");
     } catch (const InputError& e) {
@@ -219,6 +220,9 @@ TEST(Decals, TheParserNamesBadKeys) {
             std::string::npos);
   EXPECT_NE(error(R"({"transform": {}, "colour": 1})").find("unknown key"), std::string::npos);
   EXPECT_NE(error(R"({"base_color": 0.5})").find("transform"), std::string::npos);
+  EXPECT_NE(error(R"({"transform": {}, "roughness": {"texture": "t", "mapping": "triplanar"}})")
+                .find("decals[0].roughness"),
+            std::string::npos);
   EXPECT_EQ(error(R"({"transform": {}, "targets": ["floor"], "roughness": 0.2})"), "");
 }
 

@@ -34,13 +34,15 @@ void projectTextures(Decal& d, JsonObject& o) {
   mapping.fromSpace = d.fromWorld;
   mapping.axis = 2;
   mapping.offset = glm::vec2(0.5f);
-  const auto project = [&](TextureRef& r) {
-    if (r.mapping.projected())
-      o.fail("base_color", "a decal's textures are projected by the decal: no \"mapping\"");
-    r.mapping = mapping;
-  };
-  forEachTexture(d.surface, project);
-  project(d.alpha.texture);
+  const std::pair<TextureRef*, const char*> inputs[] = {
+      {&d.surface.baseColor.texture, "base_color"}, {&d.surface.roughness.texture, "roughness"},
+      {&d.surface.metallic.texture, "metallic"},    {&d.surface.specular.texture, "specular"},
+      {&d.surface.normalMap.texture, "normal_map"}, {&d.alpha.texture, "alpha"}};
+  for (const auto& [r, key] : inputs) {
+    if (r->mapping.projected())
+      o.fail(key, "a decal's textures are projected by the decal: no \"mapping\"");
+    r->mapping = mapping;
+  }
 }
 
 void parseFades(JsonObject& o, Decal& d) {
