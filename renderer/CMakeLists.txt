@@ -15,6 +15,7 @@ add_library(tessera_renderer STATIC
   src/render/environment_light.cpp
   src/render/image_metrics.cpp
   src/render/light_sampler.cpp
+  src/render/mapped_lookup.cpp
   src/render/lights.cpp
   src/render/memory_estimate.cpp
   src/render/path_integrator.cpp
@@ -24,6 +25,7 @@ add_library(tessera_renderer STATIC
   src/render/parallax.cpp
   src/render/shading.cpp
   src/render/surface_hit.cpp
+  src/scene/decal.cpp
   src/scene/json_reader.cpp
   src/scene/layer_mask.cpp
   src/scene/light_types.cpp
@@ -42,6 +44,7 @@ add_library(tessera_renderer STATIC
   src/scene/scene_texture_sets.cpp
   src/scene/shape_types.cpp
   src/scene/texture_set.cpp
+  src/scene/texture_mapping.cpp
   src/scene/texture_types.cpp
   src/scene/transform_parser.cpp
   src/scene/variety.cpp

@@ -28,3 +28,6 @@ tessera_add_test(layer_normals_test LABELS unit SOURCES layer_normals_test.cpp
 # The Variety map: seeds, per-cell bounds, zero amplitude, footprint rotation.
 tessera_add_test(variety_test LABELS unit variety SOURCES variety_test.cpp
   LIBS tessera_test_support)
+tessera_add_test(texture_mapping_test LABELS unit mapping SOURCES texture_mapping_test.cpp
+  LIBS tessera_test_support)
+tessera_add_test(decal_test LABELS unit decals SOURCES decal_test.cpp LIBS tessera_test_support)

@@ -49,6 +49,7 @@ class MaterialParser : public MaskParseContext {
     m.alpha = alpha(o, m);
     if (sets_) fillMaterialFromTextureSet(o, m, *sets_);
     if (o.has("variety")) variety(o, m);
+    refuseProjections(o, m);
     o.finish();
     for (const auto& l : m.layers) noteUses(l, m);
     return m;
@@ -324,6 +325,20 @@ class MaterialParser : public MaskParseContext {
       o.fail("variety", "\"tile\" does not combine with \"parallax\"");
     if (m.variety.movesLookups() && m.alpha.alpha.texture.present())
       o.fail("variety", "\"tile\" does not combine with a textured \"alpha\"");
+  }
+
+  // Projected mappings need the hit's position and normal, which the ray tracer's coverage test,
+  // the emitters' light samples and the parallax trace do not have: their textures read UVs.
+  static void refuseProjections(JsonObject& o, const Material& m) {
+    const auto check = [&](const TextureRef& r, const char* key) {
+      if (r.mapping.projected())
+        o.fail(key, "a projected \"mapping\" is not supported here (only UVs)");
+    };
+    check(m.alpha.alpha.texture, o.has("alpha") ? "alpha" : "alpha_mode");
+    check(m.emissionTexture, "emission_texture");
+    check(m.occlusion.texture, "occlusion");
+    if (!o.has("parallax")) return;
+    forEachTexture(m, [&](const TextureRef& r) { check(r, "parallax"); });
   }
 
   static void noteUses(const SurfaceInputs& s, Material& m) {

@@ -69,6 +69,7 @@ class Builder {
     frameSceneCamera(scene_);
     if (const std::string problem = cameraProblem(scene_.camera); !problem.empty())
       fail("camera", "the camera cannot be rendered: " + problem);
+    attachDecals(scene_, desc_);
     assignEmitters(scene_);
     return std::move(scene_);
   }
@@ -320,6 +321,7 @@ class Builder {
       }
       Shape world;
       world.jsonPath = s.jsonPath;
+      world.worldToObject = glm::inverse(s.transform);
       for (const glm::mat4& m : placements) {
         TriangleMesh copy = shape.mesh;
         transformMesh(copy, m);
@@ -338,6 +340,7 @@ class Builder {
     Shape shape;
     shape.jsonPath = s.jsonPath;
     shape.mesh = std::move(mesh);
+    shape.worldToObject = glm::inverse(s.transform);
     try {
       if (toWorld) transformMesh(shape.mesh, *toWorld);
       validateMesh(shape.mesh, meshLabel(s));

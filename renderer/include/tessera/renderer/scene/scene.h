@@ -46,6 +46,9 @@ struct Shape {
   // mesh.triangleMaterial): its baked occlusion map. Filled only when the shape's scene
   // material has an `ao` mask reading it (layer_mask.h, "source": "mesh").
   std::vector<OcclusionInput> fileOcclusion;
+  // World to the shape's object space (the inverse of its "transform"; instances and
+  // subdivided shapes too): what object-space texture mappings read (render/mapped_lookup.h).
+  glm::mat4 worldToObject{1.0f};
 };
 
 // One emissive triangle of positive area: an area light, in world space.
@@ -67,6 +70,7 @@ struct Scene {
   std::vector<Shape> shapes;
   std::vector<LightDecl> lights;      // declared lights (light_types.h), in file order
   std::vector<AreaEmitter> emitters;  // emissive triangles, shape by shape, triangle order
+  std::vector<Decal> decals;          // resolved; Material::decals index them
   std::shared_ptr<const tex::Texture> environmentMap;  // for the environment light, if any
   glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
   // Wall-clock seconds buildScene spent loading textures (decoding or rasterising, colour
