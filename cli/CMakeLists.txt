@@ -12,6 +12,7 @@ add_library(tessera_cli STATIC
   src/progress_reporter.cpp
   src/reference_cache.cpp
   src/render_command.cpp
+  src/render_stats_json.cpp
   src/render_interrupt.cpp
   src/render_partial.cpp
   src/scene_inputs.cpp

@@ -8,8 +8,10 @@
 #                                                   or is missing, 77 (skipped) on another CPU
 #                                                   model, whose fast reciprocal square root
 #                                                   differs in the last bits (docs/ARCHITECTURE.md);
-#                                                   images FILE does not list (scenes added after
-#                                                   it was recorded) are named, not compared
+#                                                   images a FILE given on the command line does
+#                                                   not list (scenes added after it was recorded)
+#                                                   are named, not compared; the repository's own
+#                                                   file must list every image
 set -euo pipefail
 
 mode=${1:?usage: image-hashes.sh record|check TESSERA [FILE]}
@@ -55,6 +57,10 @@ case "$mode" in
         echo "$name $hash" >>"$work/now.txt"
       else
         echo "image-hashes: $name is not in $file: not compared"
+        if [[ -z ${3:-} ]]; then
+          echo "image-hashes: record it (scripts/image-hashes.sh record TESSERA)" >&2
+          exit 1
+        fi
       fi
     done <"$work/all.txt"
     if diff -u "$file" "$work/now.txt"; then

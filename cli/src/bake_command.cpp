@@ -224,11 +224,9 @@ void printBakeUsage(std::FILE* out) {
 }
 
 int runBakeCommand(const std::vector<std::string>& args) {
-  for (const auto& a : args) {
-    if (a == "-h" || a == "--help") {
-      printBakeUsage(stdout);
-      return 0;
-    }
+  if (asksForHelp(args)) {
+    printBakeUsage(stdout);
+    return 0;
   }
   const BakeOptions o = parseOptions(args);
   applyMemoryLimit(o.maxMemory);

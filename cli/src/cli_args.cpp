@@ -16,6 +16,12 @@
 
 namespace tessera {
 
+bool asksForHelp(const std::vector<std::string>& args) {
+  for (const std::string& a : args)
+    if (a == "-h" || a == "--help") return true;
+  return false;
+}
+
 namespace {
 
 // 1, 2^10, 2^20, 2^30 or 2^40 for "", "B", "K", "KB", "KiB", ... "TiB" (any case); 0 otherwise.

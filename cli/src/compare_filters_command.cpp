@@ -472,11 +472,9 @@ void writeJsonFile(const std::string& path, const json& j) {
 }  // namespace
 
 int runCompareFiltersCommand(const std::vector<std::string>& args) {
-  for (const std::string& a : args) {
-    if (a == "-h" || a == "--help") {
-      printUsage(stdout);
-      return 0;
-    }
+  if (asksForHelp(args)) {
+    printUsage(stdout);
+    return 0;
   }
   const Options options = parseOptions(args);
   applyMemoryLimit(options.maxMemory);

@@ -188,11 +188,9 @@ void printMergeUsage(std::FILE* out) {
 }
 
 int runMergeCommand(const std::vector<std::string>& args) {
-  for (const auto& a : args) {
-    if (a == "-h" || a == "--help") {
-      printMergeUsage(stdout);
-      return 0;
-    }
+  if (asksForHelp(args)) {
+    printMergeUsage(stdout);
+    return 0;
   }
   const MergeOptions o = parseMergeOptions(args);
   const std::string ext = extensionOf(o.output);

@@ -225,11 +225,9 @@ void printPreviewUsage(std::FILE* out) {
 }
 
 int runPreviewCommand(const std::vector<std::string>& args) {
-  for (const auto& a : args) {
-    if (a == "-h" || a == "--help") {
-      printPreviewUsage(stdout);
-      return 0;
-    }
+  if (asksForHelp(args)) {
+    printPreviewUsage(stdout);
+    return 0;
   }
   const PreviewOptions o = parsePreviewOptions(args);
   applyMemoryLimit(std::nullopt);

@@ -1,13 +1,11 @@
 #include "tessera/cli/render_command.h"
 
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "tessera/cli/cli_args.h"
@@ -15,6 +13,7 @@
 #include "tessera/cli/progress_reporter.h"
 #include "tessera/cli/render_interrupt.h"
 #include "tessera/cli/render_partial.h"
+#include "tessera/cli/render_stats_json.h"
 #include "tessera/cli/version.h"
 #include "tessera/core/error.h"
 #include "tessera/renderer/io/atomic_output.h"
@@ -199,75 +198,6 @@ std::string outputPath(const RenderOptions& o, const SceneDesc& d) {
   return std::filesystem::path(o.scenePath).stem().string() + ".exr";
 }
 
-// The most memory the process has held so far (resident set), in bytes; 0 if unknown.
-uint64_t peakResidentBytes() {
-  rusage usage{};
-  if (getrusage(RUSAGE_SELF, &usage) != 0 || usage.ru_maxrss < 0) return 0;
-  return static_cast<uint64_t>(usage.ru_maxrss) * 1024;  // Linux reports KiB
-}
-
-// One entry of the stats' "textures": what an image holds and the memory it takes as stored.
-nlohmann::json textureStats(const std::string& name, const std::string& source,
-                            const tex::Texture& t) {
-  return {{"name", name},
-          {"path", source},
-          {"width", t.width()},
-          {"height", t.height()},
-          {"channels", t.channels()},
-          {"type", tex::texelTypeName(t.texelType())},
-          {"levels", t.levelCount()},
-          {"bytes", t.memoryBytes()}};
-}
-
-// Every texture of the scene (the environment map included) and their total memory.
-void addTextureStats(nlohmann::json& j, const Scene& scene) {
-  nlohmann::json list = nlohmann::json::array();
-  std::uint64_t total = 0;
-  for (const SceneTexture& t : scene.textures) {
-    list.push_back(textureStats(t.name, t.source, *t.image));
-    total += t.image->memoryBytes();
-  }
-  if (scene.environmentMap) {
-    std::string file;
-    for (const LightDecl& l : scene.lights)
-      if (const auto* e = std::get_if<EnvironmentLightDesc>(&l.kind); e && !e->file.empty())
-        file = e->file;
-    list.push_back(textureStats("environment", file, *scene.environmentMap));
-    total += scene.environmentMap->memoryBytes();
-  }
-  j["texture_bytes"] = total;
-  j["textures"] = std::move(list);
-}
-
-void writeStats(const std::string& path, const RenderStats& s, uint64_t memoryLimitBytes,
-                const Scene& scene) {
-  nlohmann::json j = {{"seconds", s.seconds},
-                      {"build_seconds", s.buildSeconds},
-                      {"load_seconds", s.loadSeconds},
-                      {"texture_load_seconds", s.textureLoadSeconds},
-                      {"cpu_seconds", s.cpuSeconds},
-                      {"paths_per_cpu_s", s.cpuSeconds > 0 ? s.paths / s.cpuSeconds : 0.0},
-                      {"paths", s.paths},
-                      {"rays", s.rays},
-                      {"paths_per_s", s.seconds > 0 ? s.paths / s.seconds : 0.0},
-                      {"rays_per_s", s.seconds > 0 ? s.rays / s.seconds : 0.0},
-                      {"spp", s.spp},
-                      {"spp_requested", s.sppRequested},
-                      {"interrupted", s.interrupted},
-                      {"threads", s.threads},
-                      {"sampler", samplerKindName(scene.render.sampler)},
-                      {"invalid_samples", s.invalidSamples},
-                      {"triangles", s.triangles},
-                      {"unique_triangles", s.uniqueTriangles},
-                      {"instances", s.instances},
-                      {"instanced_triangles", s.instancedTriangles},
-                      {"memory_limit_bytes", memoryLimitBytes},
-                      {"peak_rss_bytes", peakResidentBytes()}};
-  if (const auto& r = scene.render.region) j["region"] = {r->x0, r->y0, r->x1, r->y1};
-  addTextureStats(j, scene);
-  writeFileAtomically(path, j.dump(2) + "\n");
-}
-
 std::string extensionOf(const std::string& path) {
   std::string e = std::filesystem::path(path).extension().string();
   for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -323,7 +253,7 @@ void writeOutputs(const RenderOptions& o, const std::string& out, const Scene& s
     writeExr(out, film, scene.output.aovs, scene.output.half, attributes);
     if (o.preview) writePreviewPng(previewPath(out), film, o.exposure, attributes);
   }
-  if (!o.statsJson.empty()) writeStats(o.statsJson, stats, memoryLimitBytes, scene);
+  if (!o.statsJson.empty()) writeRenderStats(o.statsJson, stats, memoryLimitBytes, scene);
   if (!o.lodPng.empty()) {
     // Colour scale: MIP levels 0 .. the highest level any pixel uses (at least 1).
     float maxLevel = 1.0f;
@@ -427,7 +357,7 @@ void writeRender(const RenderOptions& o, const std::string& out, const Scene& sc
   if (sums) info.held = sums->held;
   if (o.partial) {
     writePartialExr(out, *sums, info);
-    if (!o.statsJson.empty()) writeStats(o.statsJson, stats, memoryLimitBytes, scene);
+    if (!o.statsJson.empty()) writeRenderStats(o.statsJson, stats, memoryLimitBytes, scene);
     return;
   }
   writeOutputs(o, out, scene, film, stats, filter, memoryLimitBytes);
@@ -442,11 +372,9 @@ void writeRender(const RenderOptions& o, const std::string& out, const Scene& sc
 }  // namespace
 
 int runRenderCommand(const std::vector<std::string>& args) {
-  for (const auto& a : args) {
-    if (a == "-h" || a == "--help") {
-      printRenderUsage(stdout);
-      return 0;
-    }
+  if (asksForHelp(args)) {
+    printRenderUsage(stdout);
+    return 0;
   }
   RenderInterrupt interrupt;  // before any work: a signal while loading exits at once
   RenderOptions options = parseOptions(args);

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 #include <memory>
 
+#include "exr_output_stream.h"
 #include "output_file.h"
 #include "tessera/core/error.h"
 #include "tessera/renderer/io/atomic_output.h"
@@ -45,19 +46,6 @@ std::vector<Plane> planesOf(const Film& film, const std::vector<std::string>& ao
   }
   return planes;
 }
-
-// OpenEXR's output stream over an OutputFile, so that a failed write says why.
-class ExrOutputStream : public Imf::OStream {
- public:
-  ExrOutputStream(OutputFile& file, const std::string& name)
-      : Imf::OStream(name.c_str()), file_(file) {}
-  void write(const char c[], int n) override { file_.write(c, static_cast<std::size_t>(n)); }
-  uint64_t tellp() override { return file_.position(); }
-  void seekp(uint64_t pos) override { file_.seek(pos); }
-
- private:
-  OutputFile& file_;
-};
 
 void addAttributes(Imf::Header& header, const ImageAttributes& a) {
   if (!a.interrupted) return;

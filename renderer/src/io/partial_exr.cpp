@@ -15,6 +15,7 @@
 #include <charconv>
 #include <cstring>
 
+#include "exr_output_stream.h"
 #include "output_file.h"
 #include "tessera/core/error.h"
 #include "tessera/renderer/io/atomic_output.h"
@@ -44,19 +45,6 @@ constexpr const char* kCountChannel = "partial.count";
 std::string rangeText(const SampleRange& r) {
   return std::to_string(r.first) + ":" + std::to_string(r.end);
 }
-
-// OpenEXR's output stream over an OutputFile, so that a failed write says why.
-class PartialOutputStream : public Imf::OStream {
- public:
-  PartialOutputStream(OutputFile& file, const std::string& name)
-      : Imf::OStream(name.c_str()), file_(file) {}
-  void write(const char c[], int n) override { file_.write(c, static_cast<std::size_t>(n)); }
-  uint64_t tellp() override { return file_.position(); }
-  void seekp(uint64_t pos) override { file_.seek(pos); }
-
- private:
-  OutputFile& file_;
-};
 
 Imath::Box2i exrBox(const PixelRect& r) {
   return Imath::Box2i(Imath::V2i(r.x0, r.y0), Imath::V2i(r.x1 - 1, r.y1 - 1));
@@ -175,7 +163,7 @@ void writePartialExr(const std::string& path, const FilmSums& sums, const Partia
   writeAtomically(path, [&](const std::string& temp) {
     OutputFile out(temp, path);
     try {
-      PartialOutputStream stream(out, temp);
+      ExrOutputStream stream(out, temp);
       Imf::OutputFile file(stream, header);
       file.setFrameBuffer(fb);
       file.writePixels(r.height());

@@ -4,8 +4,12 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace tessera {
+
+// Whether the arguments ask for a command's help (`-h` or `--help` anywhere).
+bool asksForHelp(const std::vector<std::string>& args);
 
 // Parses a whole-string integer in [lo, hi]; throws InputError "<flag>: expected an integer in
 // lo..hi, got '<value>'" otherwise.

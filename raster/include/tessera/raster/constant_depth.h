@@ -139,18 +139,7 @@ template <bool kOnLine, int N, class Counters, class FragmentFn>
   Fragment<N> f;
   for (int n = n0; n <= n1; ++n) {
     std::int64_t lo = m0, hi = m1;
-    const std::int64_t nc = n * kSubPixel + kSubPixel / 2;
-    for (const EdgeFunction& e : t.edges) {
-      const std::int64_t am = xm ? e.ax : e.ay, an = xm ? e.ay : e.ax;
-      const std::int64_t M = am * kSubPixel, R = am * (kSubPixel / 2) + an * nc + e.c;
-      if (M > 0) {
-        lo = std::max(lo, ceilDiv(-R, M));
-      } else if (M < 0) {
-        hi = std::min(hi, floorDiv(R, -M));
-      } else if (R < 0) {
-        hi = lo - 1;
-      }
-    }
+    coveredSpan(t.edges, xm, n, lo, hi);
     if constexpr (Counters::kEnabled) counters.intOp(9);
     if (lo > hi) continue;
     const int ms = static_cast<int>(lo), me = static_cast<int>(hi);

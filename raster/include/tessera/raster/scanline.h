@@ -27,18 +27,7 @@ void rasterizeScanline(const TriangleSetup<N>& t, Counters& counters, FragmentFn
   Fragment<N> f;
   for (int y = t.y0; y <= t.y1; ++y) {
     std::int64_t lo = t.x0, hi = t.x1;
-    const std::int64_t Yc = y * kSubPixel + kSubPixel / 2;
-    for (const EdgeFunction& e : t.edges) {
-      // E(x) = M x + R at the centres of row y; covered where >= 0.
-      const std::int64_t M = e.ax * kSubPixel, R = e.ax * (kSubPixel / 2) + e.ay * Yc + e.c;
-      if (M > 0) {
-        lo = std::max(lo, ceilDiv(-R, M));
-      } else if (M < 0) {
-        hi = std::min(hi, floorDiv(R, -M));
-      } else if (R < 0) {
-        hi = lo - 1;
-      }
-    }
+    coveredSpan(t.edges, true, y, lo, hi);
     if constexpr (Counters::kEnabled) counters.intOp(9);
     if (lo > hi) continue;
     counters.line();

@@ -57,6 +57,25 @@ struct EdgeFunction {
   std::int64_t at(std::int64_t X, std::int64_t Y) const { return ax * X + ay * Y + c; }
 };
 
+// The pixels of row n (alongX) or column n whose centres the three edges cover: [lo, hi],
+// narrowed from the bounds given; lo > hi when there are none. Along the line the edge
+// function at centre m is E(m) = M m + R, covered where E >= 0: exact integer bounds.
+inline void coveredSpan(const std::array<EdgeFunction, 3>& edges, bool alongX, int n,
+                        std::int64_t& lo, std::int64_t& hi) {
+  const std::int64_t nc = n * kSubPixel + kSubPixel / 2;
+  for (const EdgeFunction& e : edges) {
+    const std::int64_t am = alongX ? e.ax : e.ay, an = alongX ? e.ay : e.ax;
+    const std::int64_t M = am * kSubPixel, R = am * (kSubPixel / 2) + an * nc + e.c;
+    if (M > 0) {
+      lo = std::max(lo, ceilDiv(-R, M));
+    } else if (M < 0) {
+      hi = std::min(hi, floorDiv(R, -M));
+    } else if (R < 0) {
+      hi = lo - 1;
+    }
+  }
+}
+
 // A quantity linear in screen space (1/w, or an attribute divided by w), evaluated at pixel
 // centres: value(x, y) = c + dx x + dy y for integer pixel indices x, y.
 struct Plane {
