@@ -1,8 +1,8 @@
 // The Variety map (scene/variety.h): the same seed gives the same surface and another seed (or
-// another object) a different one; each tile cell's mean colour and roughness shift by at most
-// the amplitudes; zero amplitudes render bit for bit as no "variety"; and the per-cell rotation
-// turns the footprint with the lookup, so a rotation-invariant filter's MIP level AOV is
-// unchanged.
+// another object) a different one; in object space the pattern moves with the object; each tile
+// cell's mean colour and roughness shift by at most the amplitudes; zero amplitudes render bit for
+// bit as no "variety"; and the per-cell rotation turns the footprint with the lookup, so a
+// rotation-invariant filter's MIP level AOV is unchanged.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -80,7 +80,8 @@ float largestDifference(const Scene& a, int shapeA, const Scene& b, int shapeB) 
 }
 
 TEST(Variety, SameSeedSameSurfaceOtherSeedOrObjectDiffers) {
-  for (auto space : {VarietyInput::Space::World, VarietyInput::Space::Uv}) {
+  for (auto space :
+       {VarietyInput::Space::World, VarietyInput::Space::Object, VarietyInput::Space::Uv}) {
     const Scene one = twoTriangles(shifts(1, space)), again = twoTriangles(shifts(1, space));
     const Scene other = twoTriangles(shifts(2, space));
     EXPECT_EQ(largestDifference(one, 0, again, 0), 0.0f);
@@ -88,6 +89,23 @@ TEST(Variety, SameSeedSameSurfaceOtherSeedOrObjectDiffers) {
     // The copy (shape 1, the same UVs) has its own seed: different even in UV space.
     EXPECT_GT(largestDifference(one, 0, one, 1), 0.02f);
   }
+}
+
+// In object space the pattern moves with the object: the triangle moved by a transform (its
+// world positions shifted, worldToObject undoing the shift) is shaded as before; in world space
+// it slides through the pattern.
+TEST(Variety, ObjectSpaceMovesWithTheObject) {
+  const auto moved = [](const VarietyInput& v) {
+    Scene scene = twoTriangles(v);
+    for (glm::vec3& p : scene.shapes[0].mesh.positions) p += glm::vec3(0.7f, -1.3f, 2.1f);
+    scene.shapes[0].worldToObject =
+        glm::mat4(1.0f, 0, 0, 0, 0, 1.0f, 0, 0, 0, 0, 1.0f, 0, -0.7f, 1.3f, -2.1f, 1.0f);
+    return scene;
+  };
+  const VarietyInput object = shifts(1, VarietyInput::Space::Object);
+  EXPECT_LT(largestDifference(twoTriangles(object), 0, moved(object), 0), 1e-5f);
+  const VarietyInput world = shifts(1, VarietyInput::Space::World);
+  EXPECT_GT(largestDifference(twoTriangles(world), 0, moved(world), 0), 0.02f);
 }
 
 // Pointwise bounds, so every cell's mean obeys them too: value scales each channel by

@@ -487,8 +487,11 @@ bool constantBsdf(const Material& m, mat::Bsdf& out) {
   if (v.movesLookups()) shader.varyLookups(v, seed);
   ShadedSurface out = shader.shade(m);
   if (v.shiftsSurface() && m.kind != MaterialKind::Emissive) {
-    const glm::vec3 p =
-        v.space == VarietyInput::Space::Uv ? glm::vec3(ctx.hit.uv, 0.0f) : ctx.hit.position;
+    const glm::vec3 p = v.space == VarietyInput::Space::Uv ? glm::vec3(ctx.hit.uv, 0.0f)
+                        : v.space == VarietyInput::Space::Object
+                            ? glm::vec3(ctx.scene.shapes[ctx.hit.shape].worldToObject *
+                                        glm::vec4(ctx.hit.position, 1.0f))
+                            : ctx.hit.position;
     varySurface(v, varietyNoise(v, seed, p), out.bsdf);
   }
   return out;

@@ -97,8 +97,10 @@ VarietyInput parseVariety(JsonObject o) {
   if (!(seed >= 0 && seed <= 4294967295.0) || seed != std::floor(seed))
     o.fail("seed", "must be an integer in 0..4294967295");
   v.seed = static_cast<std::uint32_t>(seed);
-  v.space = o.getChoice("space", "world", {"world", "uv"}) == "uv" ? VarietyInput::Space::Uv
-                                                                   : VarietyInput::Space::World;
+  const std::string space = o.getChoice("space", "world", {"world", "object", "uv"});
+  v.space = space == "uv"       ? VarietyInput::Space::Uv
+            : space == "object" ? VarietyInput::Space::Object
+                                : VarietyInput::Space::World;
   v.scale = o.getFloat("scale", 1.0f);
   if (!(v.scale > 0.0f && v.scale <= 1e6f)) o.fail("scale", "must be in (0, 1e6]");
   v.hue = nonNegative(o, "hue", 0.0f, 0.5f);

@@ -25,13 +25,15 @@
 namespace tessera {
 
 struct VarietyInput {
-  enum class Space { World, Uv };
-  std::uint32_t seed = 0;      // "seed"
-  Space space = Space::World;  // "space": "world" (hit position) or "uv" (UV set 0)
-  float scale = 1.0f;          // "scale": the noise cell size (scene units, or UV units)
-  float hue = 0.0f;            // "hue": hue rotation amplitude in turns (0.5 = up to +-180 degrees)
-  float value = 0.0f;          // "value": relative brightness amplitude (colour x (1 + value n))
-  float roughness = 0.0f;      // "roughness": additive roughness amplitude
+  enum class Space { World, Object, Uv };
+  std::uint32_t seed = 0;  // "seed"
+  // "space": "world" (hit position), "object" (the hit in the shape's own coordinates, before its
+  // transform: the pattern moves with the object) or "uv" (UV set 0)
+  Space space = Space::World;
+  float scale = 1.0f;      // "scale": the noise cell size (scene units, or UV units)
+  float hue = 0.0f;        // "hue": hue rotation amplitude in turns (0.5 = up to +-180 degrees)
+  float value = 0.0f;      // "value": relative brightness amplitude (colour x (1 + value n))
+  float roughness = 0.0f;  // "roughness": additive roughness amplitude
   // "tile": {"size": [su, sv], "offset": o, "rotation": degrees}: a UV grid of cells su x sv
   // (default 1: one per texture repeat); each cell's lookups are rotated about the cell centre
   // by a random angle in [-rotation, rotation] and shifted by a random offset in [0, o)^2.
