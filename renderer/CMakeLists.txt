@@ -23,6 +23,7 @@ add_library(tessera_renderer STATIC
   src/render/render_job.cpp
   src/render/layer_heights.cpp
   src/render/parallax.cpp
+  src/render/normal_map_frame.cpp
   src/render/shading.cpp
   src/render/surface_hit.cpp
   src/scene/decal.cpp
