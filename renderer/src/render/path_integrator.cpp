@@ -96,7 +96,12 @@ inline bool leaveVertex(PathState& path, const SurfaceHit& hit, const glm::vec3&
 PathIntegrator::PathIntegrator(const Scene& scene, const EmbreeScene& embree,
                                const LightSampler& lights, const Camera& camera,
                                const IntegratorSettings& settings)
-    : scene_(scene), embree_(embree), lights_(lights), camera_(camera), settings_(settings) {
+    : scene_(scene),
+      embree_(embree),
+      lights_(lights),
+      camera_(camera),
+      settings_(settings),
+      lastTracedDepth_(lights.emissionOnRays() ? settings.maxDepth : settings.maxDepth - 1) {
   for (const Material& m : scene.materials) {
     mat::Bsdf b;
     const bool constant = constantBsdf(m, b);
@@ -357,7 +362,8 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
     }
     shadow.contribution *= path.beta;
   }
-  // Continue the path by sampling the BSDF.
+  // Continue the path by sampling the BSDF (unless the segment would end where nothing counts).
+  if (path.depth == lastTracedDepth_) return false;
   mat::BsdfSample bs;
   sampler.seek(VertexDimension::Bsdf);
   const float uLobe = sampler.uniform();
@@ -465,6 +471,7 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   shadow.contribution *= path.beta;
   // BSDF sampling: a cosine-lobe direction, weight f cos / pdf = albedo. One lobe: its number
   // is skipped, keeping the random sequence of the general path.
+  if (path.depth == lastTracedDepth_) return false;
   sampler.seek(VertexDimension::Bsdf);
   sampler.skip();
   const glm::vec2 u = sampler.uniform2();

@@ -41,6 +41,11 @@ class LightSampler {
   bool hitSpotDisk(const glm::vec3& origin, const glm::vec3& direction, float tMax,
                    glm::vec3& radiance, float& pdf) const;
   const EnvironmentLight* environment() const { return environment_.get(); }
+  // Whether a path segment can end on emission: an emissive triangle, the environment or a
+  // spot disc (point, spot and directional lights are reached only by light samples).
+  bool emissionOnRays() const {
+    return static_cast<int>(lights_.size()) > firstEmitter_ || environment_ || !spotDisks_.empty();
+  }
   // Emitted radiance of an area light seen from direction wo (zero on its back side) at the
   // point of barycentrics b (of vertices 1 and 2) of its triangle, where an emission texture
   // is evaluated.

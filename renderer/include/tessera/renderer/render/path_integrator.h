@@ -131,6 +131,9 @@ class PathIntegrator {
   // Per material: a texture it reads has a stochastic filter (ewa-stochastic), so shading it
   // draws the vertex's two texture random numbers from the path's sampler first.
   std::vector<char> stochasticMaterials_;
+  // The vertex at max_depth adds only the emission it lands on; a scene where no segment can
+  // meet emission (LightSampler::emissionOnRays) does not trace the segment to it.
+  int lastTracedDepth_ = 0;
 };
 
 }  // namespace tessera
