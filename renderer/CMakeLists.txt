@@ -21,6 +21,7 @@ add_library(tessera_renderer STATIC
   src/render/path_integrator.cpp
   src/render/pixel_rect.cpp
   src/render/render_job.cpp
+  src/render/sampler.cpp
   src/render/layer_heights.cpp
   src/render/parallax.cpp
   src/render/normal_map_frame.cpp

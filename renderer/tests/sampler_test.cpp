@@ -4,6 +4,7 @@
 // decorrelation of dimensions, and the independent sampler's stream being the plain PCG32 one.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -189,6 +190,46 @@ TEST(PathSamplerSkip, LaterRequestsAreThoseOfTheDrawnSequence) {
     skipped.skip2();
     EXPECT_EQ(drawn.uniform2(), skipped.uniform2());
     EXPECT_EQ(drawn.uniform(), skipped.uniform());
+  }
+}
+
+// Requests computed ahead for a packet return what each sampler computes on its own, for every
+// kind of request and sample count (powers of two, others, above 256 where the second
+// coordinate's table has more bytes), and only for the samplers at the lead's pixel and vertex.
+TEST(PaddedSobolSampler, RequestsComputedAheadAreTheSamplersOwn) {
+  using D = VertexDimension;
+  const AheadRequests all{AheadRequests::bit(D::Light) | AheadRequests::bit(D::Bsdf) |
+                              AheadRequests::bit(D::Roulette),
+                          AheadRequests::bit(D::Light, 1) | AheadRequests::bit(D::Bsdf, 1)};
+  for (const uint32_t spp : {1u, 2u, 13u, 16u, 64u, 300u, 1024u}) {
+    for (uint32_t first = 0; first < spp; first += 16) {
+      std::vector<PathSampler> own, ahead;
+      std::vector<int> lanes;
+      for (uint32_t i = first; i < std::min(spp, first + 16); ++i) {
+        // Every fifth path is at another pixel, every seventh at another vertex.
+        const uint64_t pixel = i % 5 == 4 ? 99 : 42;
+        own.emplace_back(SamplerKind::PaddedSobol, 3, pixel, i, spp);
+        own.back().beginVertex(i % 7 == 6 ? 4 : 2);
+        ahead.push_back(own.back());
+        lanes.push_back(static_cast<int>(lanes.size()));
+      }
+      PathSampler::computeAhead(ahead.data(), lanes.data(), static_cast<int>(lanes.size()), all);
+      for (std::size_t k = 0; k < own.size(); ++k) {
+        SCOPED_TRACE(::testing::Message() << "spp " << spp << " sample " << first + k);
+        EXPECT_EQ(own[k].uniform(), ahead[k].uniform());    // Light
+        EXPECT_EQ(own[k].uniform2(), ahead[k].uniform2());  // Light + 1
+        EXPECT_EQ(own[k].uniform(), ahead[k].uniform());    // Bsdf
+        EXPECT_EQ(own[k].uniform2(), ahead[k].uniform2());  // Bsdf + 1
+        EXPECT_EQ(own[k].uniform(), ahead[k].uniform());    // Roulette
+        EXPECT_EQ(own[k].uniform(), ahead[k].uniform());    // Shading: not computed ahead
+        own[k].seek(D::Bsdf);  // asked again: the same number
+        ahead[k].seek(D::Bsdf);
+        EXPECT_EQ(own[k].uniform(), ahead[k].uniform());
+        own[k].beginVertex(5);  // the next vertex computes its own
+        ahead[k].beginVertex(5);
+        EXPECT_EQ(own[k].uniform2(), ahead[k].uniform2());
+      }
+    }
   }
 }
 

@@ -1,6 +1,8 @@
 // Light selection by power and per-kind dispatch of next-event estimation (light_sampler.h).
 #include "tessera/renderer/render/light_sampler.h"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "tessera/renderer/scene/kind_table.h"
@@ -51,6 +53,10 @@ bool LightSampler::sample(const glm::vec3& p, float uSelect, const glm::vec2& u,
   float pmf = 0.0f;
   const int index = selection_.sampleDiscrete(uSelect, &pmf);
   return sampleChosen(index, pmf, p, u, out);
+}
+
+bool LightSampler::drawsPoints() const {
+  return std::any_of(lights_.begin(), lights_.end(), lights::drawsPoint);
 }
 
 bool LightSampler::sample(const glm::vec3& p, PathSampler& sampler, LightSample& out) const {

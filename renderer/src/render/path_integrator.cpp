@@ -116,6 +116,22 @@ PathIntegrator::PathIntegrator(const Scene& scene, const EmbreeScene& embree,
     });
     stochasticMaterials_.push_back(stochastic);
   }
+  // The requests vertices make (light sample, BSDF lobe and direction, Russian roulette after
+  // depth 3; none past the last depth that scatters).
+  const bool lobes = std::any_of(lambertMaterials_.begin(), lambertMaterials_.end(),
+                                 [](char lambert) { return !lambert; });
+  using D = VertexDimension;
+  for (int depth = 0; depth <= std::max(settings.maxDepth, 0); ++depth) {
+    AheadRequests r;
+    if (lights.drawsSelection()) r.numbers |= AheadRequests::bit(D::Light);
+    if (lights.drawsPoints()) r.pairs |= AheadRequests::bit(D::Light, 1);
+    if (depth < settings.maxDepth && depth != lastTracedDepth_) {
+      if (lobes) r.numbers |= AheadRequests::bit(D::Bsdf);
+      r.pairs |= AheadRequests::bit(D::Bsdf, 1);
+      if (depth >= 3) r.numbers |= AheadRequests::bit(D::Roulette);
+    }
+    aheadRequests_.push_back(r);
+  }
 }
 
 bool PathIntegrator::surfaceDifferentials(const Ray& ray, const RayDifferential& rd, bool followRay,
@@ -217,6 +233,7 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
                                  int count, PathResult* results) const {
   std::array<PathState, kPacketSize> paths;
   std::array<int, kPacketSize> live;  // indices of the paths still going, in order
+  std::array<int, kPacketSize> vertexLanes;  // those of them at a vertex this round
   for (int i = 0; i < count; ++i) {
     paths[i] = PathState(rays[i], rds[i]);
     results[i] = PathResult{};
@@ -255,14 +272,24 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
         addSpotDiskEmission(paths[live[j]], tMax, results[live[j]]);
       }
     }
+    // The vertex's random numbers for all its paths at once (render/sampler.h).
+    int vertexCount = 0;
+    for (int j = 0; j < liveCount; ++j) {
+      if (!found[j]) continue;
+      samplers[live[j]].beginVertex(paths[live[j]].depth);
+      vertexLanes[vertexCount++] = live[j];
+    }
+    if (vertexCount > 0) {
+      const int depth = paths[vertexLanes[0]].depth;
+      PathSampler::computeAhead(samplers, vertexLanes.data(), vertexCount,
+                                aheadRequests_[std::min<std::size_t>(depth, aheadRequests_.size() - 1)]);
+    }
     for (int j = 0; j < liveCount; ++j) {
       // An escaped path has no vertex and no light sample (scatter reads neither).
       lightFound[j] = false;
       if (!found[j]) continue;
       surfaces[j] = makeSurfaceHit(scene_, hits[j]);
-      PathSampler& sampler = samplers[live[j]];
-      sampler.beginVertex(paths[live[j]].depth);
-      lightFound[j] = lights_.sample(surfaces[j].position, sampler, lightSamples[j]);
+      lightFound[j] = lights_.sample(surfaces[j].position, samplers[live[j]], lightSamples[j]);
     }
     for (int j = 0; j < liveCount; ++j) {
       const int i = live[j];

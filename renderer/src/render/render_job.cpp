@@ -27,6 +27,12 @@ namespace tessera {
 namespace {
 
 constexpr int kTileSize = 16;
+// 0, 1, ..., the packet's paths in order.
+constexpr auto kLanes = [] {
+  std::array<int, PathIntegrator::kPacketSize> lanes{};
+  for (int k = 0; k < PathIntegrator::kPacketSize; ++k) lanes[k] = k;
+  return lanes;
+}();
 
 // CPU time of the whole process: unlike wall time it does not grow when other programs share
 // the cores, which makes it the steadier figure for comparing builds on a busy machine.
@@ -111,6 +117,11 @@ struct TileRenderer {
       for (int k = 0; k < count; ++k) {
         samplers[k] = PathSampler(scene.render.sampler, scene.render.seed, pixelIndex,
                                   static_cast<uint32_t>(packet + k), static_cast<uint32_t>(spp));
+      }
+      // The camera vertex's pairs for the whole packet: offset 0 the pixel jitter, 1 the lens.
+      PathSampler::computeAhead(samplers.data(), kLanes.data(), count,
+                                AheadRequests{0, camera.usesLens() ? 0b11u : 0b01u});
+      for (int k = 0; k < count; ++k) {
         const glm::vec2 jitter = samplers[k].uniform2();
         glm::vec2 lens(0.5f);
         if (camera.usesLens()) {

@@ -23,6 +23,10 @@ class LightSampler {
   explicit LightSampler(const Scene& scene);
 
   bool empty() const { return lights_.empty(); }
+  // What sample() draws from a PathSampler: the selection (several lights), a point (a light
+  // with extent among them).
+  bool drawsSelection() const { return lights_.size() > 1; }
+  bool drawsPoints() const;
   // A light sample towards p from the random numbers uSelect (the light) and u (its point).
   bool sample(const glm::vec3& p, float uSelect, const glm::vec2& u, LightSample& out) const;
   // The same sample drawing its two requests from `sampler`, each only when it decides

@@ -134,6 +134,9 @@ class PathIntegrator {
   // The vertex at max_depth adds only the emission it lands on; a scene where no segment can
   // meet emission (LightSampler::emissionOnRays) does not trace the segment to it.
   int lastTracedDepth_ = 0;
+  // Per depth: the requests of a vertex there that PathSampler::computeAhead computes for the
+  // packet (those every path at that depth makes, or may make).
+  std::vector<AheadRequests> aheadRequests_;
 };
 
 }  // namespace tessera

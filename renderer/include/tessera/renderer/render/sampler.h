@@ -22,6 +22,13 @@
 // requests. Either way an image depends only on the scene, spp, seed and sampler kind, never on
 // thread count, scheduling or render passes (the sample index is the pixel's global one).
 //
+// Requests computed ahead (padded-sobol): the renderer traces one pixel's samples together, so
+// the paths of a packet share the pixel and, vertex by vertex, the dimensions they ask for.
+// PathSampler::computeAhead computes the next requests of the current vertex for all of them at
+// once -- one dimension hash for all, the shuffles and scrambles as loops across the paths that
+// the compiler vectorises (with AVX2 where the CPU has it) -- and each path's request then
+// returns its value. The values are those the request computes itself, bit for bit.
+//
 // Thread-safety: a PathSampler is a small value owned by one path; no shared state.
 // Allocation: none.
 // Degenerate inputs (padded-sobol):
@@ -60,6 +67,16 @@ inline uint64_t mix64(uint64_t z) {
 // rays) draws from Shading on, as many as the material needs.
 enum class VertexDimension : uint32_t { Light = 0, Bsdf = 2, Roulette = 4, Shading = 5 };
 
+// Which of a vertex's dimensions 0 .. kAheadDimensions - 1 PathSampler::computeAhead computes:
+// bit d of `numbers` for a 1-D number (or a pair's first coordinate), of `pairs` for a 2-D pair.
+inline constexpr uint32_t kAheadDimensions = 5;
+struct AheadRequests {
+  uint32_t numbers = 0, pairs = 0;
+  static constexpr uint32_t bit(VertexDimension d, uint32_t offset = 0) {
+    return 1u << (static_cast<uint32_t>(d) + offset);
+  }
+};
+
 class PathSampler {
  public:
   PathSampler() = default;
@@ -84,6 +101,8 @@ class PathSampler {
   // Uniform in [0, 1).
   [[gnu::always_inline]] float uniform() {
     if (!sobol_) return sobol::toUnitFloat(next());
+    if (offset_ < kAheadDimensions && vertex_ == aheadVertex_ && ((aheadNumbers_ >> offset_) & 1u))
+      return ahead_[offset_++][0];
     const Point p = nextPoint();
     return sobol::toUnitFloat(sobol::owenScrambleReversed(sobol::dimension0Reversed(p.index),
                                                           static_cast<uint32_t>(p.hash >> 32)));
@@ -94,10 +113,12 @@ class PathSampler {
       const float a = uniform();
       return {a, uniform()};
     }
+    if (offset_ < kAheadDimensions && vertex_ == aheadVertex_ && ((aheadPairs_ >> offset_) & 1u)) {
+      const float* v = ahead_[offset_++];
+      return {v[0], v[1]};
+    }
     const Point p = nextPoint();
-    // The second coordinate's scramble seed: other bits of the dimension's hash, remixed by
-    // one multiplication.
-    const uint32_t scrambleY = static_cast<uint32_t>((p.hash * 0xd6e8feb86659fd93ull) >> 32);
+    const uint32_t scrambleY = secondScrambleSeed(p.hash);
     return {sobol::toUnitFloat(sobol::owenScrambleReversed(sobol::dimension0Reversed(p.index),
                                                            static_cast<uint32_t>(p.hash >> 32))),
             sobol::toUnitFloat(
@@ -134,6 +155,11 @@ class PathSampler {
   // The next request takes the current vertex's dimension `d`.
   void seek(VertexDimension d) { offset_ = static_cast<uint32_t>(d); }
 
+  // Computes the requests `r` of the current vertex (padded-sobol) for the samplers
+  // samplers[lanes[0..count)]: those at the first one's pixel and vertex (the others are left to
+  // compute their own). Until the vertex changes, each of these requests returns its value.
+  static void computeAhead(PathSampler* samplers, const int* lanes, int count, AheadRequests r);
+
   // The next 32 random bits of the independent stream (PCG32, O'Neill 2014: 64-bit LCG state,
   // XSH-RR output).
   uint32_t next() {
@@ -161,9 +187,18 @@ class PathSampler {
     uint32_t index;
     uint64_t hash;
   };
+  // The hash of (pixel, dimension).
+  static uint64_t dimensionHash(uint64_t pixelKey, uint32_t vertex, uint32_t offset) {
+    const uint64_t dimension = (uint64_t(vertex) << 32) | offset;
+    return mix64(pixelKey ^ (dimension * 0xd1342543de82ef95ull));
+  }
+  // The second coordinate's scramble seed: other bits of the dimension's hash, remixed by one
+  // multiplication.
+  static uint32_t secondScrambleSeed(uint64_t hash) {
+    return static_cast<uint32_t>((hash * 0xd6e8feb86659fd93ull) >> 32);
+  }
   Point nextPoint() {
-    const uint64_t dimension = (uint64_t(vertex_) << 32) | offset_++;
-    const uint64_t h = mix64(pixelKey_ ^ (dimension * 0xd1342543de82ef95ull));
+    const uint64_t h = dimensionHash(pixelKey_, vertex_, offset_++);
     if (sampleIndex_ >= samplesPerPixel_) return {sampleIndex_, h};
     return {sobol::permuteIndex(sampleIndex_, samplesPerPixel_, static_cast<uint32_t>(h)), h};
   }
@@ -173,6 +208,9 @@ class PathSampler {
   uint32_t sampleIndex_ = 0, samplesPerPixel_ = 1;
   uint32_t vertex_ = 0, offset_ = 0;  // the next request's dimension
   bool sobol_ = false;
+  // computeAhead's values of vertex aheadVertex_: dimension d's number (or pair) in ahead_[d].
+  uint32_t aheadVertex_ = ~0u, aheadNumbers_ = 0, aheadPairs_ = 0;
+  float ahead_[kAheadDimensions][2];
 };
 
 }  // namespace tessera

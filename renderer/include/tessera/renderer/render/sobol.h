@@ -62,6 +62,19 @@ inline uint32_t dimension1Reversed(uint32_t index) {
   return result;
 }
 
+// The same for an index below 256.
+inline uint32_t dimension1ReversedByte(uint32_t index) {
+  return detail::kDimension1.byte[0][index & 0xffu];
+}
+
+// The same without the branch (every byte looked up; entries of byte 0 are 0), for loops the
+// compiler vectorises.
+inline uint32_t dimension1ReversedAllBytes(uint32_t index) {
+  const auto& t = detail::kDimension1.byte;
+  return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^
+         t[3][index >> 24];
+}
+
 // Nested uniform (Owen) scrambling of a bit-reversed coordinate, returned in the normal bit
 // order. Every step below changes a bit only as a function of itself, the seed and the bits of
 // lower index (the more significant digits): adding the seed (carries move towards higher
@@ -79,6 +92,25 @@ inline uint32_t owenScrambleReversed(uint32_t x, uint32_t seed) {
   return reverseBits(x);
 }
 
+// One round of permuteIndex's walk: a bijection of the low w bits (mask = 2^w - 1).
+inline uint32_t permuteRound(uint32_t i, uint32_t mask, uint32_t seed) {
+  i ^= seed;
+  i *= 0x2c1b3c6du;
+  i ^= (i & mask) >> 3;
+  i ^= seed >> 16;
+  i *= 0x297a2d39u;
+  i ^= (i & mask) >> 1;
+  i *= (seed >> 8) | 1u;
+  i &= mask;
+  i ^= i >> 5;
+  return i;
+}
+
+// The mask of permuteIndex's hash for a permutation of 0..n-1 (n >= 2): 2^w - 1 >= n - 1.
+inline uint32_t permuteMask(uint32_t n) {
+  return 0xffffffffu >> std::countl_zero(n - 1);
+}
+
 // Element `index` of a pseudo-random permutation of 0..n-1 chosen by `seed` (n >= 1, index < n),
 // in the manner of Kensler 2013, "Correlated Multi-Jittered Sampling", sec. 3: a bijective hash
 // on the w-bit integers covering n, repeated ("cycle walking") until the value falls below n
@@ -87,18 +119,10 @@ inline uint32_t owenScrambleReversed(uint32_t x, uint32_t seed) {
 // the walk ends and the result is a permutation. Expected hash rounds: below 2 (n > 2^(w-1)).
 inline uint32_t permuteIndex(uint32_t index, uint32_t n, uint32_t seed) {
   if (n <= 1) return 0;
-  const uint32_t mask = 0xffffffffu >> std::countl_zero(n - 1);  // 2^w - 1 >= n - 1
+  const uint32_t mask = permuteMask(n);
   uint32_t i = index;
   do {
-    i ^= seed;
-    i *= 0x2c1b3c6du;
-    i ^= (i & mask) >> 3;
-    i ^= seed >> 16;
-    i *= 0x297a2d39u;
-    i ^= (i & mask) >> 1;
-    i *= (seed >> 8) | 1u;
-    i &= mask;
-    i ^= i >> 5;
+    i = permuteRound(i, mask, seed);
   } while (i >= n);
   return i;
 }
