@@ -250,7 +250,7 @@ void writeOutputs(const RenderOptions& o, const std::string& out, const Scene& s
   if (extensionOf(out) == ".png") {
     writePreviewPng(out, film, o.exposure, attributes);
   } else {
-    writeExr(out, film, scene.output.aovs, scene.output.half, attributes);
+    writeExr(out, film, scene.output.aovs, scene.output.half, attributes, stats.threads);
     if (o.preview) writePreviewPng(previewPath(out), film, o.exposure, attributes);
   }
   if (!o.statsJson.empty()) writeRenderStats(o.statsJson, stats, memoryLimitBytes, scene);

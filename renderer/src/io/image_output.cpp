@@ -6,6 +6,7 @@
 #include <ImfIO.h>
 #include <ImfIntAttribute.h>
 #include <ImfOutputFile.h>
+#include <ImfThreading.h>
 
 #include <algorithm>
 #include <cmath>
@@ -170,8 +171,9 @@ void writeLodPng(const std::string& path, const Film& film, float maxLevel, floa
 }
 
 void writeExr(const std::string& path, const Film& film, const std::vector<std::string>& aovs,
-              bool half, const ImageAttributes& attributes) {
+              bool half, const ImageAttributes& attributes, int threads) {
   const std::vector<Plane> planes = planesOf(film, aovs);
+  Imf::setGlobalThreadCount(threads > 1 ? threads : 0);
   writeAtomically(path, [&](const std::string& temp) {
     OutputFile out(temp, path);
     try {

@@ -24,8 +24,10 @@ struct ImageAttributes {
   int sppRequested = 0;
 };
 
+// `threads` > 1 compresses the file's blocks on that many threads (OpenEXR's pool); the bytes
+// written are the same for any count.
 void writeExr(const std::string& path, const Film& film, const std::vector<std::string>& aovs,
-              bool half, const ImageAttributes& attributes = {});
+              bool half, const ImageAttributes& attributes = {}, int threads = 1);
 // Tone mapping: linear radiance times 2^exposure, clamped to [0, 1], sRGB-encoded, 8-bit.
 void writePreviewPng(const std::string& path, const Film& film, float exposure = 0.0f,
                      const ImageAttributes& attributes = {});
