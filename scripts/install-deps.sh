@@ -8,6 +8,8 @@ PACKAGES=(
   libembree-dev embree-tools
   libopenimageio-dev openimageio-tools
   libopenexr-dev libimath-dev
+  # libpng: the texturing library reads PNG textures with it directly.
+  libpng-dev
   libosd-dev
   libtinygltf-dev libtinyobjloader-dev
   libglm-dev nlohmann-json3-dev libtbb-dev

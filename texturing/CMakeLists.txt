@@ -1,6 +1,6 @@
 # tessera::texturing — image textures, MIP pyramids and the texture filters (point, bilinear,
-# trilinear, EWA and the thesis' EWA with weight maps). Depends only on OpenImageIO: never on
-# Embree, glm, the renderer or the materials. OpenImageIO is linked only into the module
+# trilinear, EWA and the thesis' EWA with weight maps). Depends only on OpenImageIO and libpng:
+# never on Embree, glm, the renderer or the materials. OpenImageIO is linked only into the module
 # libtessera_oiio.so, which the library opens with dlopen on the first image it reads or writes
 # (src/image_io_module.cpp), so that programs touching no image file never load it.
 include(GNUInstallDirs)
@@ -25,6 +25,7 @@ add_library(tessera_texturing STATIC
   src/map_quality.cpp
   src/mip_pyramid.cpp
   src/png_chunks.cpp
+  src/png_reader.cpp
   src/sample.cpp
   src/texel_codec.cpp
   src/texel_memory.cpp
@@ -41,7 +42,9 @@ target_include_directories(tessera_texturing
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(tessera_texturing PUBLIC cxx_std_20)
-target_link_libraries(tessera_texturing PUBLIC Threads::Threads PRIVATE ${CMAKE_DL_LIBS})
+# libpng (Debian libpng-dev) reads PNG textures without OpenImageIO (src/png_reader.cpp).
+find_package(PNG REQUIRED)
+target_link_libraries(tessera_texturing PUBLIC Threads::Threads PRIVATE ${CMAKE_DL_LIBS} PNG::PNG)
 tessera_warnings(tessera_texturing)
 # Where an installed module is looked for, relative to the program and absolute.
 set_source_files_properties(src/image_io_module.cpp PROPERTIES COMPILE_DEFINITIONS

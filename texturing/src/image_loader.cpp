@@ -1,10 +1,13 @@
-// loadTexture() / loadTextureFromMemory(): read any image OpenImageIO can open (through the
-// module of image_io.h), from a file or from encoded bytes in memory, including the stored MIP
-// levels of tiled .tx files made by maketx / ImageBufAlgo::make_texture.
+// loadTexture() / loadTextureFromMemory(): read a PNG with the library's own reader
+// (png_reader.h) and any other image OpenImageIO can open (through the module of image_io.h),
+// from a file or from encoded bytes in memory, including the stored MIP levels of tiled .tx
+// files made by maketx / ImageBufAlgo::make_texture.
 #include <algorithm>
+#include <optional>
 
 #include "exr_header.h"
 #include "png_chunks.h"
+#include "png_reader.h"
 #include "tessera/texturing/image_io.h"
 #include "texture_builder.h"
 #include "texture_impl.h"
@@ -105,15 +108,42 @@ std::string readerName(const unsigned char* b, std::size_t size, std::string_vie
   return std::string(name);
 }
 
-}  // namespace
-
-std::shared_ptr<const Texture> loadTexture(const std::string& path, const TextureDesc& desc) {
-  detail::checkPngFileChunks(path);
-  detail::checkExrFileHeader(path);
+// An opened file through the OpenImageIO module (after the header checks).
+std::shared_ptr<const Texture> readFileWithImageIo(const std::string& path,
+                                                   const TextureDesc& desc) {
   std::string error;
   const std::unique_ptr<ImageReader> in = ImageReader::openFile(path, error);
   if (!in) throw TextureError(path + ": cannot open image: " + error);
   return readOpened(*in, path, desc);
+}
+
+// Encoded bytes through the OpenImageIO module (after the header checks).
+std::shared_ptr<const Texture> readMemoryWithImageIo(const unsigned char* b, std::size_t size,
+                                                     const std::string& name,
+                                                     const TextureDesc& desc) {
+  // The reader sees the bytes through a proxy; they are neither copied nor written to disk.
+  std::string error;
+  const std::unique_ptr<ImageReader> in =
+      ImageReader::openMemory(b, size, readerName(b, size, name), error);
+  if (!in) throw TextureError(name + ": cannot decode image: " + error);
+  return readOpened(*in, name, desc);
+}
+
+std::shared_ptr<const Texture> fromPng(detail::PngLevel png, const TextureDesc& desc,
+                                       const std::string& name) {
+  std::vector<MipLevel> levels;
+  levels.push_back(std::move(png.level));
+  return detail::buildTexture(std::move(levels), png.type, png.channels, desc, name);
+}
+
+}  // namespace
+
+std::shared_ptr<const Texture> loadTexture(const std::string& path, const TextureDesc& desc) {
+  detail::checkPngFileChunks(path);
+  if (std::optional<detail::PngLevel> png = detail::readPngFile(path, desc))
+    return fromPng(std::move(*png), desc, path);
+  detail::checkExrFileHeader(path);
+  return readFileWithImageIo(path, desc);
 }
 
 std::shared_ptr<const Texture> loadTextureFromMemory(const void* bytes, std::size_t size,
@@ -123,13 +153,31 @@ std::shared_ptr<const Texture> loadTextureFromMemory(const void* bytes, std::siz
   if (bytes == nullptr || size == 0) throw TextureError(name + ": image has no bytes");
   const auto* b = static_cast<const unsigned char*>(bytes);
   detail::checkPngChunks(b, size, name);
+  if (std::optional<detail::PngLevel> png = detail::readPngMemory(b, size, desc, name))
+    return fromPng(std::move(*png), desc, name);
   detail::checkExrHeader(b, size, name);
-  // The reader sees the bytes through a proxy; they are neither copied nor written to disk.
-  std::string error;
-  const std::unique_ptr<ImageReader> in =
-      ImageReader::openMemory(b, size, readerName(b, size, name), error);
-  if (!in) throw TextureError(name + ": cannot decode image: " + error);
-  return readOpened(*in, name, desc);
+  return readMemoryWithImageIo(b, size, name, desc);
 }
+
+namespace detail {
+
+std::shared_ptr<const Texture> loadTextureWithImageIo(const std::string& path,
+                                                      const TextureDesc& desc) {
+  checkPngFileChunks(path);
+  checkExrFileHeader(path);
+  return readFileWithImageIo(path, desc);
+}
+
+std::shared_ptr<const Texture> loadTextureFromMemoryWithImageIo(const void* bytes, std::size_t size,
+                                                                const std::string& name,
+                                                                const TextureDesc& desc) {
+  if (bytes == nullptr || size == 0) throw TextureError(name + ": image has no bytes");
+  const auto* b = static_cast<const unsigned char*>(bytes);
+  checkPngChunks(b, size, name);
+  checkExrHeader(b, size, name);
+  return readMemoryWithImageIo(b, size, name, desc);
+}
+
+}  // namespace detail
 
 }  // namespace tessera::tex

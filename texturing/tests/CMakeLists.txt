@@ -15,6 +15,12 @@ tessera_add_test(texturing_texture_memory_test LABELS filtering unit hardening
   SOURCES texture_memory_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_png_chunks_test LABELS filtering unit hardening
   SOURCES png_chunks_test.cpp LIBS tessera::texturing OpenImageIO::OpenImageIO)
+find_package(PNG REQUIRED)
+# The PNG reader against OpenImageIO's (label `png` too): it includes the library's src/ and
+# writes its PNGs with libpng.
+tessera_add_test(texturing_png_reader_test LABELS filtering unit png hardening
+  SOURCES png_reader_test.cpp LIBS tessera::texturing PNG::PNG)
+target_include_directories(texturing_png_reader_test PRIVATE ${_tex_src})
 tessera_add_test(texturing_exr_header_test LABELS filtering unit hardening
   SOURCES exr_header_test.cpp LIBS tessera::texturing OpenImageIO::OpenImageIO)
 tessera_add_test(texturing_filter_modes_test LABELS filtering unit
