@@ -144,12 +144,14 @@ class ScopedEnv {
   const char* name_;
 };
 
-// OpenImageIO is loaded only for images: not for --version nor for a render of an untextured
-// scene to EXR (written through OpenEXR), but for a PNG output and for an image texture.
+// OpenImageIO is loaded only for images: not for --version, nor for a render to EXR (written
+// through OpenEXR) of an untextured scene or of one whose textures are all PNG (read with
+// libpng), but for a PNG output and for an image texture in another format.
 TEST(Cli, OpenImageIoIsLoadedOnlyForImages) {
   TempDir dir;
   const std::string cornell = std::string(TESSERA_SOURCE_DIR) + "/scenes/cornell-box.json";
   const std::string sky = std::string(TESSERA_SOURCE_DIR) + "/scenes/sky.json";
+  const std::string pngTextures = std::string(TESSERA_SOURCE_DIR) + "/scenes/triplanar.json";
   const std::vector<std::string> small = {"--spp", "1", "--resolution", "16x16", "--quiet"};
   auto loadsOiio = [&](std::vector<std::string> args) {
     if (args[0] == "render") args.insert(args.end(), small.begin(), small.end());
@@ -160,6 +162,7 @@ TEST(Cli, OpenImageIoIsLoadedOnlyForImages) {
   };
   EXPECT_FALSE(loadsOiio({"--version"}));
   EXPECT_FALSE(loadsOiio({"render", cornell, "-o", dir.file("c.exr")}));
+  EXPECT_FALSE(loadsOiio({"render", pngTextures, "-o", dir.file("t.exr")}));
   EXPECT_TRUE(loadsOiio({"render", cornell, "-o", dir.file("c.png")}));
   EXPECT_TRUE(loadsOiio({"render", sky, "-o", dir.file("s.exr")}));
 }
