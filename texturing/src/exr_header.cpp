@@ -210,7 +210,7 @@ void checkExrHeader(const unsigned char* bytes, std::size_t size, const std::str
       [&](std::uint64_t offset, unsigned char* out, std::size_t count) -> std::size_t {
         if (offset >= size) return 0;
         const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(count, size - offset));
-        std::memcpy(out, bytes + offset, n);
+        if (n > 0) std::memcpy(out, bytes + offset, n);  // `out` may be null when n is 0
         return n;
       },
       name);
