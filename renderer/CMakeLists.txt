@@ -19,6 +19,7 @@ add_library(tessera_renderer STATIC
   src/render/lights.cpp
   src/render/memory_estimate.cpp
   src/render/path_integrator.cpp
+  src/render/first_hit_aovs.cpp
   src/render/pixel_rect.cpp
   src/render/render_job.cpp
   src/render/sampler.cpp

@@ -198,9 +198,9 @@ TEST(PathSamplerSkip, LaterRequestsAreThoseOfTheDrawnSequence) {
 // coordinate's table has more bytes), and only for the samplers at the lead's pixel and vertex.
 TEST(PaddedSobolSampler, RequestsComputedAheadAreTheSamplersOwn) {
   using D = VertexDimension;
-  const AheadRequests all{AheadRequests::bit(D::Light) | AheadRequests::bit(D::Bsdf) |
-                              AheadRequests::bit(D::Roulette),
-                          AheadRequests::bit(D::Light, 1) | AheadRequests::bit(D::Bsdf, 1)};
+  const AheadRequests all{
+      AheadRequests::bit(D::Light) | AheadRequests::bit(D::Bsdf) | AheadRequests::bit(D::Roulette),
+      AheadRequests::bit(D::Light, 1) | AheadRequests::bit(D::Bsdf, 1)};
   for (const uint32_t spp : {1u, 2u, 13u, 16u, 64u, 300u, 1024u}) {
     for (uint32_t first = 0; first < spp; first += 16) {
       std::vector<PathSampler> own, ahead;
@@ -222,7 +222,7 @@ TEST(PaddedSobolSampler, RequestsComputedAheadAreTheSamplersOwn) {
         EXPECT_EQ(own[k].uniform2(), ahead[k].uniform2());  // Bsdf + 1
         EXPECT_EQ(own[k].uniform(), ahead[k].uniform());    // Roulette
         EXPECT_EQ(own[k].uniform(), ahead[k].uniform());    // Shading: not computed ahead
-        own[k].seek(D::Bsdf);  // asked again: the same number
+        own[k].seek(D::Bsdf);                               // asked again: the same number
         ahead[k].seek(D::Bsdf);
         EXPECT_EQ(own[k].uniform(), ahead[k].uniform());
         own[k].beginVertex(5);  // the next vertex computes its own

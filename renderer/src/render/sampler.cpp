@@ -17,9 +17,9 @@ constexpr int kChunk = 16;  // paths per kernel call (the renderer's packet size
 // branch-free so that the compiler vectorises them; GCC builds this function twice, for AVX2
 // and for the baseline instruction set, and the CPU's support picks one at load time.
 [[gnu::target_clones("avx2", "default")]] void dimensionPoints(const uint32_t* index, int count,
-                                                              uint32_t n, uint32_t permuteSeed,
-                                                              uint32_t seedX, uint32_t seedY,
-                                                              bool pair, float* x, float* y) {
+                                                               uint32_t n, uint32_t permuteSeed,
+                                                               uint32_t seedX, uint32_t seedY,
+                                                               bool pair, float* x, float* y) {
   uint32_t shuffled[kChunk];
   if (n <= 1) {
     std::fill(shuffled, shuffled + count, 0u);
@@ -34,8 +34,8 @@ constexpr int kChunk = 16;  // paths per kernel call (the renderer's packet size
     }
   }
   for (int k = 0; k < count; ++k)
-    x[k] = sobol::toUnitFloat(sobol::owenScrambleReversed(sobol::dimension0Reversed(shuffled[k]),
-                                                          seedX));
+    x[k] = sobol::toUnitFloat(
+        sobol::owenScrambleReversed(sobol::dimension0Reversed(shuffled[k]), seedX));
   if (!pair) return;
   if (n <= 256) {  // indices of one byte: one table
     for (int k = 0; k < count; ++k)
