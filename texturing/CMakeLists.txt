@@ -10,6 +10,7 @@ add_library(tessera_texturing STATIC
   src/ewa_filter.cpp
   src/ewa_stochastic.cpp
   src/exr_header.cpp
+  src/gif_header.cpp
   src/filter_mode.cpp
   src/footprint_ellipse.cpp
   src/footprint_lod.cpp

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "exr_header.h"
+#include "gif_header.h"
 #include "png_chunks.h"
 #include "png_reader.h"
 #include "tessera/texturing/image_io.h"
@@ -143,6 +144,7 @@ std::shared_ptr<const Texture> loadTexture(const std::string& path, const Textur
   if (std::optional<detail::PngLevel> png = detail::readPngFile(path, desc))
     return fromPng(std::move(*png), desc, path);
   detail::checkExrFileHeader(path);
+  detail::checkGifFileHeader(path, desc);
   return readFileWithImageIo(path, desc);
 }
 
@@ -156,6 +158,7 @@ std::shared_ptr<const Texture> loadTextureFromMemory(const void* bytes, std::siz
   if (std::optional<detail::PngLevel> png = detail::readPngMemory(b, size, desc, name))
     return fromPng(std::move(*png), desc, name);
   detail::checkExrHeader(b, size, name);
+  detail::checkGifHeader(b, size, name, desc);
   return readMemoryWithImageIo(b, size, name, desc);
 }
 
@@ -165,6 +168,7 @@ std::shared_ptr<const Texture> loadTextureWithImageIo(const std::string& path,
                                                       const TextureDesc& desc) {
   checkPngFileChunks(path);
   checkExrFileHeader(path);
+  checkGifFileHeader(path, desc);
   return readFileWithImageIo(path, desc);
 }
 
@@ -175,6 +179,7 @@ std::shared_ptr<const Texture> loadTextureFromMemoryWithImageIo(const void* byte
   const auto* b = static_cast<const unsigned char*>(bytes);
   checkPngChunks(b, size, name);
   checkExrHeader(b, size, name);
+  checkGifHeader(b, size, name, desc);
   return readMemoryWithImageIo(b, size, name, desc);
 }
 

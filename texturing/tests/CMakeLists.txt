@@ -21,6 +21,10 @@ find_package(PNG REQUIRED)
 tessera_add_test(texturing_png_reader_test LABELS filtering unit png hardening
   SOURCES png_reader_test.cpp LIBS tessera::texturing PNG::PNG)
 target_include_directories(texturing_png_reader_test PRIVATE ${_tex_src})
+# The GIF header check, also called directly (it includes the library's src/).
+tessera_add_test(texturing_gif_header_test LABELS filtering unit hardening
+  SOURCES gif_header_test.cpp LIBS tessera::texturing OpenImageIO::OpenImageIO)
+target_include_directories(texturing_gif_header_test PRIVATE ${_tex_src})
 tessera_add_test(texturing_exr_header_test LABELS filtering unit hardening
   SOURCES exr_header_test.cpp LIBS tessera::texturing OpenImageIO::OpenImageIO)
 tessera_add_test(texturing_filter_modes_test LABELS filtering unit
