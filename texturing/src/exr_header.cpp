@@ -138,6 +138,20 @@ void checkStringVector(const Cursor& c, const std::string& attribute, std::uint3
   }
 }
 
+// A tile description (x size, y size: 4-byte little-endian each, then the level mode). Readers
+// allocate a whole tile's pixels, whatever the image's size, so a tile may not claim more than an
+// image may (kMaxTextureSide a side, kMaxTexturePixels in all).
+void checkTileSize(const Cursor& c, const std::string& attribute) {
+  std::array<unsigned char, 8> size{};
+  if (c.read(c.offset, size.data(), size.size()) < size.size()) return;
+  const std::uint64_t x = littleEndian32(size.data()), y = littleEndian32(size.data() + 4);
+  if (x > kMaxTextureSide || y > kMaxTextureSide || x * y > kMaxTexturePixels) {
+    throw corrupt(c, "tile description '" + shown(attribute) + "' claims tiles of " +
+                         std::to_string(x) + " x " + std::to_string(y) + " pixels, more than " +
+                         "an image may have");
+  }
+}
+
 // Checks that OpenEXR reads the value of `attribute` of `type` within the `claimed` bytes that
 // follow the cursor (already known to be in the data): the fixed-size types, channel lists,
 // string vectors and preview images, whose reader sizes the pixels from the width and height.
@@ -149,6 +163,7 @@ void checkValue(const Cursor& c, const std::string& attribute, const std::string
                            std::to_string(claimed) + " bytes, not " + std::to_string(bytes));
     }
   }
+  if (type == "tiledesc") checkTileSize(c, attribute);
   if (type == "chlist") checkChannelList(c, attribute, claimed);
   if (type == "stringvector") checkStringVector(c, attribute, claimed);
   if (type == "preview") {

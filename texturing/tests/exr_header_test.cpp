@@ -204,6 +204,26 @@ TEST(ExrHeader, APreviewImageNotFillingItsSizeIsRefused) {
                             "preview image 'preview' does not fill its 12 bytes");
 }
 
+// A 4 x 4 image whose tiles claim 4 x 83,912,558 pixels (a fuzz input: OpenImageIO's tile reader
+// allocated 2 GB for one tile and took 8 s): refused from the header, as is a tile of more
+// pixels than an image may have. (Valid tiled files: the fuzz corpus' mip.exr and mip.tx.)
+TEST(ExrHeader, ATileLargerThanAnImageMayBeIsRefused) {
+  TempDir dir("tessera-exr-header");
+  const auto tiles = [](std::int32_t x, std::int32_t y) {
+    Bytes value;
+    appendInt32(value, x);
+    appendInt32(value, y);
+    value.push_back(0);  // one level
+    Bytes a = attribute("tiles", "tiledesc", static_cast<std::int32_t>(value.size()), "");
+    a.insert(a.end(), value.begin(), value.end());
+    return a;
+  };
+  expectBytesAndFileRefused(dir, withAttributeFirst(exrWrittenByOiio(dir, 1), tiles(4, 83912558)),
+                            "tile description 'tiles' claims tiles of 4 x 83912558 pixels");
+  expectBytesAndFileRefused(dir, withAttributeFirst(exrWrittenByOiio(dir, 1), tiles(32768, 32768)),
+                            "claims tiles of 32768 x 32768 pixels");
+}
+
 TEST(ExrHeader, ValuesOfEveryCheckedTypeWrittenByOpenImageIoStillLoad) {
   TempDir dir("tessera-exr-header");
   OIIO::ImageSpec spec(2, 2, 3, OIIO::TypeDesc::FLOAT);
