@@ -162,12 +162,6 @@ std::vector<PixelSums> addParts(const std::vector<std::string>& names,
   return total;
 }
 
-std::string extensionOf(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 }  // namespace
 
 void printMergeUsage(std::FILE* out) {

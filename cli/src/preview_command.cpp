@@ -232,8 +232,7 @@ int runPreviewCommand(const std::vector<std::string>& args) {
   const PreviewOptions o = parsePreviewOptions(args);
   applyMemoryLimit(std::nullopt);
   // An EXR is written by OpenEXR; only other formats need OpenImageIO (loaded on first use).
-  const std::string ext = std::filesystem::path(o.output).extension().string();
-  const bool exr = ext == ".exr" || ext == ".EXR";
+  const bool exr = extensionOf(o.output) == ".exr";
   if (exr) {
     checkOutputPath(o.output);
   } else {

@@ -198,12 +198,6 @@ std::string outputPath(const RenderOptions& o, const SceneDesc& d) {
   return std::filesystem::path(o.scenePath).stem().string() + ".exr";
 }
 
-std::string extensionOf(const std::string& path) {
-  std::string e = std::filesystem::path(path).extension().string();
-  for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
-
 std::string previewPath(const std::string& out) {
   return std::filesystem::path(out).replace_extension(".png").string();
 }

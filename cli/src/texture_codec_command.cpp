@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "tessera/cli/cli_args.h"
 #include "tessera/core/error.h"
 #include "tessera/texturing/map_codec.h"
 #include "tessera/texturing/map_quality.h"
@@ -112,9 +113,7 @@ void checkOutputs(const std::vector<std::string>& outputs, std::size_t expected,
     fail("-o: " + what + " writes " + std::to_string(expected) + " file" +
          (expected > 1 ? "s" : "") + ", got " + std::to_string(outputs.size()) + " -o");
   for (const std::string& out : outputs) {
-    std::string ext = std::filesystem::path(out).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext != ".png")
+    if (extensionOf(out) != ".png")
       fail("-o " + excerptForMessage(out) + ": maps are written as PNG (8 or 16 bit): use .png");
   }
 }

@@ -120,10 +120,11 @@ PathIntegrator::PathIntegrator(const Scene& scene, const EmbreeScene& embree,
   const bool lobes = std::any_of(lambertMaterials_.begin(), lambertMaterials_.end(),
                                  [](char lambert) { return !lambert; });
   using D = VertexDimension;
+  AheadRequests lightSample;
+  if (lights.drawsSelection()) lightSample.numbers |= AheadRequests::bit(D::Light);
+  if (lights.drawsPoints()) lightSample.pairs |= AheadRequests::bit(D::Light, 1);
   for (int depth = 0; depth <= std::max(settings.maxDepth, 0); ++depth) {
-    AheadRequests r;
-    if (lights.drawsSelection()) r.numbers |= AheadRequests::bit(D::Light);
-    if (lights.drawsPoints()) r.pairs |= AheadRequests::bit(D::Light, 1);
+    AheadRequests r = lightSample;
     if (depth < settings.maxDepth && depth != lastTracedDepth_) {
       if (lobes) r.numbers |= AheadRequests::bit(D::Bsdf);
       r.pairs |= AheadRequests::bit(D::Bsdf, 1);

@@ -11,6 +11,9 @@ namespace tessera {
 // Whether the arguments ask for a command's help (`-h` or `--help` anywhere).
 bool asksForHelp(const std::vector<std::string>& args);
 
+// A path's extension with its dot, in lower case ("" without one): ".exr", ".png".
+std::string extensionOf(const std::string& path);
+
 // Parses a whole-string integer in [lo, hi]; throws InputError "<flag>: expected an integer in
 // lo..hi, got '<value>'" otherwise.
 long long parseIntegerOption(const std::string& flag, const std::string& value, long long lo,

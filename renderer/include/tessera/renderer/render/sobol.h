@@ -53,26 +53,24 @@ constexpr Dimension1Tables makeDimension1Tables() {
 inline constexpr Dimension1Tables kDimension1 = makeDimension1Tables();
 }  // namespace detail
 
-inline uint32_t dimension1Reversed(uint32_t index) {
-  const auto& t = detail::kDimension1.byte;
-  uint32_t result = t[0][index & 0xffu];
-  if (index >> 8) [[unlikely]] {
-    result ^= t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^ t[3][index >> 24];
-  }
-  return result;
-}
-
-// The same for an index below 256.
+// For an index below 256: one table entry.
 inline uint32_t dimension1ReversedByte(uint32_t index) {
   return detail::kDimension1.byte[0][index & 0xffu];
 }
 
-// The same without the branch (every byte looked up; entries of byte 0 are 0), for loops the
-// compiler vectorises.
+// For any index, without a branch (every byte looked up; entries of byte 0 are 0), for loops
+// the compiler vectorises.
 inline uint32_t dimension1ReversedAllBytes(uint32_t index) {
   const auto& t = detail::kDimension1.byte;
   return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^
          t[3][index >> 24];
+}
+
+// For any index: one entry below 256 (the common case), else all four.
+inline uint32_t dimension1Reversed(uint32_t index) {
+  if (index >> 8) [[unlikely]]
+    return dimension1ReversedAllBytes(index);
+  return dimension1ReversedByte(index);
 }
 
 // Nested uniform (Owen) scrambling of a bit-reversed coordinate, returned in the normal bit
