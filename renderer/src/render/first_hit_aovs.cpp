@@ -26,13 +26,18 @@ tex::Footprint firstHitFootprint(const Scene& scene, const SurfaceHit& hit, cons
 }
 }  // namespace
 
-void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& s, const Ray& ray,
+void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const FirstHitSurface& s, const Ray& ray,
                                     const SurfaceDifferentials* sd, PathResult& result) const {
-  result.setAov(Aov::Albedo, mat::albedoOf(s.bsdf));
+  result.setAov(Aov::Albedo, s.albedo);
   result.setAov(Aov::Normal, s.normal);
   result.setAov(Aov::Depth, glm::dot(hit.position - ray.origin, camera_.forward()));
   static_assert(aovInfo(Aov::Mask).floats == mat::kMaxLayers);
-  std::copy(s.masks.begin(), s.masks.end(), result.aov(Aov::Mask));
+  if (s.masks) {
+    std::copy(s.masks, s.masks + mat::kMaxLayers, result.aov(Aov::Mask));
+  } else {
+    std::fill_n(result.aov(Aov::Mask), mat::kMaxLayers, 0.0f);
+    result.aov(Aov::Mask)[0] = 1.0f;  // the base layer covers everything
+  }
   result.setAov(Aov::AmbientOcclusion, s.ambientOcclusion);
   result.setAov(Aov::Cavity, s.cavity);
   result.setAov(Aov::Decal, s.decal);
@@ -41,11 +46,11 @@ void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const ShadedSurface& 
   if (m.usesTextures) footprintsAt(hit.uv, hit.uv1, sd, set0, set1);
   if (m.variety.movesLookups())  // as shading moved them (scene/variety.h)
     varyFootprint(m.variety, varietySeed(m.variety, hit.shape, hit.instance), set0);
-  if (s.parallax.input != nullptr) {  // at a parallax-mapped surface's offset point
-    set0.u += s.parallax.uvOffsets[0].x;
-    set0.v += s.parallax.uvOffsets[0].y;
-    set1.u += s.parallax.uvOffsets[1].x;
-    set1.v += s.parallax.uvOffsets[1].y;
+  if (s.parallax && s.parallax->input != nullptr) {  // at a parallax-mapped surface's offset point
+    set0.u += s.parallax->uvOffsets[0].x;
+    set0.v += s.parallax->uvOffsets[0].y;
+    set1.u += s.parallax->uvOffsets[1].x;
+    set1.v += s.parallax->uvOffsets[1].y;
   }
   // The baked occlusion map, read only here: it does not darken the beauty.
   result.setAov(Aov::Occlusion, occlusionAt(scene_, m.occlusion, set0, set1));

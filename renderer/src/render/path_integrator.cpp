@@ -90,6 +90,19 @@ inline bool leaveVertex(PathState& path, const SurfaceHit& hit, const glm::vec3&
   return maxComponent(path.beta) > 0.0f;
 }
 
+// A path's state at its camera ray, set field by field: assigning a constructed PathState goes
+// through a stack temporary whose overlapping copies stall store-to-load forwarding.
+inline void startPath(PathState& path, const Ray& ray, const RayDifferential& rd) {
+  path.ray = ray;
+  path.rd = rd;
+  path.beta = glm::vec3(1.0f);
+  path.bsdfPdf = 0.0f;
+  path.specular = true;
+  path.followRay = rd.valid;
+  path.previous = ray.origin;
+  path.depth = 0;
+}
+
 }  // namespace
 
 PathIntegrator::PathIntegrator(const Scene& scene, const EmbreeScene& embree,
@@ -180,7 +193,7 @@ void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, Pa
   std::array<int, kPacketSize> live;         // indices of the paths still going, in order
   std::array<int, kPacketSize> vertexLanes;  // those of them at a vertex this round
   for (int i = 0; i < count; ++i) {
-    paths[i] = PathState(rays[i], rds[i]);
+    startPath(paths[i], rays[i], rds[i]);
     results[i] = PathResult{};
     live[i] = i;
   }
@@ -322,7 +335,10 @@ bool PathIntegrator::scatter(PathState& path, bool found, const SurfaceHit& hit,
   const Frame frame = Frame::fromNormal(shaded.normal);
   if (settings_.bumpShadowing) setSmoothNormal(shaded.bsdf, frame, shaded.smoothNormal);
   const glm::vec3 woLocal = frame.toLocal(wo);
-  if (path.depth == 0) recordFirstHit(hit, shaded, ray, haveDifferentials ? &sd : nullptr, result);
+  if (path.depth == 0) {
+    recordFirstHit(hit, FirstHitSurface::of(shaded), ray, haveDifferentials ? &sd : nullptr,
+                   result);
+  }
   // pbrt-v4 convention: max_depth bounces. Emission at vertex max_depth + 1 still counts (above),
   // so NEE at vertex max_depth and its MIS partner (the BSDF hit) are always paired.
   if (path.depth == settings_.maxDepth || material.kind == MaterialKind::Emissive) return false;
@@ -407,7 +423,7 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   if (hit.emitter >= 0) addEmission(path, hit, wo, nullptr, result);
   // Two-sided shading (never transmissive): the shading normal flipped towards the viewer.
   const bool front = glm::dot(hit.geometricNormal, wo) >= 0.0f;
-  const glm::vec3 smooth = front ? hit.shadingNormal : -hit.shadingNormal;
+  const glm::vec3 smooth = hit.shadingNormal * (front ? 1.0f : -1.0f);
   glm::vec3 normal = smooth;
   // Flat shading (the shading normal is the geometric one) never needs the bend.
   if (settings_.bendNormals && hit.shadingNormal != hit.geometricNormal) {
@@ -421,7 +437,10 @@ bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
   const mat::Bsdf& bsdf = *constantBsdfs_[hit.material];
   const glm::vec3 albedo = glm::clamp(bsdf.baseColor * hit.vertexColor, 0.0f, 1.0f);
   if (path.depth == 0) {
-    recordFirstHit(hit, shadeConstant(bsdf, hit.vertexColor, normal), path.ray, nullptr, result);
+    FirstHitSurface first;
+    first.albedo = albedo;  // mat::albedoOf of shadeConstant's BSDF
+    first.normal = normal;
+    recordFirstHit(hit, first, path.ray, nullptr, result);
   }
   if (path.depth == settings_.maxDepth) return false;
   const float cosWo = glm::dot(wo, normal);

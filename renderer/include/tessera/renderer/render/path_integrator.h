@@ -56,6 +56,28 @@ struct PathState {
       : ray(r), rd(d), followRay(d.valid), previous(r.origin) {}
 };
 
+// What a path's first hit reports in its AOVs (PathIntegrator::recordFirstHit): a view of the
+// vertex's ShadedSurface, or the few values a constant Lambert vertex has without assembling one.
+struct FirstHitSurface {
+  glm::vec3 albedo{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};  // final shading normal (world, viewer's side)
+  const float* masks = nullptr;        // mat::kMaxLayers values, or null: the base layer only
+  float ambientOcclusion = 1.0f;
+  float cavity = 0.0f;
+  float decal = 0.0f;
+  const ParallaxPoint* parallax = nullptr;  // a parallax-mapped surface's offset point, or null
+
+  static FirstHitSurface of(const ShadedSurface& s) {
+    return {mat::albedoOf(s.bsdf),
+            s.normal,
+            s.masks.data(),
+            s.ambientOcclusion,
+            s.cavity,
+            s.decal,
+            &s.parallax};
+  }
+};
+
 // Next-event estimation at one vertex: `contribution` counts if `ray` is unoccluded (or
 // without a test when shadows are off).
 struct ShadowQuery {
@@ -116,7 +138,7 @@ class PathIntegrator {
                             const SurfaceHit& hit, SurfaceDifferentials& sd) const;
   void directLight(const SurfaceHit& hit, const mat::Bsdf& bsdf, const Frame& frame,
                    const glm::vec3& woLocal, const LightSample& ls, ShadowQuery& shadow) const;
-  void recordFirstHit(const SurfaceHit& hit, const ShadedSurface& s, const Ray& ray,
+  void recordFirstHit(const SurfaceHit& hit, const FirstHitSurface& s, const Ray& ray,
                       const SurfaceDifferentials* sd, PathResult& result) const;
 
   const Scene& scene_;
