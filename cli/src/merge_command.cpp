@@ -147,7 +147,8 @@ std::vector<PixelSums> addParts(const std::vector<std::string>& names,
   requireMemory(
       multiplyBytes(static_cast<std::uint64_t>(w) * h, sizeof(PixelSums)),
       "merge: the sums of the " + std::to_string(w) + " x " + std::to_string(h) + " frame");
-  std::vector<PixelSums> total(static_cast<std::size_t>(w) * h);
+  std::vector<PixelSums> total;
+  resizeOnHugePages(total, static_cast<std::size_t>(w) * h);
   FilmSums part;
   for (std::size_t k = 0; k < names.size(); ++k) {
     const PartialInfo read = readPartialExr(names[k], part);

@@ -6,6 +6,7 @@
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 namespace tessera::tex {
@@ -19,6 +20,20 @@ constexpr std::size_t roundUp(std::size_t n, std::size_t to) {
 }
 
 }  // namespace
+
+void adviseHugePages(void* p, std::size_t bytes) noexcept {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  // madvise takes whole pages: the range shrinks to the pages it covers entirely.
+  static const auto kPage = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  const auto start = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t first = roundUp(start, kPage);
+  if (bytes < kHugePage || first >= start + bytes) return;
+  madvise(reinterpret_cast<void*>(first), (start + bytes - first) / kPage * kPage, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
 
 void* allocateTexelBlock(std::size_t bytes) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
@@ -35,7 +50,7 @@ void* allocateTexelBlock(std::size_t bytes) {
     const std::size_t tail = start + size + kHugePage - (aligned + size);
     if (tail > 0) munmap(reinterpret_cast<void*>(aligned + size), tail);
     void* block = reinterpret_cast<void*>(aligned);
-    madvise(block, size, MADV_HUGEPAGE);  // advice only: refusal leaves ordinary pages
+    adviseHugePages(block, size);
     return block;
   }
 #endif

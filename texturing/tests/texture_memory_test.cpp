@@ -12,6 +12,7 @@
 
 #include "png_test_bytes.h"
 #include "tessera/texturing/image_io.h"
+#include "tessera/texturing/texel_memory.h"
 #include "tessera/texturing/texture.h"
 #include "test_support.h"
 
@@ -132,6 +133,24 @@ TEST(TextureBudget, HugeHeaderFailsAtOnceWithoutAllocating) {
   const std::string wide = truncatedPng(70000, 4);
   EXPECT_THROW(loadTextureFromMemory(wide.data(), wide.size(), "wide.png", TextureDesc{}),
                TextureError);
+}
+
+// Huge-page advice is only advice: any range -- empty, smaller than a page, unaligned, tens of
+// megabytes, in a heap block or a texel block -- keeps its bytes and stays writable.
+TEST(HugePageAdvice, LeavesAnyRangeUsable) {
+  std::vector<std::uint8_t> heap(std::size_t(9) << 20, 7);
+  for (const std::size_t offset : {std::size_t(0), std::size_t(1), std::size_t(4095)}) {
+    for (const std::size_t bytes : {std::size_t(0), std::size_t(3), std::size_t(5) << 20}) {
+      adviseHugePages(heap.data() + offset, bytes);
+    }
+  }
+  adviseHugePages(nullptr, 0);
+  for (std::size_t i = 0; i < heap.size(); i += 4093) ASSERT_EQ(heap[i], 7) << i;
+  heap.back() = 9;
+  EXPECT_EQ(heap.back(), 9);
+  std::vector<float, TexelAllocator<float>> block(std::size_t(3) << 20);  // a mapped block
+  for (std::size_t i = 0; i < block.size(); i += 1021) block[i] = static_cast<float>(i);
+  for (std::size_t i = 0; i < block.size(); i += 1021) ASSERT_EQ(block[i], static_cast<float>(i));
 }
 
 }  // namespace

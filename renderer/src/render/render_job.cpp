@@ -336,7 +336,7 @@ Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& co
   if (control.sums) {
     sums = &control.sums->pixels;
     if (sums->empty()) {
-      sums->resize(film.beauty.size());
+      resizeOnHugePages(*sums, film.beauty.size());
     } else {
       if (sums->size() != film.beauty.size() || control.sums->held.end != range.first)
         throw InputError(scene.fileName + ": the sums to resume from do not fit this render");
@@ -348,7 +348,7 @@ Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& co
       }
     }
   } else if (plan.count > 1) {
-    localSums.resize(film.beauty.size());
+    resizeOnHugePages(localSums, film.beauty.size());
     sums = &localSums;
   }
   const bool needsDifferentials = std::any_of(scene.materials.begin(), scene.materials.end(),

@@ -21,6 +21,12 @@ namespace tessera::tex {
 
 inline constexpr std::size_t kLargeTexelBlock = std::size_t(4) << 20;
 
+// Offers the pages of [p, p + bytes) not yet written to the kernel's transparent huge pages
+// (Linux MADV_HUGEPAGE; elsewhere, or where the kernel declines, nothing changes): for large
+// buffers from any allocator, called before they are first written. Only the whole 2 MiB
+// ranges inside get huge pages. Advice only: never fails.
+void adviseHugePages(void* p, std::size_t bytes) noexcept;
+
 // A block of `bytes` bytes (aligned for any texel type), and its release (the same `bytes`).
 void* allocateTexelBlock(std::size_t bytes);
 void freeTexelBlock(void* block, std::size_t bytes) noexcept;

@@ -11,8 +11,20 @@
 
 #include "tessera/renderer/render/aov.h"
 #include "tessera/renderer/render/pixel_rect.h"
+#include "tessera/texturing/texel_memory.h"
 
 namespace tessera {
+
+// An empty vector resized to n value-initialised elements, its storage offered to huge pages
+// before the zeroing first writes it: a film's planes and a render's pixel sums are tens to
+// hundreds of megabytes, and in ordinary pages their first writes are a page fault every 4 KiB
+// (a large share of a short render's time in virtual machines).
+template <class T>
+void resizeOnHugePages(std::vector<T>& v, std::size_t n) {
+  v.reserve(n);
+  tex::adviseHugePages(v.data(), n * sizeof(T));
+  v.resize(n);
+}
 
 struct Film {
   int width = 0, height = 0;  // of the planes: dataWindow's size
@@ -30,11 +42,12 @@ struct Film {
   Film(const PixelRect& window, int frameW, int frameH)
       : width(window.width()),
         height(window.height()),
-        beauty(static_cast<std::size_t>(width) * height),
-        aovs(static_cast<std::size_t>(kAovFloats) * beauty.size(), 0.0f),
         dataWindow(window),
         frameWidth(frameW),
-        frameHeight(frameH) {}
+        frameHeight(frameH) {
+    resizeOnHugePages(beauty, static_cast<std::size_t>(width) * height);
+    resizeOnHugePages(aovs, static_cast<std::size_t>(kAovFloats) * beauty.size());
+  }
   // Whether the film holds less than the whole frame.
   bool cropped() const { return dataWindow != PixelRect::frame(frameWidth, frameHeight); }
   // Index into the planes of pixel (x, y) of the film (not of the frame).
