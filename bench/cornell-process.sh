@@ -10,7 +10,9 @@
 # Usage: bench/cornell-process.sh [REPEATS]   (default 3)
 #   e.g. CONFIGS="256 16 1;256 16 2" bench/cornell-process.sh 5; TESSERA=path/to/tessera;
 #   TESSERA_ARGS="--sampler independent" (extra render options; the tutorial's estimator draws
-#   independent random numbers, Tessera's default sampler does not)
+#   independent random numbers, Tessera's default sampler does not);
+#   OUTPUT=beauty (Tessera writes only the beauty, as the tutorial writes only its RGB image:
+#   the scene's copy with output.aovs = ["beauty"]; default: the scene's four layers)
 set -euo pipefail
 source "$(dirname "$0")/cornell-setup.sh" "$@"
 [ -x /usr/bin/time ] || { echo "/usr/bin/time missing: apt-get install time" >&2; exit 2; }
@@ -29,8 +31,19 @@ timed() {  # $1 = result file, $2 = threads, then the command; appends "wall cpu
   awk '{printf "%s %.3f\n", $1, $2 + $3}' "$OUT/time" >>"$f"
 }
 
+SCENE=scenes/cornell-box.json
+if [ "${OUTPUT:-}" = beauty ]; then
+  SCENE=$OUT/cornell-box-beauty.json
+  python3 - scenes/cornell-box.json "$SCENE" <<'PY'
+import json, sys
+scene = json.load(open(sys.argv[1]))
+scene["output"]["aovs"] = ["beauty"]
+json.dump(scene, open(sys.argv[2], "w"), indent=1)
+PY
+fi
+
 run_tessera() {  # $1 = size, $2 = spp, $3 = threads, $4 = tag
-  timed "$OUT/$4.tessera" "$3" "$TESSERA" render scenes/cornell-box.json -o "$OUT/t.exr" \
+  timed "$OUT/$4.tessera" "$3" "$TESSERA" render "$SCENE" -o "$OUT/t.exr" \
     --resolution "$1x$1" --spp "$2" --max-depth 8 --threads "$3" --quiet \
     --stats-json "$OUT/s.json" ${TESSERA_ARGS:-}
   python3 -c "import json; print(json.load(open('$OUT/s.json'))['seconds'])" >>"$OUT/$4.render"
@@ -58,11 +71,12 @@ for r in $(seq "$REPEATS"); do
 done
 
 python3 - "$OUT" "$REPEATS" "${CONFIGS[@]}" <<'PY'
-import statistics, sys
+import os, statistics, sys
 out, reps, configs = sys.argv[1], sys.argv[2], sys.argv[3:]
 def rows(path):
     return [list(map(float, line.split())) for line in open(path)]
-print(f"cornell box, whole process (start-up to written image), max depth 8, median of {reps} runs")
+print(f"cornell box, whole process (start-up to written image), max depth 8, median of {reps} runs"
+      f", Tessera writing {'the beauty only' if os.environ.get('OUTPUT') == 'beauty' else 'the scene layers'}")
 print(f"  {'size x spp, threads':22} {'tessera wall':>12} {'tutorial':>9} {'ratio':>6}"
       f" {'tessera cpu':>12} {'tutorial':>9} {'ratio':>6} {'tessera render':>15}")
 for c in configs:
