@@ -137,50 +137,59 @@ std::shared_ptr<const Texture> fromPng(detail::PngLevel png, const TextureDesc& 
   return detail::buildTexture(std::move(levels), png.type, png.channels, desc, name);
 }
 
-}  // namespace
-
-std::shared_ptr<const Texture> loadTexture(const std::string& path, const TextureDesc& desc) {
+// A file: the header checks, then the PNG reader (when `pngReader`; it leaves other formats and
+// translucent PNGs alone) or else the OpenImageIO module.
+std::shared_ptr<const Texture> loadFile(const std::string& path, const TextureDesc& desc,
+                                        bool pngReader) {
   detail::checkPngFileChunks(path);
-  if (std::optional<detail::PngLevel> png = detail::readPngFile(path, desc))
-    return fromPng(std::move(*png), desc, path);
+  if (pngReader) {
+    if (std::optional<detail::PngLevel> png = detail::readPngFile(path, desc))
+      return fromPng(std::move(*png), desc, path);
+  }
   detail::checkExrFileHeader(path);
   detail::checkGifFileHeader(path, desc);
   return readFileWithImageIo(path, desc);
 }
 
-std::shared_ptr<const Texture> loadTextureFromMemory(const void* bytes, std::size_t size,
-                                                     std::string_view nameForMessages,
-                                                     const TextureDesc& desc) {
-  const std::string name(nameForMessages);
+// The same for encoded bytes in memory.
+std::shared_ptr<const Texture> loadMemory(const void* bytes, std::size_t size,
+                                          const std::string& name, const TextureDesc& desc,
+                                          bool pngReader) {
   if (bytes == nullptr || size == 0) throw TextureError(name + ": image has no bytes");
   const auto* b = static_cast<const unsigned char*>(bytes);
   detail::checkPngChunks(b, size, name);
-  if (std::optional<detail::PngLevel> png = detail::readPngMemory(b, size, desc, name))
-    return fromPng(std::move(*png), desc, name);
+  if (pngReader) {
+    if (std::optional<detail::PngLevel> png = detail::readPngMemory(b, size, desc, name))
+      return fromPng(std::move(*png), desc, name);
+  }
   detail::checkExrHeader(b, size, name);
   detail::checkGifHeader(b, size, name, desc);
   return readMemoryWithImageIo(b, size, name, desc);
+}
+
+}  // namespace
+
+std::shared_ptr<const Texture> loadTexture(const std::string& path, const TextureDesc& desc) {
+  return loadFile(path, desc, /*pngReader=*/true);
+}
+
+std::shared_ptr<const Texture> loadTextureFromMemory(const void* bytes, std::size_t size,
+                                                     std::string_view nameForMessages,
+                                                     const TextureDesc& desc) {
+  return loadMemory(bytes, size, std::string(nameForMessages), desc, /*pngReader=*/true);
 }
 
 namespace detail {
 
 std::shared_ptr<const Texture> loadTextureWithImageIo(const std::string& path,
                                                       const TextureDesc& desc) {
-  checkPngFileChunks(path);
-  checkExrFileHeader(path);
-  checkGifFileHeader(path, desc);
-  return readFileWithImageIo(path, desc);
+  return loadFile(path, desc, /*pngReader=*/false);
 }
 
 std::shared_ptr<const Texture> loadTextureFromMemoryWithImageIo(const void* bytes, std::size_t size,
                                                                 const std::string& name,
                                                                 const TextureDesc& desc) {
-  if (bytes == nullptr || size == 0) throw TextureError(name + ": image has no bytes");
-  const auto* b = static_cast<const unsigned char*>(bytes);
-  checkPngChunks(b, size, name);
-  checkExrHeader(b, size, name);
-  checkGifHeader(b, size, name, desc);
-  return readMemoryWithImageIo(b, size, name, desc);
+  return loadMemory(bytes, size, name, desc, /*pngReader=*/false);
 }
 
 }  // namespace detail

@@ -13,7 +13,8 @@
 namespace tessera::tex::detail {
 namespace {
 
-constexpr std::array<unsigned char, 8> kSignature = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+constexpr std::array<unsigned char, kPngSignatureBytes> kSignature = {0x89, 'P',  'N',  'G',
+                                                                      '\r', '\n', 0x1a, '\n'};
 constexpr std::uint64_t kChunkOverhead = 12;  // length, type, CRC
 
 // Reads the 8-byte header at `offset` into `header`; false past the end of the data.
@@ -38,9 +39,12 @@ void walkChunks(std::uint64_t size, const HeaderReader& readHeader, const std::s
 
 }  // namespace
 
+bool hasPngSignature(const unsigned char* bytes, std::size_t size) {
+  return size >= kSignature.size() && std::memcmp(bytes, kSignature.data(), kSignature.size()) == 0;
+}
+
 void checkPngChunks(const unsigned char* bytes, std::size_t size, const std::string& name) {
-  if (size < kSignature.size() || std::memcmp(bytes, kSignature.data(), kSignature.size()) != 0)
-    return;
+  if (!hasPngSignature(bytes, size)) return;
   walkChunks(
       size,
       [&](std::uint64_t offset, unsigned char* header) {
@@ -57,10 +61,10 @@ void checkPngFileChunks(const std::string& path) {
   const auto end = in.tellg();
   if (end < 0) return;
   const auto size = static_cast<std::uint64_t>(end);
-  std::array<unsigned char, 8> signature{};
+  std::array<unsigned char, kPngSignatureBytes> signature{};
   in.seekg(0);
   if (!in.read(reinterpret_cast<char*>(signature.data()), signature.size()) ||
-      signature != kSignature)
+      !hasPngSignature(signature.data(), signature.size()))
     return;
   walkChunks(
       size,

@@ -9,6 +9,11 @@
 
 namespace tessera::tex::detail {
 
+// The 8-byte PNG signature every PNG starts with.
+inline constexpr std::size_t kPngSignatureBytes = 8;
+// True when the bytes start with the PNG signature.
+bool hasPngSignature(const unsigned char* bytes, std::size_t size);
+
 // Throws TextureError naming `name`, the chunk and its offset when the bytes start with the PNG
 // signature and a chunk claims more bytes than the data has left; anything else passes.
 void checkPngChunks(const unsigned char* bytes, std::size_t size, const std::string& name);

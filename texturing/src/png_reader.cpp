@@ -14,12 +14,11 @@
 #include <new>
 #include <vector>
 
+#include "png_chunks.h"
 #include "texture_impl.h"
 
 namespace tessera::tex::detail {
 namespace {
-
-constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
 
 // Where libpng's reads come from: an open file, or bytes in memory (read from `offset`).
 struct Source {
@@ -120,7 +119,7 @@ std::optional<PngLevel> decode(Source& source, const TextureDesc& desc, const st
   d.info = png_create_info_struct(d.png);
   if (d.info == nullptr) throw std::bad_alloc();
   png_set_read_fn(d.png, &source, readBytes);
-  png_set_sig_bytes(d.png, sizeof kSignature);  // the caller has checked (and skipped) them
+  png_set_sig_bytes(d.png, kPngSignatureBytes);  // the caller has checked (and skipped) them
 
   Header h;
   if (!readHeader(d, h)) fail(name, d);
@@ -158,15 +157,11 @@ std::optional<PngLevel> decode(Source& source, const TextureDesc& desc, const st
 
 }  // namespace
 
-bool hasPngSignature(const unsigned char* bytes, std::size_t size) {
-  return size >= sizeof kSignature && std::memcmp(bytes, kSignature, sizeof kSignature) == 0;
-}
-
 std::optional<PngLevel> readPngFile(const std::string& path, const TextureDesc& desc) {
   const std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
                                                              &std::fclose);
   if (!file) return std::nullopt;
-  unsigned char signature[sizeof kSignature];
+  unsigned char signature[kPngSignatureBytes];
   if (std::fread(signature, 1, sizeof signature, file.get()) != sizeof signature ||
       !hasPngSignature(signature, sizeof signature))
     return std::nullopt;
@@ -181,7 +176,7 @@ std::optional<PngLevel> readPngMemory(const unsigned char* bytes, std::size_t si
   Source source;
   source.bytes = bytes;
   source.size = size;
-  source.offset = sizeof kSignature;
+  source.offset = kPngSignatureBytes;
   return decode(source, desc, name);
 }
 

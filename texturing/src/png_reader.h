@@ -32,9 +32,6 @@ struct PngLevel {
   int channels = 0;
 };
 
-// True when the bytes start with the 8-byte PNG signature.
-bool hasPngSignature(const unsigned char* bytes, std::size_t size);
-
 // The decoded file, or nothing when it is not a PNG, cannot be opened, or has non-opaque alpha.
 std::optional<PngLevel> readPngFile(const std::string& path, const TextureDesc& desc);
 // The same for encoded bytes in memory; `name` names them in messages.
