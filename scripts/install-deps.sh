@@ -27,6 +27,9 @@ PACKAGES=(
   # The farm workflow (scripts/slurm/tessera-farm.sh) and its test (tests/slurm, label slurm),
   # which brings up a single-node Slurm on this machine.
   slurm-wlm munge
+  # QEMU's user-mode emulator: tests/isa_clones.sh renders on an emulated CPU with AVX2 and one
+  # without, so that both builds of the hot render loop (core/isa.h) are checked on any machine.
+  qemu-user
 )
 
 missing=()

@@ -46,6 +46,12 @@ tessera_add_test(filtering_compare_test LABELS filtering SOURCES compare_filters
 add_test(NAME golden_images
   COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/image-hashes.sh check $<TARGET_FILE:tessera>)
 set_tests_properties(golden_images PROPERTIES LABELS golden SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The hot render loop built for AVX2 and for the baseline ISA (core/isa.h): the same images, bit
+# for bit, rendered on two emulated CPUs (QEMU user mode; skipped without qemu-x86_64).
+add_test(NAME isa_clones
+  COMMAND bash ${CMAKE_SOURCE_DIR}/tests/isa_clones.sh $<TARGET_FILE:tessera>)
+set_tests_properties(isa_clones PROPERTIES LABELS "determinism;isa" SKIP_RETURN_CODE 77
+  TIMEOUT 300)
 tessera_add_test(gltf_alpha_render_test LABELS gltf SOURCES gltf_alpha_render_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO)
 tessera_add_test(gltf_normal_map_render_test LABELS gltf SOURCES gltf_normal_map_render_test.cpp

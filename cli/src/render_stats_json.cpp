@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <variant>
 
+#include "tessera/core/isa.h"
 #include "tessera/renderer/io/atomic_output.h"
 #include "tessera/renderer/render/sampler_kind.h"
 
@@ -72,6 +73,7 @@ void writeRenderStats(const std::string& path, const RenderStats& s, uint64_t me
                       {"interrupted", s.interrupted},
                       {"threads", s.threads},
                       {"sampler", samplerKindName(scene.render.sampler)},
+                      {"isa", isaClonesName()},
                       {"invalid_samples", s.invalidSamples},
                       {"triangles", s.triangles},
                       {"unique_triangles", s.uniqueTriangles},

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tessera/core/isa.h"
 #include "tessera/core/sampling.h"
 
 namespace tessera {
@@ -25,7 +26,7 @@ Camera::Camera(const CameraDesc& d)
   focusDistance_ = d.focusDistance > 0.0f ? d.focusDistance : glm::length(d.lookAt - d.position);
 }
 
-Ray Camera::generateRay(const glm::vec2& raster, const glm::vec2& lens) const {
+TESSERA_ISA_CLONES Ray Camera::generateRay(const glm::vec2& raster, const glm::vec2& lens) const {
   // Raster -> screen: x in [-1, 1] left to right, y in [-1, 1] bottom to top.
   const float sx = 2.0f * raster.x / width_ - 1.0f;
   const float sy = 1.0f - 2.0f * raster.y / height_;

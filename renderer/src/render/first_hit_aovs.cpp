@@ -3,6 +3,7 @@
 // level-of-detail AOVs of the material's first texture.
 #include <glm/glm.hpp>
 
+#include "tessera/core/isa.h"
 #include "tessera/renderer/render/mapped_lookup.h"
 #include "tessera/renderer/render/path_integrator.h"
 
@@ -26,8 +27,10 @@ tex::Footprint firstHitFootprint(const Scene& scene, const SurfaceHit& hit, cons
 }
 }  // namespace
 
-void PathIntegrator::recordFirstHit(const SurfaceHit& hit, const FirstHitSurface& s, const Ray& ray,
-                                    const SurfaceDifferentials* sd, PathResult& result) const {
+TESSERA_ISA_CLONES void PathIntegrator::recordFirstHit(const SurfaceHit& hit,
+                                                       const FirstHitSurface& s, const Ray& ray,
+                                                       const SurfaceDifferentials* sd,
+                                                       PathResult& result) const {
   result.setAov(Aov::Albedo, s.albedo);
   result.setAov(Aov::Normal, s.normal);
   result.setAov(Aov::Depth, glm::dot(hit.position - ray.origin, camera_.forward()));

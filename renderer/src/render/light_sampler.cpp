@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "tessera/core/isa.h"
 #include "tessera/renderer/scene/kind_table.h"
 
 namespace tessera {
@@ -78,8 +79,8 @@ bool LightSampler::sample(const glm::vec3& p, PathSampler& sampler, LightSample&
 }
 
 // Step 2: a point (direction) on the chosen light, its radiance and solid-angle pdf.
-bool LightSampler::sampleChosen(int index, float pmf, const glm::vec3& p, const glm::vec2& u,
-                                LightSample& out) const {
+TESSERA_ISA_CLONES bool LightSampler::sampleChosen(int index, float pmf, const glm::vec3& p,
+                                                   const glm::vec2& u, LightSample& out) const {
   if (index < 0 || pmf <= 0.0f) return false;
   const LightRecord& l = lights_[index];
   if (!lights::sampleLight(l, environment_.get(), p, u, out)) return false;

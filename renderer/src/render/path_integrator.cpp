@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tessera/core/isa.h"
 #include "tessera/materials/microfacet.h"
 #include "tessera/materials/normal_mapping.h"
 
@@ -187,8 +188,9 @@ PathResult PathIntegrator::trace(Ray ray, RayDifferential rd, PathSampler& sampl
   return result;
 }
 
-void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds, PathSampler* samplers,
-                                 int count, PathResult* results) const {
+TESSERA_ISA_CLONES void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds,
+                                                    PathSampler* samplers, int count,
+                                                    PathResult* results) const {
   std::array<PathState, kPacketSize> paths;
   std::array<int, kPacketSize> live;         // indices of the paths still going, in order
   std::array<int, kPacketSize> vertexLanes;  // those of them at a vertex this round
@@ -416,9 +418,10 @@ void PathIntegrator::addSpotDiskEmission(const PathState& path, float tMax,
 // general path spends on a BSDF it has to assemble and dispatch on. A Lambert lobe depends only
 // on the z components of the local directions (their cosines with the shading normal), so only
 // those are formed, and the shading frame only to turn the sampled direction into world space.
-bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
-                                    const LightSample* light, PathSampler& sampler,
-                                    PathResult& result, ShadowQuery& shadow) const {
+TESSERA_ISA_CLONES bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
+                                                       const LightSample* light,
+                                                       PathSampler& sampler, PathResult& result,
+                                                       ShadowQuery& shadow) const {
   const glm::vec3 wo = -path.ray.direction;
   if (hit.emitter >= 0) addEmission(path, hit, wo, nullptr, result);
   // Two-sided shading (never transmissive): the shading normal flipped towards the viewer.

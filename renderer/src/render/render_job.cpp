@@ -14,6 +14,7 @@
 #include <mutex>
 
 #include "tessera/core/error.h"
+#include "tessera/core/isa.h"
 #include "tessera/core/memory_budget.h"
 #include "tessera/renderer/render/camera.h"
 #include "tessera/renderer/render/denormals.h"
@@ -105,7 +106,8 @@ struct TileRenderer {
   // Adds samples [first, end) of frame pixel (x, y) to its sums, in packets of coherent camera
   // rays on the 16-sample grid. The random numbers are keyed by the pixel's index in the whole
   // frame, so a pixel of a region render is the same pixel of a render of the whole frame.
-  void addSamples(int x, int y, int first, int end, PixelSums& pixel, SampleCounts& counts) const {
+  TESSERA_ISA_CLONES void addSamples(int x, int y, int first, int end, PixelSums& pixel,
+                                     SampleCounts& counts) const {
     const uint64_t pixelIndex = static_cast<uint64_t>(y) * film.frameWidth + x;
     constexpr int kPacket = PathIntegrator::kPacketSize;
     std::array<Ray, kPacket> cameraRays;

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "tessera/core/isa.h"
+
 namespace tessera {
 
 namespace {
@@ -14,12 +16,10 @@ constexpr int kChunk = 16;  // paths per kernel call (the renderer's packet size
 // The points of one dimension for `count` paths: the pixel's sample indices shuffled by the
 // dimension's permutation (render/sobol.h, permuteIndex) and the shuffled index's Sobol
 // coordinates Owen-scrambled, x for every path and y when `pair`. The loops across paths are
-// branch-free so that the compiler vectorises them; GCC builds this function twice, for AVX2
-// and for the baseline instruction set, and the CPU's support picks one at load time.
-[[gnu::target_clones("avx2", "default")]] void dimensionPoints(const uint32_t* index, int count,
-                                                               uint32_t n, uint32_t permuteSeed,
-                                                               uint32_t seedX, uint32_t seedY,
-                                                               bool pair, float* x, float* y) {
+// branch-free so that the compiler vectorises them, for AVX2 where the CPU has it (core/isa.h).
+TESSERA_ISA_CLONES void dimensionPoints(const uint32_t* index, int count, uint32_t n,
+                                        uint32_t permuteSeed, uint32_t seedX, uint32_t seedY,
+                                        bool pair, float* x, float* y) {
   uint32_t shuffled[kChunk];
   if (n <= 1) {
     std::fill(shuffled, shuffled + count, 0u);
