@@ -47,9 +47,10 @@ Film renderGrazingPlane(int threads, const char* filter,
   return renderScene(scene, stats);
 }
 
-template <typename T>
-bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+template <typename Planes>
+bool sameBits(const Planes& a, const Planes& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), a.size() * sizeof(typename Planes::value_type)) == 0;
 }
 
 // Every test runs with each sampler kind (render/sampler_kind.h).

@@ -1,5 +1,9 @@
 // tessera: command-line entry point. Exit codes: 0 ok, 2 bad input or usage, 1 internal error,
 // 130 / 143 a render interrupted by SIGINT / SIGTERM (docs/robustness.md).
+#if defined(__linux__)
+#include <malloc.h>
+#endif
+
 #include <cstdint>
 #include <cstdio>
 #include <exception>
@@ -21,6 +25,21 @@
 #include "texture_compare.h"
 
 namespace {
+
+// glibc's allocator serves blocks above its mmap threshold (128 KiB at first) with mappings of
+// their own and returns freed memory at the heap's top beyond its trim threshold to the kernel.
+// The program allocates and frees such blocks over and over (zlib's 260 KiB of compressor
+// state for each block of an EXR), each time paying a page fault per 4 KiB on first touch:
+// 500 of a 256^2 render's 1,300 page faults. Blocks up to 4 MiB come from the heap instead
+// and up to 64 MiB of free heap is kept for reuse. The large buffers (film, sums, texels) are
+// mapped on their own either way (texturing/texel_memory.h). Values chosen for the program
+// only: the libraries leave the embedding application's allocator alone.
+void tuneAllocator() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 4 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+#endif
+}
 
 void printUsage(std::FILE* out) {
   std::fprintf(
@@ -91,6 +110,7 @@ int dispatch(const std::vector<std::string>& args, int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  tuneAllocator();
   const std::vector<std::string> args(argv + 1, argv + argc);
   try {
     return dispatch(args, argc, argv);

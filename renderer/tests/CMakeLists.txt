@@ -13,6 +13,7 @@ tessera_add_test(differentials_test LABELS filtering unit SOURCES differentials_
   LIBS tessera_test_support)
 tessera_add_test(materials_render_test LABELS furnace unit SOURCES materials_render_test.cpp
   LIBS tessera_test_support)
+tessera_add_test(film_test LABELS unit SOURCES film_test.cpp LIBS tessera::renderer)
 tessera_add_test(image_metrics_test LABELS filtering unit SOURCES image_metrics_test.cpp
   LIBS tessera_test_support)
 # These two drive Embree directly, beside the renderer's Embree scene.

@@ -35,9 +35,9 @@ void adviseHugePages(void* p, std::size_t bytes) noexcept {
 #endif
 }
 
-void* allocateTexelBlock(std::size_t bytes) {
+void* allocatePageBlock(std::size_t bytes, [[maybe_unused]] std::size_t hugeFrom) {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (bytes >= kLargeTexelBlock) {
+  if (bytes >= hugeFrom && bytes > 0) {
     // Map one huge page more than needed, then unmap the ends, so that the block starts on a
     // huge-page boundary (the kernel backs only aligned 2 MiB ranges with huge pages).
     const std::size_t size = roundUp(bytes, kHugePage);
@@ -57,10 +57,10 @@ void* allocateTexelBlock(std::size_t bytes) {
   return ::operator new(bytes);
 }
 
-void freeTexelBlock(void* block, std::size_t bytes) noexcept {
+void freePageBlock(void* block, std::size_t bytes, [[maybe_unused]] std::size_t hugeFrom) noexcept {
   if (!block) return;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (bytes >= kLargeTexelBlock) {
+  if (bytes >= hugeFrom && bytes > 0) {
     munmap(block, roundUp(bytes, kHugePage));
     return;
   }

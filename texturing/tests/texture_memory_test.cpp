@@ -4,6 +4,7 @@
 
 #include <array>
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <fstream>
 #include <limits>
@@ -151,6 +152,34 @@ TEST(HugePageAdvice, LeavesAnyRangeUsable) {
   std::vector<float, TexelAllocator<float>> block(std::size_t(3) << 20);  // a mapped block
   for (std::size_t i = 0; i < block.size(); i += 1021) block[i] = static_cast<float>(i);
   for (std::size_t i = 0; i < block.size(); i += 1021) ASSERT_EQ(block[i], static_cast<float>(i));
+}
+
+// Blocks below the threshold come from operator new, those at or above it are mapped on their
+// own, start on a 2 MiB boundary (Linux) and are whole: every byte writable, freed with the same
+// size and threshold.
+TEST(PageBlocks, AlignedFromTheThresholdAndWhole) {
+  constexpr std::size_t kHuge = std::size_t(2) << 20;
+  for (const std::size_t hugeFrom :
+       {std::size_t(1), std::size_t(512) << 10, std::size_t(4) << 20}) {
+    for (const std::size_t bytes : {std::size_t(1), std::size_t(100), (std::size_t(512) << 10) - 1,
+                                    std::size_t(512) << 10, kHuge + 3, std::size_t(5) << 20}) {
+      auto* block = static_cast<std::uint8_t*>(allocatePageBlock(bytes, hugeFrom));
+      ASSERT_NE(block, nullptr);
+      EXPECT_EQ(reinterpret_cast<std::uintptr_t>(block) % alignof(std::max_align_t), 0u);
+#if defined(__linux__)
+      if (bytes >= hugeFrom) {
+        EXPECT_EQ(reinterpret_cast<std::uintptr_t>(block) % kHuge, 0u) << bytes << " " << hugeFrom;
+      }
+#endif
+      for (std::size_t i = 0; i < bytes; i += 4093) block[i] = static_cast<std::uint8_t>(i);
+      block[bytes - 1] = 0xA5;
+      for (std::size_t i = 0; i + 1 < bytes; i += 4093)
+        ASSERT_EQ(block[i], static_cast<std::uint8_t>(i)) << i;
+      EXPECT_EQ(block[bytes - 1], 0xA5);
+      freePageBlock(block, bytes, hugeFrom);
+    }
+  }
+  freePageBlock(nullptr, 0, 1);
 }
 
 }  // namespace

@@ -36,7 +36,7 @@ std::vector<double> dctBasis(int n) {
 
 }  // namespace
 
-double rmse(const std::vector<glm::vec3>& image, const std::vector<glm::vec3>& reference) {
+double rmse(std::span<const glm::vec3> image, std::span<const glm::vec3> reference) {
   checkSameSize(image.size(), reference.size());
   double sum = 0.0;
   for (std::size_t i = 0; i < image.size(); ++i) {

@@ -27,9 +27,19 @@ inline constexpr std::size_t kLargeTexelBlock = std::size_t(4) << 20;
 // ranges inside get huge pages. Advice only: never fails.
 void adviseHugePages(void* p, std::size_t bytes) noexcept;
 
-// A block of `bytes` bytes (aligned for any texel type), and its release (the same `bytes`).
-void* allocateTexelBlock(std::size_t bytes);
-void freeTexelBlock(void* block, std::size_t bytes) noexcept;
+// A block of `bytes` bytes (aligned for any texel type), and its release (the same `bytes` and
+// `hugeFrom`): blocks of `hugeFrom` bytes and more are mapped on their own, aligned to 2 MiB and
+// rounded up to whole huge pages, and offered to them; smaller ones come from operator new.
+void* allocatePageBlock(std::size_t bytes, std::size_t hugeFrom);
+void freePageBlock(void* block, std::size_t bytes, std::size_t hugeFrom) noexcept;
+
+// The texel storage's blocks: huge pages from kLargeTexelBlock bytes.
+inline void* allocateTexelBlock(std::size_t bytes) {
+  return allocatePageBlock(bytes, kLargeTexelBlock);
+}
+inline void freeTexelBlock(void* block, std::size_t bytes) noexcept {
+  freePageBlock(block, bytes, kLargeTexelBlock);
+}
 
 template <class T>
 struct TexelAllocator {

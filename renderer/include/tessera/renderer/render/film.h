@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include <cstddef>
+#include <new>
 #include <span>
 #include <vector>
 
@@ -16,9 +18,9 @@
 namespace tessera {
 
 // An empty vector resized to n value-initialised elements, its storage offered to huge pages
-// before the zeroing first writes it: a film's planes and a render's pixel sums are tens to
-// hundreds of megabytes, and in ordinary pages their first writes are a page fault every 4 KiB
-// (a large share of a short render's time in virtual machines).
+// before the zeroing first writes it: a render's pixel sums are tens to hundreds of megabytes,
+// and in ordinary pages their first writes are a page fault every 4 KiB (a large share of a
+// short render's time in virtual machines).
 template <class T>
 void resizeOnHugePages(std::vector<T>& v, std::size_t n) {
   v.reserve(n);
@@ -26,10 +28,35 @@ void resizeOnHugePages(std::vector<T>& v, std::size_t n) {
   v.resize(n);
 }
 
+// The allocator of the film's planes: from kFilmHugeFrom bytes a block of its own, aligned to
+// 2 MiB and on huge pages (tex::allocatePageBlock), so that zeroing even a small film's planes
+// takes a few page faults, not one per 4 KiB (about a thousand for a 256^2 film). Elements are
+// value-initialised as by std::allocator.
+inline constexpr std::size_t kFilmHugeFrom = std::size_t(512) << 10;
+
+template <class T>
+struct FilmAllocator {
+  using value_type = T;
+  FilmAllocator() = default;
+  template <class U>
+  FilmAllocator(const FilmAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+    return static_cast<T*>(tex::allocatePageBlock(n * sizeof(T), kFilmHugeFrom));
+  }
+  void deallocate(T* p, std::size_t n) noexcept {
+    tex::freePageBlock(p, n * sizeof(T), kFilmHugeFrom);
+  }
+  friend bool operator==(const FilmAllocator&, const FilmAllocator&) { return true; }
+};
+
+template <class T>
+using FilmPlanes = std::vector<T, FilmAllocator<T>>;
+
 struct Film {
   int width = 0, height = 0;  // of the planes: dataWindow's size
-  std::vector<glm::vec3> beauty;
-  std::vector<float> aovs;  // kAovFloats planes in table order (AovInfo::offset + channel)
+  FilmPlanes<glm::vec3> beauty;
+  FilmPlanes<float> aovs;  // kAovFloats planes in table order (AovInfo::offset + channel)
   // The pixels held, in frame coordinates, and the frame's size (an EXR's data window and
   // display window).
   PixelRect dataWindow;
@@ -45,8 +72,8 @@ struct Film {
         dataWindow(window),
         frameWidth(frameW),
         frameHeight(frameH) {
-    resizeOnHugePages(beauty, static_cast<std::size_t>(width) * height);
-    resizeOnHugePages(aovs, static_cast<std::size_t>(kAovFloats) * beauty.size());
+    beauty.resize(static_cast<std::size_t>(width) * height);
+    aovs.resize(static_cast<std::size_t>(kAovFloats) * beauty.size());
   }
   // Whether the film holds less than the whole frame.
   bool cropped() const { return dataWindow != PixelRect::frame(frameWidth, frameHeight); }

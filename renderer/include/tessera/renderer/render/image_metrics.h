@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 #include "tessera/renderer/render/film.h"
@@ -25,7 +26,7 @@ struct Plane {
 
 // Root-mean-square difference over every pixel and the three RGB channels (linear radiance).
 // Throws std::invalid_argument if the sizes differ or the images are empty.
-double rmse(const std::vector<glm::vec3>& image, const std::vector<glm::vec3>& reference);
+double rmse(std::span<const glm::vec3> image, std::span<const glm::vec3> reference);
 double rmse(const Film& image, const Film& reference);  // of the beauty
 
 // One colour channel (0 = R, 1 = G, 2 = B) of `image - reference`, signed.
