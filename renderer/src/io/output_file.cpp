@@ -24,6 +24,16 @@ OutputFile::~OutputFile() {
 
 void OutputFile::write(const void* data, std::size_t size) {
   const char* p = static_cast<const char*>(data);
+  if (buffer_.size() + size > kBufferBytes) flushBuffer();
+  if (size >= kBufferBytes) {
+    writeAll(p, size);
+  } else {
+    buffer_.insert(buffer_.end(), p, p + size);
+  }
+  position_ += size;
+}
+
+void OutputFile::writeAll(const char* p, std::size_t size) {
   while (size > 0) {
     const ssize_t n = ::write(fd_, p, size);
     if (n < 0) {
@@ -33,16 +43,26 @@ void OutputFile::write(const void* data, std::size_t size) {
     if (n == 0) fail(EIO);  // a regular file never accepts nothing; do not spin
     p += n;
     size -= static_cast<std::size_t>(n);
-    position_ += static_cast<std::uint64_t>(n);
   }
 }
 
+void OutputFile::flushBuffer() {
+  if (buffer_.empty()) return;
+  std::vector<char> pending;
+  pending.swap(buffer_);  // emptied first: after a failure nothing is written again
+  writeAll(pending.data(), pending.size());
+  pending.clear();
+  buffer_.swap(pending);  // keeps the capacity for the next writes
+}
+
 void OutputFile::seek(std::uint64_t offset) {
+  flushBuffer();
   if (::lseek(fd_, static_cast<off_t>(offset), SEEK_SET) < 0) fail(errno);
   position_ = offset;
 }
 
 void OutputFile::close() {
+  flushBuffer();
   const int fd = std::exchange(fd_, -1);
   if (::fsync(fd) != 0 && errno != EINVAL) {  // EINVAL: a file that cannot sync (a pipe)
     const int error = errno;
