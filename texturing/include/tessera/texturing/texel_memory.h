@@ -41,17 +41,37 @@ inline void freeTexelBlock(void* block, std::size_t bytes) noexcept {
   freePageBlock(block, bytes, kLargeTexelBlock);
 }
 
-template <class T>
-struct TexelAllocator {
+// std::allocator's interface over allocatePageBlock: blocks of HugeFrom bytes and more on huge
+// pages of their own. Elements are value-initialised, as by std::allocator.
+template <class T, std::size_t HugeFrom>
+struct PageBlockAllocator {
   using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = PageBlockAllocator<U, HugeFrom>;
+  };
+  PageBlockAllocator() = default;
+  template <class U>
+  PageBlockAllocator(const PageBlockAllocator<U, HugeFrom>&) noexcept {}
+  T* allocate(std::size_t n) {
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
+    return static_cast<T*>(allocatePageBlock(n * sizeof(T), HugeFrom));
+  }
+  void deallocate(T* p, std::size_t n) noexcept { freePageBlock(p, n * sizeof(T), HugeFrom); }
+  friend bool operator==(const PageBlockAllocator&, const PageBlockAllocator&) { return true; }
+};
+
+// The texel storage's allocator: huge pages from kLargeTexelBlock bytes, and elements
+// default-initialised (see the top of this file).
+template <class T>
+struct TexelAllocator : PageBlockAllocator<T, kLargeTexelBlock> {
+  template <class U>
+  struct rebind {
+    using other = TexelAllocator<U>;
+  };
   TexelAllocator() = default;
   template <class U>
   TexelAllocator(const TexelAllocator<U>&) noexcept {}
-  T* allocate(std::size_t n) {
-    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
-    return static_cast<T*>(allocateTexelBlock(n * sizeof(T)));
-  }
-  void deallocate(T* p, std::size_t n) noexcept { freeTexelBlock(p, n * sizeof(T)); }
   // Default-initialisation: value-initialising construction (zeroing) is what this skips.
   template <class U>
   void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
@@ -61,7 +81,6 @@ struct TexelAllocator {
   void construct(U* p, Args&&... args) {
     ::new (static_cast<void*>(p)) U(static_cast<Args&&>(args)...);
   }
-  friend bool operator==(const TexelAllocator&, const TexelAllocator&) { return true; }
 };
 
 }  // namespace tessera::tex

@@ -7,7 +7,6 @@
 #include <glm/glm.hpp>
 
 #include <cstddef>
-#include <new>
 #include <span>
 #include <vector>
 
@@ -35,20 +34,7 @@ void resizeOnHugePages(std::vector<T>& v, std::size_t n) {
 inline constexpr std::size_t kFilmHugeFrom = std::size_t(512) << 10;
 
 template <class T>
-struct FilmAllocator {
-  using value_type = T;
-  FilmAllocator() = default;
-  template <class U>
-  FilmAllocator(const FilmAllocator<U>&) noexcept {}
-  T* allocate(std::size_t n) {
-    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
-    return static_cast<T*>(tex::allocatePageBlock(n * sizeof(T), kFilmHugeFrom));
-  }
-  void deallocate(T* p, std::size_t n) noexcept {
-    tex::freePageBlock(p, n * sizeof(T), kFilmHugeFrom);
-  }
-  friend bool operator==(const FilmAllocator&, const FilmAllocator&) { return true; }
-};
+using FilmAllocator = tex::PageBlockAllocator<T, kFilmHugeFrom>;
 
 template <class T>
 using FilmPlanes = std::vector<T, FilmAllocator<T>>;
