@@ -141,14 +141,12 @@ void checkCoverage(const std::vector<std::string>& names, const std::vector<Part
 }
 
 // The whole frame's sums: every part's added at its region.
-std::vector<PixelSums> addParts(const std::vector<std::string>& names,
-                                const std::vector<PartialInfo>& info) {
+SumPlanes addParts(const std::vector<std::string>& names, const std::vector<PartialInfo>& info) {
   const int w = info[0].frameWidth, h = info[0].frameHeight;
   requireMemory(
       multiplyBytes(static_cast<std::uint64_t>(w) * h, sizeof(PixelSums)),
       "merge: the sums of the " + std::to_string(w) + " x " + std::to_string(h) + " frame");
-  std::vector<PixelSums> total;
-  resizeOnHugePages(total, static_cast<std::size_t>(w) * h);
+  SumPlanes total(static_cast<std::size_t>(w) * h);
   FilmSums part;
   for (std::size_t k = 0; k < names.size(); ++k) {
     const PartialInfo read = readPartialExr(names[k], part);
@@ -199,7 +197,7 @@ int runMergeCommand(const std::vector<std::string>& args) {
   for (const std::string& p : o.parts) info.push_back(readPartialInfo(p));
   checkSameRender(o.parts, info);
   checkCoverage(o.parts, info);
-  const std::vector<PixelSums> total = addParts(o.parts, info);
+  const SumPlanes total = addParts(o.parts, info);
 
   const PartialInfo& r = info[0];
   Film film(r.frameWidth, r.frameHeight);

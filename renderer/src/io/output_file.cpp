@@ -47,12 +47,8 @@ void OutputFile::writeAll(const char* p, std::size_t size) {
 }
 
 void OutputFile::flushBuffer() {
-  if (buffer_.empty()) return;
-  std::vector<char> pending;
-  pending.swap(buffer_);  // emptied first: after a failure nothing is written again
-  writeAll(pending.data(), pending.size());
-  pending.clear();
-  buffer_.swap(pending);  // keeps the capacity for the next writes
+  writeAll(buffer_.data(), buffer_.size());
+  buffer_.clear();  // keeps the capacity for the next writes
 }
 
 void OutputFile::seek(std::uint64_t offset) {

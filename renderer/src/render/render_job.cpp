@@ -97,8 +97,8 @@ struct TileRenderer {
   Film& film;
   int spp;
   PassPlan plan;
-  int heldFirst;                 // the first sample the sums hold (plan.range.first if new)
-  std::vector<PixelSums>* sums;  // one per pixel, kept between passes; null: one pass, none held
+  int heldFirst;    // the first sample the sums hold (plan.range.first if new)
+  SumPlanes* sums;  // one per pixel, kept between passes; null: one pass, none held
   const std::vector<int>* heldEnds;  // resumed: each pixel's end (FilmSums::ends); else null
   float differentialScale;
   bool needsDifferentials;  // false: no texture needs footprints, camera rays skip them
@@ -331,14 +331,14 @@ Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& co
     throw InputError(scene.fileName + ": the sample range " + std::to_string(range.first) + ":" +
                      std::to_string(range.end) + " is not inside 0:" + std::to_string(spp));
   const PassPlan plan(range);
-  std::vector<PixelSums> localSums;
-  std::vector<PixelSums>* sums = nullptr;
+  SumPlanes localSums;
+  SumPlanes* sums = nullptr;
   int heldFirst = range.first;
   const std::vector<int>* heldEnds = nullptr;
   if (control.sums) {
     sums = &control.sums->pixels;
     if (sums->empty()) {
-      resizeOnHugePages(*sums, film.beauty.size());
+      sums->resize(film.beauty.size());
     } else {
       if (sums->size() != film.beauty.size() || control.sums->held.end != range.first)
         throw InputError(scene.fileName + ": the sums to resume from do not fit this render");
@@ -350,7 +350,7 @@ Film renderScene(const Scene& scene, RenderStats& stats, const RenderControl& co
       }
     }
   } else if (plan.count > 1) {
-    resizeOnHugePages(localSums, film.beauty.size());
+    localSums.resize(film.beauty.size());
     sums = &localSums;
   }
   const bool needsDifferentials = std::any_of(scene.materials.begin(), scene.materials.end(),

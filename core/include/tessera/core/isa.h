@@ -15,8 +15,10 @@
 #pragma once
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define TESSERA_HAS_ISA_CLONES 1
 #define TESSERA_ISA_CLONES [[gnu::target_clones("avx2", "default")]]
 #else
+#define TESSERA_HAS_ISA_CLONES 0
 #define TESSERA_ISA_CLONES
 #endif
 
@@ -25,7 +27,7 @@ namespace tessera {
 // The clones this CPU runs: "avx2" or "baseline" (the name `--stats-json` reports as "isa").
 // The same test GCC's loader-time choice makes; thread-safe, no allocation.
 inline const char* isaClonesName() {
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#if TESSERA_HAS_ISA_CLONES
   return __builtin_cpu_supports("avx2") ? "avx2" : "baseline";
 #else
   return "baseline";

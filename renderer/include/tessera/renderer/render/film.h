@@ -16,21 +16,11 @@
 
 namespace tessera {
 
-// An empty vector resized to n value-initialised elements, its storage offered to huge pages
-// before the zeroing first writes it: a render's pixel sums are tens to hundreds of megabytes,
-// and in ordinary pages their first writes are a page fault every 4 KiB (a large share of a
-// short render's time in virtual machines).
-template <class T>
-void resizeOnHugePages(std::vector<T>& v, std::size_t n) {
-  v.reserve(n);
-  tex::adviseHugePages(v.data(), n * sizeof(T));
-  v.resize(n);
-}
-
-// The allocator of the film's planes: from kFilmHugeFrom bytes a block of its own, aligned to
-// 2 MiB and on huge pages (tex::allocatePageBlock), so that zeroing even a small film's planes
-// takes a few page faults, not one per 4 KiB (about a thousand for a 256^2 film). Elements are
-// value-initialised as by std::allocator.
+// The allocator of the film's planes and a render's pixel sums (tens to hundreds of megabytes):
+// from kFilmHugeFrom bytes a block of its own, aligned to 2 MiB and on huge pages
+// (tex::allocatePageBlock), so that zeroing them takes a few page faults, not one per 4 KiB
+// (about a thousand for a 256^2 film; in virtual machines a large share of a short render's
+// time). Elements are value-initialised as by std::allocator.
 inline constexpr std::size_t kFilmHugeFrom = std::size_t(512) << 10;
 
 template <class T>

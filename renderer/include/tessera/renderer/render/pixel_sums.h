@@ -110,6 +110,9 @@ struct PixelSums {
   }
 };
 
+// One PixelSums per pixel of a film, in its storage (render/film.h).
+using SumPlanes = FilmPlanes<PixelSums>;
+
 // The sums of up to kMaxSamples samples of one pixel in 64-bit integers, added to its
 // PixelSums once (flush): in the common case of every value below 2^11 a sample costs an
 // exact multiply, a rounding by the 1.5 * 2^52 trick and an int64 add per channel, in a loop

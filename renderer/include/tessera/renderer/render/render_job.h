@@ -54,7 +54,7 @@ struct SampleRange {
 // The exact sums of a film's pixels (render/pixel_sums.h, in Film::index order) and the samples
 // every one of them holds.
 struct FilmSums {
-  std::vector<PixelSums> pixels;
+  SumPlanes pixels;
   SampleRange held;
   // Empty: every pixel holds exactly `held`. Otherwise each pixel's samples end here (>=
   // held.end): a render cancelled in a pass leaves the tiles that started it one pass ahead.
