@@ -31,6 +31,7 @@ add_library(tessera_texturing STATIC
   src/texel_codec.cpp
   src/texel_memory.cpp
   src/texture.cpp
+  src/texture_cache.cpp
   src/weight_map.cpp
   src/weight_map_cache.cpp
   src/weight_map_io.cpp

@@ -22,7 +22,7 @@
 extern "C" {
 #endif
 
-#define TESSERA_IMAGE_IO_ABI_VERSION 1u
+#define TESSERA_IMAGE_IO_ABI_VERSION 2u
 #define TESSERA_IMAGE_IO_ENTRY "tessera_image_io_table"
 
 // Pixel types: how pixels are stored in a file or asked for. OTHER: any type not listed
@@ -72,8 +72,35 @@ enum {
   TESSERA_ENCODE_NO_MEMORY = 3   // the writer cannot write to memory
 };
 
+// How a streamed texture's lookups treat coordinates outside [0, 1].
+enum {
+  TESSERA_WRAP_REPEAT = 0,
+  TESSERA_WRAP_CLAMP = 1,
+  TESSERA_WRAP_MIRROR = 2,
+  TESSERA_WRAP_BLACK = 3
+};
+
+// What a streamed texture's file holds (subimage 0).
+typedef struct TesseraStreamedInfo {
+  int32_t width, height, channels;  // level 0; channels as stored (all of them)
+  int32_t format;                   // TESSERA_PIXEL_*: the file's pixel type
+  int32_t levels;                   // MIP levels stored in the file
+  int32_t tileWidth, tileHeight;    // 0 for a file stored in scanlines
+} TesseraStreamedInfo;
+
+// A texture cache's counters since it was opened.
+typedef struct TesseraCacheStats {
+  int64_t memoryBytes;   // tile memory held now
+  int64_t bytesRead;     // bytes read from files (decompressed)
+  int64_t tilesCreated;  // tiles read (a tile evicted and read again counts twice)
+  int64_t tilesPeak;     // most tiles held at once
+  int32_t files;         // files opened
+} TesseraCacheStats;
+
 typedef struct TesseraImageReader TesseraImageReader;
 typedef struct TesseraTextureSystem TesseraTextureSystem;
+typedef struct TesseraTextureCache TesseraTextureCache;
+typedef struct TesseraStreamedTexture TesseraStreamedTexture;
 
 typedef struct TesseraImageIoTable {
   uint32_t abiVersion;  // TESSERA_IMAGE_IO_ABI_VERSION the module was built with
@@ -116,6 +143,30 @@ typedef struct TesseraImageIoTable {
   // RGB of the default (anisotropic) lookup; footprint = u, v, dudx, dvdx, dudy, dvdy.
   void (*textureLookup)(TesseraTextureSystem* system, const float footprint[6], float rgb[3]);
   void (*closeTextureSystem)(TesseraTextureSystem* system);
+
+  // Streaming: textures whose tiles are read from their files on demand into a cache of at most
+  // maxMemoryBytes (OpenImageIO's TextureSystem with a private ImageCache), evicting the least
+  // recently used. Lookups and texel reads may run on any number of threads at once. A cache is
+  // closed after all of its textures.
+  TesseraTextureCache* (*openTextureCache)(uint64_t maxMemoryBytes);
+  void (*closeTextureCache)(TesseraTextureCache* cache);
+  void (*textureCacheStats)(const TesseraTextureCache* cache, TesseraCacheStats* out);
+  // The file's texture (its header is read now, its pixels only by lookups); wrapU, wrapV:
+  // TESSERA_WRAP_*.
+  TesseraStreamedTexture* (*openStreamedTexture)(TesseraTextureCache* cache, const char* path,
+                                                 int wrapU, int wrapV, TesseraStreamedInfo* out);
+  void (*closeStreamedTexture)(TesseraStreamedTexture* texture);
+  // The size of MIP level `level` (0 <= level < levels).
+  int (*streamedLevelSize)(const TesseraStreamedTexture* texture, int level, int32_t* width,
+                           int32_t* height);
+  // The filtered value of the file's first min(channels, 4) channels (the rest of out is 0) over
+  // the footprint u, v, dudx, dvdx, dudy, dvdy (OpenImageIO's default anisotropic filter).
+  int (*streamedLookup)(const TesseraStreamedTexture* texture, const float footprint[6],
+                        float out[4]);
+  // Texels [x0, x1) x [y0, y1) of MIP level `level` (inside the level), the first
+  // min(channels, 4) channels as float, interleaved, into out.
+  int (*streamedTexels)(const TesseraStreamedTexture* texture, int level, int x0, int x1, int y0,
+                        int y1, float* out);
 } TesseraImageIoTable;
 
 // The entry point's type: the table for abiVersion, or NULL when the module does not have it.

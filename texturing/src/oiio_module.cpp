@@ -4,6 +4,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imagecache.h>
 #include <OpenImageIO/imageio.h>
 #include <OpenImageIO/texture.h>
 
@@ -75,6 +76,24 @@ struct TesseraImageReader {
   std::unique_ptr<OIIO::Filesystem::IOMemReader> memory;
   std::unique_ptr<OIIO::ImageInput> input;
   std::string attribute;  // the last stringAttribute() result
+};
+
+struct TesseraTextureCache {
+  OIIO::ImageCache* cache = nullptr;
+  OIIO::TextureSystem* system = nullptr;
+  ~TesseraTextureCache() {
+    if (system) OIIO::TextureSystem::destroy(system);
+    if (cache) OIIO::ImageCache::destroy(cache);
+  }
+};
+
+struct TesseraStreamedTexture {
+  OIIO::ImageCache* cache = nullptr;
+  OIIO::TextureSystem* system = nullptr;
+  OIIO::TextureSystem::TextureHandle* handle = nullptr;
+  OIIO::ustring path;
+  OIIO::TextureOpt options;  // the wraps; otherwise OpenImageIO's defaults
+  int channels = 0;          // looked up: min(channels in the file, 4)
 };
 
 struct TesseraTextureSystem {
@@ -289,6 +308,134 @@ void closeTextureSystem(TesseraTextureSystem* system) {
       0);
 }
 
+// Streaming (image_io_abi.h). The texture system is private to the cache, so its memory bound and
+// statistics are this cache's alone.
+TesseraTextureCache* openTextureCache(uint64_t maxMemoryBytes) {
+  return guarded(
+      [&]() -> TesseraTextureCache* {
+        auto state = std::make_unique<TesseraTextureCache>();
+        state->cache = OIIO::ImageCache::create(/*shared=*/false);
+        state->cache->attribute(
+            "max_memory_MB", static_cast<float>(static_cast<double>(maxMemoryBytes) / 1048576.0));
+        state->system = OIIO::TextureSystem::create(/*shared=*/false, state->cache);
+        return state.release();
+      },
+      nullptr);
+}
+
+void closeTextureCache(TesseraTextureCache* cache) {
+  guarded(
+      [&] {
+        delete cache;
+        return 0;
+      },
+      0);
+}
+
+void textureCacheStats(const TesseraTextureCache* c, TesseraCacheStats* out) {
+  *out = TesseraCacheStats{};
+  guarded(
+      [&] {
+        long long bytes = 0, read = 0;
+        int created = 0, peak = 0, files = 0;
+        c->cache->getattribute("stat:cache_memory_used", OIIO::TypeInt64, &bytes);
+        c->cache->getattribute("stat:bytes_read", OIIO::TypeInt64, &read);
+        c->cache->getattribute("stat:tiles_created", created);
+        c->cache->getattribute("stat:tiles_peak", peak);
+        c->cache->getattribute("stat:unique_files", files);
+        *out = TesseraCacheStats{bytes, read, created, peak, files};
+        return 0;
+      },
+      0);
+}
+
+OIIO::TextureOpt::Wrap oiioWrap(int wrap) {
+  switch (wrap) {
+    case TESSERA_WRAP_CLAMP:
+      return OIIO::TextureOpt::WrapClamp;
+    case TESSERA_WRAP_MIRROR:
+      return OIIO::TextureOpt::WrapMirror;
+    case TESSERA_WRAP_BLACK:
+      return OIIO::TextureOpt::WrapBlack;
+    default:
+      return OIIO::TextureOpt::WrapPeriodic;
+  }
+}
+
+TesseraStreamedTexture* openStreamedTexture(TesseraTextureCache* cache, const char* path, int wrapU,
+                                            int wrapV, TesseraStreamedInfo* out) {
+  return guarded(
+      [&]() -> TesseraStreamedTexture* {
+        OIIO::TextureSystem* ts = cache->system;
+        auto texture = std::make_unique<TesseraStreamedTexture>();
+        texture->cache = cache->cache;
+        texture->system = ts;
+        texture->path = OIIO::ustring(path);
+        texture->handle = ts->get_texture_handle(texture->path);
+        OIIO::ImageSpec spec;
+        if (texture->handle == nullptr || !ts->good(texture->handle) ||
+            !ts->get_imagespec(texture->handle, nullptr, 0, spec)) {
+          fail(ts->geterror());
+          return nullptr;
+        }
+        int levels = 1;
+        ts->get_texture_info(texture->handle, nullptr, 0, OIIO::ustring("miplevels"), OIIO::TypeInt,
+                             &levels);
+        *out = TesseraStreamedInfo{
+            spec.width, spec.height,     spec.nchannels,  pixelType(spec.format),
+            levels,     spec.tile_width, spec.tile_height};
+        texture->channels = std::min(spec.nchannels, 4);
+        texture->options.swrap = oiioWrap(wrapU);
+        texture->options.twrap = oiioWrap(wrapV);
+        return texture.release();
+      },
+      nullptr);
+}
+
+void closeStreamedTexture(TesseraStreamedTexture* texture) {
+  delete texture;
+}
+
+int streamedLevelSize(const TesseraStreamedTexture* t, int level, int32_t* width, int32_t* height) {
+  return guarded(
+      [&] {
+        OIIO::ImageSpec spec;
+        if (!t->cache->get_imagespec(t->path, spec, 0, level)) return fail(t->cache->geterror());
+        *width = spec.width;
+        *height = spec.height;
+        return 1;
+      },
+      0);
+}
+
+int streamedLookup(const TesseraStreamedTexture* t, const float fp[6], float out[4]) {
+  out[0] = out[1] = out[2] = out[3] = 0.0f;
+  return guarded(
+      [&] {
+        OIIO::TextureOpt options = t->options;  // the lookup may write to its options
+        OIIO::TextureSystem::Perthread* thread = t->system->get_perthread_info();
+        if (!t->system->texture(t->handle, thread, options, fp[0], fp[1], fp[2], fp[3], fp[4],
+                                fp[5], t->channels, out))
+          return fail(t->system->geterror());
+        return 1;
+      },
+      0);
+}
+
+int streamedTexels(const TesseraStreamedTexture* t, int level, int x0, int x1, int y0, int y1,
+                   float* out) {
+  return guarded(
+      [&] {
+        OIIO::TextureOpt options = t->options;
+        OIIO::TextureSystem::Perthread* thread = t->system->get_perthread_info();
+        if (!t->system->get_texels(t->handle, thread, options, level, x0, x1, y0, y1, 0, 1, 0,
+                                   t->channels, OIIO::TypeFloat, out))
+          return fail(t->system->geterror());
+        return 1;
+      },
+      0);
+}
+
 constexpr TesseraImageIoTable kTable = {
     TESSERA_IMAGE_IO_ABI_VERSION,
     sizeof(TesseraImageIoTable),
@@ -311,6 +458,14 @@ constexpr TesseraImageIoTable kTable = {
     openTextureSystem,
     textureLookup,
     closeTextureSystem,
+    openTextureCache,
+    closeTextureCache,
+    textureCacheStats,
+    openStreamedTexture,
+    closeStreamedTexture,
+    streamedLevelSize,
+    streamedLookup,
+    streamedTexels,
 };
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "ewa_filter.h"
 #include "ewa_stochastic.h"
 #include "interpolating_filters.h"
+#include "streamed_texture.h"
 #include "tessera/texturing/weight_map.h"
 
 namespace tessera::tex {
@@ -52,6 +53,9 @@ Rgba filter(const Texture& texture, const Footprint& fp, const FilterOptions& ra
   const detail::Rgba4 mean = detail::Rgba4::load(tex.mean);
   // Degenerate centre: the mean colour.
   if (!std::isfinite(fp.u) || !std::isfinite(fp.v)) return finiteRgba(mean);
+  // A streamed texture is filtered by the module (texture_cache.h), whatever the mode.
+  if (tex.streamed) [[unlikely]]
+    return finiteRgba(detail::sampleStreamed(tex, fp));
   const float u = detail::canonicalCoordinate(fp.u, tex.desc.wrapU);
   const float v = detail::canonicalCoordinate(fp.v, tex.desc.wrapV);
   const FilterMode mode = customMap ? FilterMode::EwaWeightMap : rawOptions.mode;

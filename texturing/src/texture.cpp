@@ -9,6 +9,7 @@
 
 #include "color_space.h"
 #include "mip_pyramid.h"
+#include "streamed_texture.h"
 #include "texel_codec.h"
 #include "texel_format.h"
 #include "texture_builder.h"
@@ -253,14 +254,28 @@ std::size_t Texture::texelBytes() const {
   return bytes;
 }
 
+// A streamed texture's levels hold no texels: only the bookkeeping counts (texture_cache.h).
 std::size_t Texture::memoryBytes() const {
   std::size_t bytes = sizeof(Texture) + sizeof(Impl) + impl_->levels.capacity() * sizeof(MipLevel);
   for (const MipLevel& level : impl_->levels) bytes += level.data.capacity();
   return bytes;
 }
 
+bool Texture::streamed() const {
+  return impl_->streamed != nullptr;
+}
+
 Rgba Texture::texel(int levelIndex, int x, int y) const {
   const MipLevel& l = level(levelIndex);
+  if (impl_->streamed) {
+    const int wx = detail::wrapTexelIndex(x, l.width, impl_->desc.wrapU);
+    const int wy = detail::wrapTexelIndex(y, l.height, impl_->desc.wrapV);
+    if (wx < 0 || wy < 0) return Rgba{0, 0, 0, 0};
+    float rgba[4];
+    detail::streamedRgba(*impl_, std::clamp(levelIndex, 0, levelCount() - 1), wx, wx + 1, wy,
+                         wy + 1, rgba);
+    return Rgba{rgba[0], rgba[1], rgba[2], rgba[3]};
+  }
   return detail::visitTexelFormat(impl_->layout, [&](const auto& format) {
     return detail::loadWrapped(format, l, impl_->desc, x, y).toRgba();
   });
@@ -269,6 +284,11 @@ Rgba Texture::texel(int levelIndex, int x, int y) const {
 std::vector<float> Texture::levelRgba(int levelIndex) const {
   const MipLevel& l = level(levelIndex);
   std::vector<float> rgba(static_cast<std::size_t>(l.width) * l.height * 4);
+  if (impl_->streamed) {
+    detail::streamedRgba(*impl_, std::clamp(levelIndex, 0, levelCount() - 1), 0, l.width, 0,
+                         l.height, rgba.data());
+    return rgba;
+  }
   detail::visitTexelFormat(impl_->layout, [&](const auto& format) {
     using Format = std::decay_t<decltype(format)>;
     const auto* p = Format::at(l, 0, 0);

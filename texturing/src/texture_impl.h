@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "tessera/texturing/texture.h"
@@ -41,12 +42,19 @@ const float* srgb16Table();
 
 }  // namespace detail
 
+namespace detail {
+struct StreamedSource;
+}
+
 struct Texture::Impl {
   int width = 0, height = 0;
   detail::TexelLayout layout;
   TextureDesc desc;
   std::vector<MipLevel> levels;  // levels[0] is the full-resolution image
   float mean[4] = {0, 0, 0, 1};  // the 1x1 level, decoded: the texture's mean colour
+  // Set for a streamed texture (texture_cache.h): its levels hold sizes only, texels come from
+  // the file through the cache.
+  std::shared_ptr<const detail::StreamedSource> streamed;
 };
 
 namespace detail {

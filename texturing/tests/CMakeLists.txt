@@ -1,6 +1,6 @@
 # Texturing tests. Label `filtering`: correctness of textures and filters (all of them); `unit`
 # as well: the plain unit tests (not the accuracy sweep against the brute-force reference nor
-# the `texture compare` tool runs); `parallax`: height fields and their tracing; `codec`: the map codecs; `package`: install + find_package from an outside project.
+# the `texture compare` tool runs); `parallax`: height fields and their tracing; `codec`: the map codecs; `streaming`: textures read through the tile cache; `package`: install + find_package from an outside project.
 set(_tex_src ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 
 tessera_add_test(texturing_texture_test LABELS filtering unit
@@ -11,6 +11,9 @@ tessera_add_test(texturing_image_io_test LABELS filtering unit
   SOURCES image_io_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_texel_storage_test LABELS filtering unit
   SOURCES texel_storage_test.cpp LIBS tessera_texture_compare OpenImageIO::OpenImageIO)
+# Streamed textures through the tile cache (label `streaming` too).
+tessera_add_test(texturing_texture_cache_test LABELS filtering unit streaming
+  SOURCES texture_cache_test.cpp LIBS tessera::texturing OpenImageIO::OpenImageIO)
 tessera_add_test(texturing_texture_memory_test LABELS filtering unit hardening
   SOURCES texture_memory_test.cpp LIBS tessera::texturing)
 tessera_add_test(texturing_png_chunks_test LABELS filtering unit hardening

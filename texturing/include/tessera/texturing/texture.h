@@ -155,8 +155,13 @@ class Texture {
   // Bytes of every level's texels as stored: the sum over levels of width * height *
   // channels() * texelTypeBytes(texelType()).
   std::size_t texelBytes() const;
-  // Memory the texture holds: texelBytes() and its bookkeeping (under 1 KiB).
+  // Memory the texture holds: texelBytes() and its bookkeeping (under 1 KiB); for a streamed
+  // texture only the bookkeeping (its tiles are the cache's).
   std::size_t memoryBytes() const;
+  // Whether the texels are read from the file through a tile cache (texture_cache.h) rather
+  // than held: then level(i).data is empty, and texelBytes() is the size the levels take in
+  // the file's precision.
+  bool streamed() const;
   // One texel of a level, linear RGBA, with the texture's wrap modes applied to (x, y).
   Rgba texel(int level, int x, int y) const;
   // A whole level (index clamped) as linear RGBA floats, width * height * 4; allocates.

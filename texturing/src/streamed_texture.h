@@ -1,0 +1,40 @@
+// Internal to the texturing library: a streamed texture's link to its file in the OpenImageIO
+// module (texture_cache.h), and the lookups sample(), texel() and levelRgba() make through it.
+#pragma once
+
+#include <memory>
+
+#include "image_io_abi.h"
+#include "rgba_accumulator.h"
+#include "tessera/texturing/texture_cache.h"
+#include "texture_impl.h"
+
+namespace tessera::tex {
+
+struct TextureCache::Handle {
+  const TesseraImageIoTable* table = nullptr;
+  TesseraTextureCache* cache = nullptr;
+};
+
+namespace detail {
+
+// The module's texture, closed with the last Texture that holds it; keeps its cache alive.
+struct StreamedSource {
+  std::shared_ptr<TextureCache> cache;
+  TesseraStreamedTexture* texture = nullptr;
+  StreamedSource() = default;
+  StreamedSource(const StreamedSource&) = delete;
+  StreamedSource& operator=(const StreamedSource&) = delete;
+  ~StreamedSource();
+};
+
+// sample() of a streamed texture whose footprint centre is finite: the mean colour for infinite
+// derivatives, a point footprint for NaN ones, else the module's filtered lookup, as linear RGBA.
+Rgba4 sampleStreamed(const Texture::Impl& texture, const Footprint& footprint);
+
+// Texels [x0, x1) x [y0, y1) of `level` (inside it) as linear RGBA, 4 floats a texel, into out.
+void streamedRgba(const Texture::Impl& texture, int level, int x0, int x1, int y0, int y1,
+                  float* out);
+
+}  // namespace detail
+}  // namespace tessera::tex
