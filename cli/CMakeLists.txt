@@ -17,6 +17,7 @@ add_library(tessera_cli STATIC
   src/render_partial.cpp
   src/scene_inputs.cpp
   src/texture_codec_command.cpp
+  src/texture_tx_command.cpp
   src/texture_set_command.cpp
   src/version.cpp
 )

@@ -71,6 +71,9 @@ tessera_add_test(render_region_test LABELS determinism scene-errors SOURCES rend
 # Texture sets: recognition of real-world file names, scene "texture_set", `tessera texture-set`.
 tessera_add_test(texture_set_test LABELS texture-set SOURCES texture_set_test.cpp
   LIBS tessera_test_support OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
+# Streamed textures: texture make-tx, renders through the tile cache, their memory.
+tessera_add_test(streaming_render_test LABELS streaming SOURCES streaming_render_test.cpp
+  LIBS tessera_test_support OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json)
 # Partial renders, tessera merge, checkpoints and --resume (docs/scale-out.md).
 tessera_add_test(merge_test LABELS merge SOURCES merge_test.cpp
   LIBS tessera_test_support tessera::cli)

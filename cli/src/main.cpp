@@ -52,6 +52,7 @@ void printUsage(std::FILE* out) {
       "  merge PART.exr... -o OUT.exr    merge partial renders (tessera merge --help)\n"
       "  texture compare [options]       compare texture filters (tessera texture compare --help)\n"
       "  texture encode|decode [options] map codecs (tessera texture encode --help)\n"
+      "  texture make-tx IN -o OUT.tx    a tiled, MIP-mapped texture for streaming\n"
       "  texture-set DIR [--json]        the maps a texture folder's file names give\n"
       "  compare-filters SCENE.json      render a scene with every texture filter against a "
       "reference\n"
@@ -99,7 +100,9 @@ int dispatch(const std::vector<std::string>& args, int argc, char** argv) {
       return tessera::runTextureEncodeCommand({args.begin() + 2, args.end()});
     if (args.size() >= 2 && args[1] == "decode")
       return tessera::runTextureDecodeCommand({args.begin() + 2, args.end()});
-    std::fprintf(stderr, "tessera texture: expected 'compare', 'encode' or 'decode'\n");
+    if (args.size() >= 2 && args[1] == "make-tx")
+      return tessera::runTextureMakeTxCommand({args.begin() + 2, args.end()});
+    std::fprintf(stderr, "tessera texture: expected 'compare', 'encode', 'decode' or 'make-tx'\n");
     return 2;
   }
   std::fprintf(stderr, "tessera: unknown command '%s'\n", args[0].c_str());

@@ -55,6 +55,7 @@ struct RenderOptions {
   std::string lodPng;
   std::string camera;  // --camera: a glTF camera's name or index; empty = the scene's camera
   std::optional<std::string> maxMemory;  // --max-memory, as given
+  std::optional<std::uint64_t> textureCache;  // --texture-cache, in bytes
   bool preview = false;
   bool quiet = false;
   float exposure = 0.0f;
@@ -131,6 +132,8 @@ RenderOptions parseOptions(const std::vector<std::string>& args) {
       o.lodPng = value();
     } else if (a == "--max-memory") {
       o.maxMemory = value();
+    } else if (a == "--texture-cache") {
+      o.textureCache = parseMemorySize(a, value());
     } else if (a == "--preview") {
       o.preview = true;
     } else if (a == "--quiet" || a == "-q") {
@@ -170,6 +173,7 @@ void applyOverrides(const RenderOptions& o, SceneDesc& d) {
   if (o.seed) d.render.seed = *o.seed;
   if (o.maxDepth) d.render.maxDepth = *o.maxDepth;
   if (o.sampler) d.render.sampler = *o.sampler;
+  if (o.textureCache) d.render.textureCacheBytes = *o.textureCache;
   if (o.width) {
     d.camera.width = *o.width;
     d.camera.height = *o.height;
@@ -293,6 +297,9 @@ void printRenderUsage(std::FILE* out) {
       "  --max-depth N          maximum surface interactions per path\n"
       "  --filter MODE          texture filter for textures without their own \"filter\":\n"
       "%s"
+      "  --texture-cache SIZE   stream textures of tiled, MIP-mapped files (.tx) through a\n"
+      "                         tile cache of SIZE (bytes, K/M/G/T) instead of loading them\n"
+      "                         whole (overrides render.texture_cache_mb; 0 = off)\n"
       "  --stats-json FILE      write timing, throughput, geometry counts and texture memory\n"
       "                         as JSON\n"
       "  --preview              also write an sRGB PNG next to the EXR\n"

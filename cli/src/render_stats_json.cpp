@@ -31,7 +31,8 @@ nlohmann::json textureStats(const std::string& name, const std::string& source,
           {"channels", t.channels()},
           {"type", tex::texelTypeName(t.texelType())},
           {"levels", t.levelCount()},
-          {"bytes", t.memoryBytes()}};
+          {"bytes", t.memoryBytes()},
+          {"streamed", t.streamed()}};
 }
 
 // Every texture of the scene (the environment map included) and their total memory.
@@ -52,6 +53,16 @@ void addTextureStats(nlohmann::json& j, const Scene& scene) {
   }
   j["texture_bytes"] = total;
   j["textures"] = std::move(list);
+  // The streamed textures' tile cache: its budget and what the render read through it.
+  if (scene.textureCache) {
+    const tex::TextureCache::Stats c = scene.textureCache->stats();
+    j["texture_cache"] = {{"max_bytes", scene.textureCache->maxBytes()},
+                          {"bytes", c.memoryBytes},
+                          {"bytes_read", c.bytesRead},
+                          {"tiles_read", c.tilesRead},
+                          {"tiles_peak", c.tilesPeak},
+                          {"files", c.files}};
+  }
 }
 
 }  // namespace

@@ -436,6 +436,37 @@ int streamedTexels(const TesseraStreamedTexture* t, int level, int x0, int x1, i
       0);
 }
 
+int writeTiledLevels(const char* path, const TesseraImageDesc* desc, int levels,
+                     const int32_t* widths, const int32_t* heights, const float* const* pixels) {
+  return guarded(
+      [&] {
+        std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
+        if (!out) return fail(OIIO::geterror());
+        if (!out->supports("tiles") || !(out->supports("mipmap") || out->supports("multiimage")))
+          return fail(std::string(out->format_name()) + " files cannot hold tiled MIP levels");
+        // A TIFF texture's levels are its further directories, recognised by "textureformat".
+        const bool viaSubimages = !out->supports("mipmap");
+        OIIO::ImageSpec spec(desc->width, desc->height, desc->channels, oiioType(desc->format));
+        spec.tile_width = spec.tile_height = 64;
+        spec.tile_depth = 1;
+        spec.attribute("compression", "zip");
+        spec.attribute("textureformat", "Plain Texture");
+        for (int level = 0; level < levels; ++level) {
+          spec.width = spec.full_width = widths[level];
+          spec.height = spec.full_height = heights[level];
+          const auto mode = level == 0     ? OIIO::ImageOutput::Create
+                            : viaSubimages ? OIIO::ImageOutput::AppendSubimage
+                                           : OIIO::ImageOutput::AppendMIPLevel;
+          if (!out->open(path, spec, mode) ||
+              !out->write_image(OIIO::TypeDesc::FLOAT, pixels[level]))
+            return fail(out->geterror());
+        }
+        if (!out->close()) return fail(out->geterror());
+        return 1;
+      },
+      0);
+}
+
 constexpr TesseraImageIoTable kTable = {
     TESSERA_IMAGE_IO_ABI_VERSION,
     sizeof(TesseraImageIoTable),
@@ -466,6 +497,7 @@ constexpr TesseraImageIoTable kTable = {
     streamedLevelSize,
     streamedLookup,
     streamedTexels,
+    writeTiledLevels,
 };
 
 }  // namespace

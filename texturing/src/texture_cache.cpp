@@ -189,4 +189,36 @@ std::shared_ptr<const Texture> openStreamedTexture(const std::string& path, cons
   return std::make_shared<const Texture>(std::move(impl));
 }
 
+void writeStreamableTexture(const Texture& texture, const std::string& path, TexelType type) {
+  const int channels = texture.channels(), levels = texture.levelCount();
+  std::vector<std::vector<float>> pixels(static_cast<std::size_t>(levels));
+  std::vector<const float*> pointers;
+  std::vector<std::int32_t> widths, heights;
+  for (int l = 0; l < levels; ++l) {
+    const std::vector<float> rgba = texture.levelRgba(l);
+    std::vector<float>& p = pixels[static_cast<std::size_t>(l)];
+    p.resize(rgba.size() / 4 * static_cast<std::size_t>(channels));
+    // Back to the texture's channels: grey (r), grey + alpha, RGB, RGBA.
+    for (std::size_t i = 0, o = 0; i < rgba.size(); i += 4) {
+      p[o++] = rgba[i];
+      if (channels >= 3) p[o++] = rgba[i + 1], p[o++] = rgba[i + 2];
+      if (channels == 2 || channels == 4) p[o++] = rgba[i + 3];
+    }
+    pointers.push_back(p.data());
+    widths.push_back(texture.level(l).width);
+    heights.push_back(texture.level(l).height);
+  }
+  static constexpr int kFormats[] = {TESSERA_PIXEL_UINT8, TESSERA_PIXEL_UINT16, TESSERA_PIXEL_HALF,
+                                     TESSERA_PIXEL_FLOAT};
+  TesseraImageDesc desc{};
+  desc.width = texture.width();
+  desc.height = texture.height();
+  desc.channels = channels;
+  desc.format = kFormats[static_cast<int>(type) & 3];
+  const TesseraImageIoTable& t = table();
+  if (!t.writeTiledLevels(path.c_str(), &desc, levels, widths.data(), heights.data(),
+                          pointers.data()))
+    throw TextureError(path + ": cannot write the streamable texture: " + detail::imageIoError(t));
+}
+
 }  // namespace tessera::tex

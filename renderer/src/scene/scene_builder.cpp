@@ -60,6 +60,7 @@ class Builder {
     scene_.camera = desc_.camera;
     scene_.render = desc_.render;
     scene_.output = desc_.output;
+    scene_.textureCache = scene_detail::createTextureCache(desc_, textureMemory_);
     prefetchDeclaredImages();
     for (const auto& t : desc_.textures) addTexture(t);
     for (const auto& m : desc_.materials) addMaterial(m);
@@ -87,7 +88,8 @@ class Builder {
 
   // Where this scene's images are accounted (their budget, load time and error messages).
   scene_detail::ImageLoadContext images() {
-    return {desc_.fileName, textureMemory_, scene_.textureLoadSeconds, &prefetch_};
+    return {desc_.fileName, textureMemory_, scene_.textureLoadSeconds, &prefetch_,
+            scene_.textureCache.get()};
   }
 
   // Threads for decoding images ahead (the render's: `render.threads`, 0 = every core).
@@ -102,7 +104,8 @@ class Builder {
     std::vector<scene_detail::ImageRequest> requests;
     for (const auto& t : desc_.textures) {
       scene_detail::ImageRequest r;
-      if (scene_detail::declaredImageRequest(t, r)) requests.push_back(std::move(r));
+      if (scene_detail::declaredImageRequest(t, scene_.textureCache.get(), r))
+        requests.push_back(std::move(r));
     }
     prefetch_.decode(requests, textureMemory_.budget(), imageThreads(), scene_.textureLoadSeconds);
   }

@@ -124,6 +124,9 @@ struct Parser {
                               samplerKindNames() + ")");
     }
     if (o.has("region")) r.region = region(o);
+    const int cacheMb = o.getInt("texture_cache_mb", 0);
+    if (cacheMb < 0 || cacheMb > 1 << 20) o.fail("texture_cache_mb", "must be in 0..1048576");
+    r.textureCacheBytes = static_cast<std::uint64_t>(cacheMb) << 20;
     if (r.spp < 1 || r.spp > 1 << 20) o.fail("spp", "must be in 1..1048576");
     if (r.maxDepth < 1 || r.maxDepth > 1024) o.fail("max_depth", "must be in 1..1024");
     if (r.threads < 0 || r.threads > kMaxThreads)

@@ -4,9 +4,11 @@
 #include "scene_textures.h"
 
 #include <chrono>
+#include <cstdio>
 
 #include "environment_map.h"
 #include "tessera/core/error.h"
+#include "tessera/core/memory_budget.h"
 #include "tessera/renderer/scene/json_reader.h"
 #include "tessera/renderer/scene/kind_table.h"
 
@@ -46,6 +48,19 @@ std::shared_ptr<const tex::Texture> loadImage(const Load& load, const std::strin
   return image;
 }
 
+// A streamed texture of sRGB-encoded integers is filtered before it is decoded
+// (texture_cache.h): darker wherever a footprint spans contrasting texels.
+void warnIfEncoded(const tex::Texture& t, const std::string& where) {
+  if (t.desc().colorSpace != tex::ColorSpace::Srgb || t.texelType() == tex::TexelType::Half ||
+      t.texelType() == tex::TexelType::Float)
+    return;
+  std::fprintf(stderr,
+               "warning: %s: streamed sRGB texels are filtered before they are decoded (darker "
+               "where a pixel spans contrasting texels); write a linear texture with `tessera "
+               "texture make-tx` and declare \"color_space\": \"linear\"\n",
+               where.c_str());
+}
+
 // Rasterises a procedural checkerboard into a texture (type "checker").
 std::shared_ptr<const tex::Texture> makeChecker(const CheckerTexture& t, tex::TextureDesc desc) {
   const int n = t.resolution;
@@ -67,9 +82,32 @@ std::shared_ptr<const tex::Texture> makeChecker(const CheckerTexture& t, tex::Te
 
 }  // namespace
 
-bool declaredImageRequest(const TextureDecl& t, ImageRequest& out) {
+std::shared_ptr<tex::TextureCache> createTextureCache(const SceneDesc& desc,
+                                                      TextureMemory& memory) {
+  const std::uint64_t bytes = desc.render.textureCacheBytes;
+  if (bytes == 0) return nullptr;
+  if (bytes > memory.budget()) {
+    throw InputError(desc.fileName + ": render.texture_cache_mb: a texture cache of " +
+                     formatBytes(bytes) + " does not fit" + memory.explanation());
+  }
+  memory.loaded += bytes;
+  try {
+    return tex::TextureCache::create(static_cast<std::size_t>(bytes));
+  } catch (const tex::TextureError& e) {
+    throw InputError(desc.fileName + ": render.texture_cache_mb: " + e.what());
+  }
+}
+
+// Whether the declared texture is read through the cache: an image file, not encoded, that is
+// tiled and MIP-mapped.
+bool streams(const ImageTexture& image, const tex::TextureCache* cache) {
+  return cache != nullptr && !image.encoding && tex::isStreamable(image.file);
+}
+
+bool declaredImageRequest(const TextureDecl& t, const tex::TextureCache* cache, ImageRequest& out) {
   const auto* image = std::get_if<ImageTexture>(&t.source);
   if (!image || image->encoding) return false;  // encoded files are decoded by their codec
+  if (streams(*image, cache)) return false;
   out.desc = t.desc;
   out.desc.colorSpace = image->colorSpace;
   out.file = image->file;
@@ -89,25 +127,36 @@ SceneTexture loadDeclaredTexture(const TextureDecl& t, tex::FilterOptions filter
     st.encoding = std::get<ImageTexture>(t.source).encoding->codec;
   // An image file is loaded as its prefetch request describes it (same file, same desc).
   ImageRequest request;
-  const std::string key = declaredImageRequest(t, request) ? request.key : std::string();
+  const std::string key =
+      declaredImageRequest(t, context.textureCache, request) ? request.key : std::string();
   const auto load = [&](std::size_t budget) {
-    return std::visit(Overloaded{[&](const ImageTexture& i) {
-                                   if (i.encoding) {
-                                     tex::TextureDesc desc = t.desc;
-                                     desc.colorSpace = i.colorSpace;
-                                     desc.maxBytes = budget;
-                                     return tex::loadEncodedTexture(i.file, *i.encoding, desc);
-                                   }
-                                   tex::TextureDesc desc = request.desc;
-                                   desc.maxBytes = budget;
-                                   return tex::loadTexture(request.file, desc);
-                                 },
-                                 [&](const CheckerTexture& c) {
-                                   tex::TextureDesc desc = t.desc;
-                                   desc.maxBytes = budget;
-                                   return makeChecker(c, desc);
-                                 }},
-                      t.source);
+    return std::visit(
+        Overloaded{[&](const ImageTexture& i) {
+                     if (i.encoding) {
+                       tex::TextureDesc desc = t.desc;
+                       desc.colorSpace = i.colorSpace;
+                       desc.maxBytes = budget;
+                       return tex::loadEncodedTexture(i.file, *i.encoding, desc);
+                     }
+                     tex::TextureDesc desc = t.desc;
+                     desc.colorSpace = i.colorSpace;
+                     if (streams(i, context.textureCache)) {
+                       // The texture keeps the scene's cache alive.
+                       if (auto s = tex::openStreamedTexture(
+                               i.file, desc, context.textureCache->shared_from_this())) {
+                         warnIfEncoded(*s, context.sceneFile + ": " + pathForMessage(t.jsonPath));
+                         return s;
+                       }
+                     }
+                     desc.maxBytes = budget;
+                     return tex::loadTexture(i.file, desc);
+                   },
+                   [&](const CheckerTexture& c) {
+                     tex::TextureDesc desc = t.desc;
+                     desc.maxBytes = budget;
+                     return makeChecker(c, desc);
+                   }},
+        t.source);
   };
   st.image = loadImage(load, t.jsonPath + ".file", t.jsonPath + (checker ? ".resolution" : ".file"),
                        context, key);

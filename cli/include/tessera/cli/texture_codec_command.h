@@ -16,4 +16,8 @@ int runTextureEncodeCommand(const std::vector<std::string>& args);
 // decoded map: pack44 two, orm three); returns the exit code.
 int runTextureDecodeCommand(const std::vector<std::string>& args);
 
+// `tessera texture make-tx IN -o OUT.tx [--color-space srgb|linear] [--type ...]`: IN as a
+// tiled, MIP-mapped, linear texture for streaming (cli/src/texture_tx_command.cpp).
+int runTextureMakeTxCommand(const std::vector<std::string>& args);
+
 }  // namespace tessera

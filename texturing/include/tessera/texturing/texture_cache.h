@@ -34,7 +34,7 @@
 
 namespace tessera::tex {
 
-class TextureCache {
+class TextureCache : public std::enable_shared_from_this<TextureCache> {
  public:
   // A cache holding at most maxBytes of tiles (at least 1 MiB is used). Loads the OpenImageIO
   // module: throws ImageIoModuleError (image_io.h) without it.
@@ -74,5 +74,15 @@ bool isStreamable(const std::string& path);
 // kMaxTextureSide / kMaxTexturePixels. desc.maxBytes does not apply (the cache bounds memory).
 std::shared_ptr<const Texture> openStreamedTexture(const std::string& path, const TextureDesc& desc,
                                                    std::shared_ptr<TextureCache> cache);
+
+// Writes the texture's levels, linear (8/16-bit sRGB data decoded), as a tiled (64 x 64),
+// MIP-mapped file that openStreamedTexture() streams: a path OpenImageIO writes tiled MIP
+// levels to (.tx, .tif, .exr), its channels() channels stored as `type` (TIFF has no half: it
+// stores half as float). Half or uint16 keep 8-bit sRGB data's precision in the darks once
+// linear (uint8 would not), and a streamed texture of linear data is filtered exactly as its
+// file holds it (no decode after the filter). Throws TextureError
+// naming the path. Allocates float copies of all levels (4/3 of level 0 as floats).
+void writeStreamableTexture(const Texture& texture, const std::string& path,
+                            TexelType type = TexelType::Half);
 
 }  // namespace tessera::tex

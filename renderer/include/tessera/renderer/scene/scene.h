@@ -15,6 +15,7 @@
 #include "tessera/renderer/scene/material.h"
 #include "tessera/renderer/scene/scene_desc.h"
 #include "tessera/texturing/map_codec.h"
+#include "tessera/texturing/texture_cache.h"
 #include "tessera/texturing/texture.h"
 
 namespace tessera {
@@ -72,6 +73,8 @@ struct Scene {
   std::vector<AreaEmitter> emitters;  // emissive triangles, shape by shape, triangle order
   std::vector<Decal> decals;          // resolved; Material::decals index them
   std::shared_ptr<const tex::Texture> environmentMap;  // for the environment light, if any
+  // The tile cache of the streamed textures (render.textureCacheBytes > 0), else null.
+  std::shared_ptr<tex::TextureCache> textureCache;
   glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
   // Wall-clock seconds buildScene spent loading textures (decoding or rasterising, colour
   // conversion, MIP pyramid): the scene's textures, mesh files' embedded and external images,

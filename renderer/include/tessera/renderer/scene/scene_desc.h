@@ -66,6 +66,10 @@ struct RenderSettings {
   // (mat::bumpShadowing); false: no term. Both are on in Blender Cycles too.
   bool bumpShadowing = true;
   SamplerKind sampler = kDefaultSamplerKind;  // "sampler" (render/sampler_kind.h)
+  // "texture_cache_mb" / --texture-cache: the tile cache's size in bytes; with it, textures
+  // from tiled, MIP-mapped files are streamed through the cache (tex::TextureCache) instead of
+  // being loaded whole. 0: every texture is loaded.
+  std::uint64_t textureCacheBytes = 0;
   // "region" / --region: only these pixels of the frame are rendered (each exactly as in a
   // render of the whole frame); none = the whole frame. Inside the frame (checked by the parser
   // and again once --resolution has been applied: checkRegionInFrame).
