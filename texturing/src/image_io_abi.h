@@ -167,12 +167,16 @@ typedef struct TesseraImageIoTable {
   // min(channels, 4) channels as float, interleaved, into out.
   int (*streamedTexels)(const TesseraStreamedTexture* texture, int level, int x0, int x1, int y0,
                         int y1, float* out);
-  // Writes a tiled (64 x 64), MIP-mapped file of `levels` levels (level 0 is desc's size;
-  // pixels[i]: widths[i] x heights[i] pixels of desc->channels interleaved floats, stored as
-  // desc->format), for streaming. Fails when the path's format cannot hold tiled MIP levels.
+  // Writes a tiled (64 x 64), MIP-mapped file of `levels` levels, widths[i] x heights[i]
+  // (level 0 is desc's size), desc->channels stored as desc->format, for streaming. The pixels
+  // come a band of tile rows at a time: rows(context, level, y0, y1, out) writes rows
+  // [y0, y1) of the level, widths[level] * desc->channels interleaved floats a row, into out
+  // and returns 1 (0 to abandon the file). Fails when the path's format cannot hold tiled MIP
+  // levels.
   int (*writeTiledLevels)(const char* path, const TesseraImageDesc* desc, int levels,
                           const int32_t* widths, const int32_t* heights,
-                          const float* const* pixels);
+                          int (*rows)(void* context, int level, int y0, int y1, float* out),
+                          void* context);
 } TesseraImageIoTable;
 
 // The entry point's type: the table for abiVersion, or NULL when the module does not have it.

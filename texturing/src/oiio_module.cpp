@@ -437,7 +437,9 @@ int streamedTexels(const TesseraStreamedTexture* t, int level, int x0, int x1, i
 }
 
 int writeTiledLevels(const char* path, const TesseraImageDesc* desc, int levels,
-                     const int32_t* widths, const int32_t* heights, const float* const* pixels) {
+                     const int32_t* widths, const int32_t* heights,
+                     int (*rows)(void* context, int level, int y0, int y1, float* out),
+                     void* context) {
   return guarded(
       [&] {
         std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path);
@@ -451,15 +453,23 @@ int writeTiledLevels(const char* path, const TesseraImageDesc* desc, int levels,
         spec.tile_depth = 1;
         spec.attribute("compression", "zip");
         spec.attribute("textureformat", "Plain Texture");
+        std::vector<float> band;  // one row of tiles
         for (int level = 0; level < levels; ++level) {
-          spec.width = spec.full_width = widths[level];
-          spec.height = spec.full_height = heights[level];
+          const int w = widths[level], h = heights[level];
+          spec.width = spec.full_width = w;
+          spec.height = spec.full_height = h;
           const auto mode = level == 0     ? OIIO::ImageOutput::Create
                             : viaSubimages ? OIIO::ImageOutput::AppendSubimage
                                            : OIIO::ImageOutput::AppendMIPLevel;
-          if (!out->open(path, spec, mode) ||
-              !out->write_image(OIIO::TypeDesc::FLOAT, pixels[level]))
-            return fail(out->geterror());
+          if (!out->open(path, spec, mode)) return fail(out->geterror());
+          for (int y0 = 0; y0 < h; y0 += spec.tile_height) {
+            const int y1 = std::min(h, y0 + spec.tile_height);
+            band.resize(static_cast<std::size_t>(w) * (y1 - y0) * desc->channels);
+            if (!rows(context, level, y0, y1, band.data()))
+              return fail("the texels could not be read");
+            if (!out->write_tiles(0, w, y0, y1, 0, 1, OIIO::TypeDesc::FLOAT, band.data()))
+              return fail(out->geterror());
+          }
         }
         if (!out->close()) return fail(out->geterror());
         return 1;

@@ -282,22 +282,32 @@ Rgba Texture::texel(int levelIndex, int x, int y) const {
 }
 
 std::vector<float> Texture::levelRgba(int levelIndex) const {
+  levelIndex = std::clamp(levelIndex, 0, levelCount() - 1);
   const MipLevel& l = level(levelIndex);
   std::vector<float> rgba(static_cast<std::size_t>(l.width) * l.height * 4);
-  if (impl_->streamed) {
-    detail::streamedRgba(*impl_, std::clamp(levelIndex, 0, levelCount() - 1), 0, l.width, 0,
-                         l.height, rgba.data());
-    return rgba;
-  }
-  detail::visitTexelFormat(impl_->layout, [&](const auto& format) {
-    using Format = std::decay_t<decltype(format)>;
-    const auto* p = Format::at(l, 0, 0);
-    for (std::size_t i = 0; i < rgba.size() / 4; ++i, p += Format::kChannels) {
-      const Rgba c = format.load(p).toRgba();
-      rgba[i * 4] = c.r, rgba[i * 4 + 1] = c.g, rgba[i * 4 + 2] = c.b, rgba[i * 4 + 3] = c.a;
-    }
-  });
+  detail::levelRowsRgba(*impl_, levelIndex, 0, l.height, rgba.data());
   return rgba;
 }
+
+namespace detail {
+
+void levelRowsRgba(const Texture::Impl& texture, int levelIndex, int y0, int y1, float* out) {
+  const MipLevel& l = texture.levels[static_cast<std::size_t>(levelIndex)];
+  if (texture.streamed) {
+    streamedRgba(texture, levelIndex, 0, l.width, y0, y1, out);
+    return;
+  }
+  const std::size_t count = static_cast<std::size_t>(l.width) * static_cast<std::size_t>(y1 - y0);
+  visitTexelFormat(texture.layout, [&](const auto& format) {
+    using Format = std::decay_t<decltype(format)>;
+    const auto* p = Format::at(l, 0, y0);
+    for (std::size_t i = 0; i < count; ++i, p += Format::kChannels) {
+      const Rgba c = format.load(p).toRgba();
+      out[i * 4] = c.r, out[i * 4 + 1] = c.g, out[i * 4 + 2] = c.b, out[i * 4 + 3] = c.a;
+    }
+  });
+}
+
+}  // namespace detail
 
 }  // namespace tessera::tex

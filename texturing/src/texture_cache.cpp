@@ -189,25 +189,43 @@ std::shared_ptr<const Texture> openStreamedTexture(const std::string& path, cons
   return std::make_shared<const Texture>(std::move(impl));
 }
 
+namespace {
+
+// Rows of a texture's level in its own channels, for the module's writer.
+struct RowSource {
+  const Texture* texture = nullptr;
+  std::vector<float> rgba;
+
+  static int rows(void* context, int level, int y0, int y1, float* out) {
+    auto& self = *static_cast<RowSource*>(context);
+    const Texture& t = *self.texture;
+    const int channels = t.channels();
+    self.rgba.resize(static_cast<std::size_t>(t.level(level).width) * (y1 - y0) * 4);
+    try {
+      detail::levelRowsRgba(t.impl(), level, y0, y1, self.rgba.data());
+    } catch (const TextureError&) {
+      return 0;
+    }
+    // Back to the texture's channels: grey (r), grey + alpha, RGB, RGBA.
+    for (std::size_t i = 0, o = 0; i < self.rgba.size(); i += 4) {
+      out[o++] = self.rgba[i];
+      if (channels >= 3) out[o++] = self.rgba[i + 1], out[o++] = self.rgba[i + 2];
+      if (channels == 2 || channels == 4) out[o++] = self.rgba[i + 3];
+    }
+    return 1;
+  }
+};
+
+}  // namespace
+
 void writeStreamableTexture(const Texture& texture, const std::string& path, TexelType type) {
   const int channels = texture.channels(), levels = texture.levelCount();
-  std::vector<std::vector<float>> pixels(static_cast<std::size_t>(levels));
-  std::vector<const float*> pointers;
   std::vector<std::int32_t> widths, heights;
   for (int l = 0; l < levels; ++l) {
-    const std::vector<float> rgba = texture.levelRgba(l);
-    std::vector<float>& p = pixels[static_cast<std::size_t>(l)];
-    p.resize(rgba.size() / 4 * static_cast<std::size_t>(channels));
-    // Back to the texture's channels: grey (r), grey + alpha, RGB, RGBA.
-    for (std::size_t i = 0, o = 0; i < rgba.size(); i += 4) {
-      p[o++] = rgba[i];
-      if (channels >= 3) p[o++] = rgba[i + 1], p[o++] = rgba[i + 2];
-      if (channels == 2 || channels == 4) p[o++] = rgba[i + 3];
-    }
-    pointers.push_back(p.data());
     widths.push_back(texture.level(l).width);
     heights.push_back(texture.level(l).height);
   }
+  RowSource source{&texture, {}};
   static constexpr int kFormats[] = {TESSERA_PIXEL_UINT8, TESSERA_PIXEL_UINT16, TESSERA_PIXEL_HALF,
                                      TESSERA_PIXEL_FLOAT};
   TesseraImageDesc desc{};
@@ -217,7 +235,7 @@ void writeStreamableTexture(const Texture& texture, const std::string& path, Tex
   desc.format = kFormats[static_cast<int>(type) & 3];
   const TesseraImageIoTable& t = table();
   if (!t.writeTiledLevels(path.c_str(), &desc, levels, widths.data(), heights.data(),
-                          pointers.data()))
+                          &RowSource::rows, &source))
     throw TextureError(path + ": cannot write the streamable texture: " + detail::imageIoError(t));
 }
 

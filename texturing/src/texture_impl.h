@@ -59,6 +59,10 @@ struct Texture::Impl {
 
 namespace detail {
 
+// Rows [y0, y1) of level `level` (a valid index) as linear RGBA, 4 floats a texel, into out:
+// the stored texels decoded, or a streamed texture's read from its file.
+void levelRowsRgba(const Texture::Impl& texture, int level, int y0, int y1, float* out);
+
 // Maps an integer texel index onto [0, n) for the wrap mode; -1 means "outside, black".
 inline int wrapTexelIndex(int i, int n, WrapMode mode) {
   if (static_cast<unsigned>(i) < static_cast<unsigned>(n)) return i;

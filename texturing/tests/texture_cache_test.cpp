@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <random>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "tessera/texturing/texture.h"
@@ -196,4 +197,34 @@ TEST(TextureCache, SrgbDecodedAfterFilteringAndDegenerateFootprints) {
                 std::isfinite(c.a));
   }
   fs::remove(path);
+}
+
+// writeStreamableTexture() writes the texture's own levels, linear: streamed back, float texels
+// are exact and uint16 ones within half a step; sizes that are not powers of two keep their
+// levels.
+TEST(TextureCache, WrittenTexturesStreamTheirOwnLevels) {
+  const int w = 200, h = 120;
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(w) * h * 3);
+  std::mt19937 rng(3);
+  for (auto& p : pixels) p = static_cast<std::uint8_t>(rng() & 0xff);
+  tex::TextureDesc desc;
+  desc.colorSpace = tex::ColorSpace::Srgb;
+  const auto source = tex::Texture::fromPixels(w, h, 3, tex::TexelType::Uint8, pixels.data(), desc);
+  for (const auto& [name, type, tolerance] :
+       {std::tuple{"own.exr", tex::TexelType::Float, 0.0f},
+        std::tuple{"own.tx", tex::TexelType::Uint16, 0.5f / 65535.0f + 1e-7f}}) {
+    const std::string path = (fs::temp_directory_path() / name).string();
+    tex::writeStreamableTexture(*source, path, type);
+    const auto streamed = tex::openStreamedTexture(path, {}, tex::TextureCache::create(1u << 20));
+    ASSERT_NE(streamed, nullptr) << name;
+    ASSERT_EQ(streamed->levelCount(), source->levelCount()) << name;
+    for (int level = 0; level < source->levelCount(); ++level) {
+      ASSERT_EQ(streamed->level(level).width, source->level(level).width);
+      const std::vector<float> a = source->levelRgba(level), b = streamed->levelRgba(level);
+      for (std::size_t i = 0; i < a.size(); ++i)
+        ASSERT_NEAR(a[i], b[i], tolerance) << name << ", level " << level << ", value " << i;
+    }
+    fs::remove(path);
+  }
+  EXPECT_THROW(tex::writeStreamableTexture(*source, "/nonexistent/dir/x.tx"), tex::TextureError);
 }

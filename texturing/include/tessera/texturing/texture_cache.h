@@ -81,7 +81,7 @@ std::shared_ptr<const Texture> openStreamedTexture(const std::string& path, cons
 // stores half as float). Half or uint16 keep 8-bit sRGB data's precision in the darks once
 // linear (uint8 would not), and a streamed texture of linear data is filtered exactly as its
 // file holds it (no decode after the filter). Throws TextureError
-// naming the path. Allocates float copies of all levels (4/3 of level 0 as floats).
+// naming the path. Allocates a band of 64 rows at a time, as floats (plus the writer's tiles).
 void writeStreamableTexture(const Texture& texture, const std::string& path,
                             TexelType type = TexelType::Half);
 
