@@ -354,6 +354,13 @@ RenderOptions resumedOptions(const RenderOptions& now) {
 void writeRender(const RenderOptions& o, const std::string& out, const Scene& scene,
                  const Film& film, const RenderStats& stats, const tex::FilterOptions& filter,
                  uint64_t memoryLimitBytes, const FilmSums* sums, const PartialInfo* part) {
+  if (scene.textureCache) {
+    if (const std::uint64_t n = scene.textureCache->stats().failedLookups; n > 0)
+      std::fprintf(stderr,
+                   "warning: %llu texture lookups could not read their tiles (a streamed file "
+                   "changed or was cut short while rendering) and took the texture's mean\n",
+                   static_cast<unsigned long long>(n));
+  }
   PartialInfo info = part ? *part : PartialInfo{};
   if (sums) info.held = sums->held;
   if (o.partial) {

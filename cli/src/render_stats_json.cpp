@@ -61,7 +61,8 @@ void addTextureStats(nlohmann::json& j, const Scene& scene) {
                           {"bytes_read", c.bytesRead},
                           {"tiles_read", c.tilesRead},
                           {"tiles_peak", c.tilesPeak},
-                          {"files", c.files}};
+                          {"files", c.files},
+                          {"failed_lookups", c.failedLookups}};
   }
 }
 

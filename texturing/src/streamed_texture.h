@@ -2,6 +2,8 @@
 // module (texture_cache.h), and the lookups sample(), texel() and levelRgba() make through it.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <memory>
 
 #include "image_io_abi.h"
@@ -14,6 +16,7 @@ namespace tessera::tex {
 struct TextureCache::Handle {
   const TesseraImageIoTable* table = nullptr;
   TesseraTextureCache* cache = nullptr;
+  mutable std::atomic<std::uint64_t> failedLookups{0};  // Stats::failedLookups
 };
 
 namespace detail {

@@ -90,8 +90,12 @@ TextureCache::Stats TextureCache::stats() const {
   const auto count = [](std::int64_t v) {
     return static_cast<std::uint64_t>(std::max<std::int64_t>(v, 0));
   };
-  return Stats{count(s.memoryBytes), count(s.bytesRead), count(s.tilesCreated), count(s.tilesPeak),
-               s.files};
+  return Stats{count(s.memoryBytes),
+               count(s.bytesRead),
+               count(s.tilesCreated),
+               count(s.tilesPeak),
+               s.files,
+               handle_->failedLookups.load(std::memory_order_relaxed)};
 }
 
 bool isStreamable(const std::string& path) {
@@ -126,8 +130,11 @@ Rgba4 sampleStreamed(const Texture::Impl& texture, const Footprint& fp) {
                               nan ? 0.0f : fp.dvdy};
   float v[4];
   const StreamedSource& source = *texture.streamed;
-  if (!source.cache->handle().table->streamedLookup(source.texture, footprint, v)) {
-    return Rgba4::load(texture.mean);  // a read error after opening: the file changed or went
+  const TextureCache::Handle& cache = source.cache->handle();
+  if (!cache.table->streamedLookup(source.texture, footprint, v)) {
+    // A tile could not be read after the file was opened (it changed, was cut short or went).
+    cache.failedLookups.fetch_add(1, std::memory_order_relaxed);
+    return Rgba4::load(texture.mean);
   }
   return toLinearRgba(v, texture.layout.channels, texture.desc.colorSpace == ColorSpace::Srgb);
 }

@@ -228,3 +228,21 @@ TEST(TextureCache, WrittenTexturesStreamTheirOwnLevels) {
   }
   EXPECT_THROW(tex::writeStreamableTexture(*source, "/nonexistent/dir/x.tx"), tex::TextureError);
 }
+
+// A file cut short after it was opened: lookups of tiles that can no longer be read return the
+// mean colour, finite, and are counted.
+TEST(TextureCache, TilesThatCannotBeReadAreCountedAndGiveTheMean) {
+  const std::string tx = writeTx("cut.tx", 1024, 3);
+  const auto cache = tex::TextureCache::create(1u << 20);
+  const auto t = tex::openStreamedTexture(tx, {}, cache);
+  ASSERT_NE(t, nullptr);
+  fs::resize_file(tx, fs::file_size(tx) / 4);
+  int finite = 0;
+  for (const tex::Footprint& f : randomFootprints(2000)) {
+    const tex::Rgba c = tex::sample(*t, f, {});
+    finite += std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
+  }
+  EXPECT_EQ(finite, 2000);
+  EXPECT_GT(cache->stats().failedLookups, 0u);
+  fs::remove(tx);
+}

@@ -51,6 +51,9 @@ class TextureCache : public std::enable_shared_from_this<TextureCache> {
     std::uint64_t tilesRead = 0;    // tiles read (one evicted and read again counts twice)
     std::uint64_t tilesPeak = 0;    // most tiles held at once
     int files = 0;                  // files opened
+    // Lookups whose tiles could not be read (the file changed, was cut short or went after it
+    // was opened): each returned the texture's mean colour.
+    std::uint64_t failedLookups = 0;
   };
   Stats stats() const;
 
