@@ -54,7 +54,7 @@ set_source_files_properties(src/image_io_module.cpp PROPERTIES COMPILE_DEFINITIO
 
 # The OpenImageIO module: build/lib/libtessera_oiio.so, next to the library; only its entry
 # point is exported.
-add_library(tessera_oiio MODULE src/oiio_module.cpp)
+add_library(tessera_oiio MODULE src/oiio_module.cpp src/oiio_streaming.cpp)
 target_include_directories(tessera_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tessera_oiio PRIVATE OpenImageIO::OpenImageIO)
 set_target_properties(tessera_oiio PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden
