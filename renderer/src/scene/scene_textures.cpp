@@ -98,11 +98,34 @@ std::shared_ptr<tex::TextureCache> createTextureCache(const SceneDesc& desc,
   }
 }
 
+namespace {
+
 // Whether the declared texture is read through the cache: an image file, not encoded, that is
 // tiled and MIP-mapped.
 bool streams(const ImageTexture& image, const tex::TextureCache* cache) {
   return cache != nullptr && !image.encoding && tex::isStreamable(image.file);
 }
+
+// A declared image file within `budget`: decoded by its codec, streamed through the context's
+// cache, or loaded.
+std::shared_ptr<const tex::Texture> loadImageFile(const TextureDecl& t, const ImageTexture& i,
+                                                  std::size_t budget,
+                                                  const ImageLoadContext& context) {
+  tex::TextureDesc desc = t.desc;
+  desc.colorSpace = i.colorSpace;
+  if (streams(i, context.textureCache)) {
+    // The texture keeps the scene's cache alive.
+    if (auto s = tex::openStreamedTexture(i.file, desc, context.textureCache->shared_from_this())) {
+      warnIfEncoded(*s, context.sceneFile + ": " + pathForMessage(t.jsonPath));
+      return s;
+    }
+  }
+  desc.maxBytes = budget;
+  return i.encoding ? tex::loadEncodedTexture(i.file, *i.encoding, desc)
+                    : tex::loadTexture(i.file, desc);
+}
+
+}  // namespace
 
 bool declaredImageRequest(const TextureDecl& t, const tex::TextureCache* cache, ImageRequest& out) {
   const auto* image = std::get_if<ImageTexture>(&t.source);
@@ -131,26 +154,7 @@ SceneTexture loadDeclaredTexture(const TextureDecl& t, tex::FilterOptions filter
       declaredImageRequest(t, context.textureCache, request) ? request.key : std::string();
   const auto load = [&](std::size_t budget) {
     return std::visit(
-        Overloaded{[&](const ImageTexture& i) {
-                     if (i.encoding) {
-                       tex::TextureDesc desc = t.desc;
-                       desc.colorSpace = i.colorSpace;
-                       desc.maxBytes = budget;
-                       return tex::loadEncodedTexture(i.file, *i.encoding, desc);
-                     }
-                     tex::TextureDesc desc = t.desc;
-                     desc.colorSpace = i.colorSpace;
-                     if (streams(i, context.textureCache)) {
-                       // The texture keeps the scene's cache alive.
-                       if (auto s = tex::openStreamedTexture(
-                               i.file, desc, context.textureCache->shared_from_this())) {
-                         warnIfEncoded(*s, context.sceneFile + ": " + pathForMessage(t.jsonPath));
-                         return s;
-                       }
-                     }
-                     desc.maxBytes = budget;
-                     return tex::loadTexture(i.file, desc);
-                   },
+        Overloaded{[&](const ImageTexture& i) { return loadImageFile(t, i, budget, context); },
                    [&](const CheckerTexture& c) {
                      tex::TextureDesc desc = t.desc;
                      desc.maxBytes = budget;
