@@ -99,9 +99,13 @@ def test_render_and_export(tessera, directory):
     bs.check(float(combined[..., :3].mean()) > 0.01, "the image is not black")
 
     scene_path = os.path.join(directory, "exported.json")
+    # A tile cache streams only tiled, MIP-mapped files: this scene's PNGs still load whole and
+    # the render below stays bit-identical.
+    bpy.context.scene.tessera.texture_cache_mb = 64
     bpy.ops.export_scene.tessera(filepath=scene_path)
     with open(scene_path, encoding="utf-8") as file:
         desc = json.load(file)
+    bs.check(desc["render"].get("texture_cache_mb") == 64, "the texture cache exported")
     kinds = sorted(light["type"] for light in desc["lights"])
     bs.check(kinds == ["directional", "environment", "point", "spot"], f"lights {kinds}")
     bs.check(sum(s["type"] in ("quad", "disk") for s in desc["shapes"]) == 2,

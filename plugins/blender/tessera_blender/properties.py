@@ -40,6 +40,11 @@ class TesseraRenderSettings(bpy.types.PropertyGroup):
         name="Bump Shadowing", default=True,
         description="Soften the diffuse terminator of normal- and bump-mapped surfaces, as Cycles "
                     "does (render.bump_shadowing)")
+    texture_cache_mb: IntProperty(
+        name="Texture Cache (MB)", default=0, min=0, max=1048576,
+        description="Stream tiled, MIP-mapped image textures (.tx, tiled TIFF) through a tile "
+                    "cache of this size instead of loading them whole; 0: off "
+                    "(render.texture_cache_mb)")
     preview_aov: EnumProperty(
         name="Mask Preview", default="none",
         description="Show a mask AOV as the Combined pass",
@@ -75,7 +80,7 @@ class TESSERA_PT_render(bpy.types.Panel):
         layout = self.layout
         layout.use_property_split = True
         for name in ("samples", "seed", "animated_seed", "max_bounces", "look_dev",
-                     "bend_normals", "bump_shadowing", "preview_aov"):
+                     "bend_normals", "bump_shadowing", "texture_cache_mb", "preview_aov"):
             layout.prop(settings, name)
         column = layout.column(heading="Tessera Passes")
         for name in ("aov_mask", "aov_ao", "aov_cavity", "aov_mip_level", "aov_anisotropy"):

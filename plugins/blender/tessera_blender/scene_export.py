@@ -231,6 +231,8 @@ def _render_settings(scene):
             "max_depth": int(settings.max_bounces), "shadows": not settings.look_dev,
             "bend_normals": bool(settings.bend_normals),
             "bump_shadowing": bool(settings.bump_shadowing)}
+    if settings.texture_cache_mb > 0:
+        desc["texture_cache_mb"] = int(settings.texture_cache_mb)
     region = render_region(scene)
     if region is not None:
         desc["region"] = region
