@@ -54,7 +54,7 @@ struct RenderOptions {
   std::vector<std::string> recorded;
   std::string lodPng;
   std::string camera;  // --camera: a glTF camera's name or index; empty = the scene's camera
-  std::optional<std::string> maxMemory;  // --max-memory, as given
+  std::optional<std::string> maxMemory;       // --max-memory, as given
   std::optional<std::uint64_t> textureCache;  // --texture-cache, in bytes
   bool preview = false;
   bool quiet = false;

@@ -26,13 +26,11 @@ struct ImageLoadContext {
 
 // The tile cache of render.textureCacheBytes (null for 0), its size reserved in the images'
 // budget. Throws InputError at render.texture_cache_mb when it does not fit the memory limit.
-std::shared_ptr<tex::TextureCache> createTextureCache(const SceneDesc& desc,
-                                                      TextureMemory& memory);
+std::shared_ptr<tex::TextureCache> createTextureCache(const SceneDesc& desc, TextureMemory& memory);
 
 // The request that decodes a declared image texture ahead (ImagePrefetch); false for a
 // checker, which is made, not read, and for a file `cache` streams.
-bool declaredImageRequest(const TextureDecl& t, const tex::TextureCache* cache,
-                          ImageRequest& out);
+bool declaredImageRequest(const TextureDecl& t, const tex::TextureCache* cache, ImageRequest& out);
 
 // The scene texture `t` declares, filtered with `filter` (prepared here: weight maps are built
 // now, never while rendering): an image file loaded, or a checker rasterised, within the

@@ -15,8 +15,8 @@
 #include "tessera/renderer/scene/material.h"
 #include "tessera/renderer/scene/scene_desc.h"
 #include "tessera/texturing/map_codec.h"
-#include "tessera/texturing/texture_cache.h"
 #include "tessera/texturing/texture.h"
+#include "tessera/texturing/texture_cache.h"
 
 namespace tessera {
 
