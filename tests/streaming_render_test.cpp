@@ -99,6 +99,12 @@ TEST(StreamingRender, TheImageDoesNotDependOnTheCacheSize) {
   EXPECT_EQ(large["texture_cache"]["tiles_read"].get<std::uint64_t>(),
             large["texture_cache"]["tiles_peak"].get<std::uint64_t>());
   EXPECT_LE(small["texture_cache"]["bytes"].get<std::uint64_t>(), (1u << 20) + 64u * 64u * 8u);
+  // Too large for the memory limit when loaded: the message says how to stream it.
+  const test::CommandResult limited = test::runTessera(
+      {"render", scene, "-o", dir.file("limited.exr"), "--max-memory", "6M", "-q"});
+  EXPECT_EQ(limited.exitCode, 2);
+  EXPECT_NE(limited.output.find("tiled and MIP-mapped: --texture-cache SIZE"), std::string::npos)
+      << limited.output;
   // Without a cache the same file is loaded whole.
   ASSERT_EQ(test::runTessera({"render", scene, "-o", dir.file("held.exr"), "--stats-json",
                               dir.file("held.json"), "-q"})

@@ -21,16 +21,28 @@ namespace {
   throw InputError(context.sceneFile + ": " + pathForMessage(path) + ": " + message);
 }
 
+// For a declared image too large for the budget: how a tile cache would render it.
+std::string streamingHint(const ImageTexture* declared, const ImageLoadContext& context) {
+  if (declared == nullptr || declared->encoding || context.textureCache) return "";
+  if (tex::isStreamable(declared->file))
+    return "; the file is tiled and MIP-mapped: --texture-cache SIZE (render.texture_cache_mb) "
+           "streams it instead of loading it";
+  return "; `tessera texture make-tx` writes a tiled, MIP-mapped copy that --texture-cache SIZE "
+         "streams";
+}
+
 // The image `load(budget)` returns, timed into the context's load seconds and added to its
 // memory. A texturing error becomes an InputError at `filePath`, or at `budgetPath` (with where
 // the budget came from) when the image would exceed the budget.
 // An image the context's prefetch decoded under `prefetchKey` (when not empty) is taken
-// instead of loaded.
+// instead of loaded. `declared`: the scene's image texture being loaded, whose budget error
+// then says how streaming would avoid it.
 template <class Load>
 std::shared_ptr<const tex::Texture> loadImage(const Load& load, const std::string& filePath,
                                               const std::string& budgetPath,
                                               const ImageLoadContext& context,
-                                              const std::string& prefetchKey = {}) {
+                                              const std::string& prefetchKey = {},
+                                              const ImageTexture* declared = nullptr) {
   std::shared_ptr<const tex::Texture> image;
   if (context.prefetch && !prefetchKey.empty())
     image = context.prefetch->take(prefetchKey, context.memory.budget());
@@ -38,7 +50,8 @@ std::shared_ptr<const tex::Texture> loadImage(const Load& load, const std::strin
   try {
     if (!image) image = load(context.memory.budget());
   } catch (const tex::TextureMemoryError& e) {
-    fail(context, budgetPath, e.what() + context.memory.explanation());
+    fail(context, budgetPath,
+         e.what() + context.memory.explanation() + streamingHint(declared, context));
   } catch (const tex::TextureError& e) {
     fail(context, filePath, e.what());
   }
@@ -163,7 +176,7 @@ SceneTexture loadDeclaredTexture(const TextureDecl& t, tex::FilterOptions filter
         t.source);
   };
   st.image = loadImage(load, t.jsonPath + ".file", t.jsonPath + (checker ? ".resolution" : ".file"),
-                       context, key);
+                       context, key, std::get_if<ImageTexture>(&t.source));
   return st;
 }
 
