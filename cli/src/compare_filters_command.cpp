@@ -220,6 +220,8 @@ Context makeContext(const Options& o) {
   ctx.desc = isGltfPath(o.scenePath) ? gltfViewerScene(o.scenePath) : parseSceneFile(o.scenePath);
   if (o.threads) ctx.desc.render.threads = *o.threads;
   if (o.maxDepth) ctx.desc.render.maxDepth = *o.maxDepth;
+  // The library's filters are compared: every texture loaded, none streamed (texture_cache.h).
+  ctx.desc.render.textureCacheBytes = 0;
   if (o.width) {
     ctx.desc.camera.width = *o.width;
     ctx.desc.camera.height = *o.height;
