@@ -85,7 +85,6 @@ typedef struct TesseraStreamedInfo {
   int32_t width, height, channels;  // level 0; channels as stored (all of them)
   int32_t format;                   // TESSERA_PIXEL_*: the file's pixel type
   int32_t levels;                   // MIP levels stored in the file
-  int32_t tileWidth, tileHeight;    // 0 for a file stored in scanlines
 } TesseraStreamedInfo;
 
 // A texture cache's counters since it was opened.

@@ -108,9 +108,8 @@ TesseraStreamedTexture* openStreamedTexture(TesseraTextureCache* cache, const ch
         int levels = 1;
         ts->get_texture_info(texture->handle, nullptr, 0, OIIO::ustring("miplevels"), OIIO::TypeInt,
                              &levels);
-        *out = TesseraStreamedInfo{
-            spec.width, spec.height,     spec.nchannels,  pixelType(spec.format),
-            levels,     spec.tile_width, spec.tile_height};
+        *out = TesseraStreamedInfo{spec.width, spec.height, spec.nchannels, pixelType(spec.format),
+                                   levels};
         texture->channels = std::min(spec.nchannels, 4);
         texture->options.swrap = oiioWrap(wrapU);
         texture->options.twrap = oiioWrap(wrapV);

@@ -46,6 +46,18 @@ Rgba finiteRgba(const detail::Rgba4& c) {
   return r;
 }
 
+// What the derivatives of a footprint with a finite centre say: NaN (unknown footprint) wins
+// over infinite (wider than the texture).
+struct DerivativeFlags {
+  bool nan = false, infinite = false;
+};
+DerivativeFlags derivativeFlags(const Footprint& fp) {
+  DerivativeFlags f;
+  for (float x : {fp.dudx, fp.dvdx, fp.dudy, fp.dvdy})
+    f.nan |= std::isnan(x), f.infinite |= std::isinf(x);
+  return f;
+}
+
 // `customMap` non-null: EWA with that map whatever options.mode says.
 Rgba filter(const Texture& texture, const Footprint& fp, const FilterOptions& rawOptions,
             const WeightMap* customMap) {
@@ -53,20 +65,23 @@ Rgba filter(const Texture& texture, const Footprint& fp, const FilterOptions& ra
   const detail::Rgba4 mean = detail::Rgba4::load(tex.mean);
   // Degenerate centre: the mean colour.
   if (!std::isfinite(fp.u) || !std::isfinite(fp.v)) return finiteRgba(mean);
-  // A streamed texture is filtered by the module (texture_cache.h), whatever the mode.
-  if (tex.streamed) [[unlikely]]
-    return finiteRgba(detail::sampleStreamed(tex, fp));
+  // A streamed texture is filtered by the module (texture_cache.h), whatever the mode, under the
+  // same degenerate rules: infinite -> the mean, NaN -> a point footprint.
+  if (tex.streamed) [[unlikely]] {
+    const DerivativeFlags f = derivativeFlags(fp);
+    if (f.infinite && !f.nan) return finiteRgba(mean);
+    return finiteRgba(detail::sampleStreamed(tex, fp, /*pointFootprint=*/f.nan));
+  }
   const float u = detail::canonicalCoordinate(fp.u, tex.desc.wrapU);
   const float v = detail::canonicalCoordinate(fp.v, tex.desc.wrapV);
   const FilterMode mode = customMap ? FilterMode::EwaWeightMap : rawOptions.mode;
   if (mode == FilterMode::Point) return finiteRgba(detail::pointSample(tex, u, v));
-  const float d[4] = {fp.dudx, fp.dvdx, fp.dudy, fp.dvdy};
-  bool nan = false, infinite = false;
-  for (float x : d) nan |= std::isnan(x), infinite |= std::isinf(x);
+  const DerivativeFlags f = derivativeFlags(fp);
   // Unknown footprint (NaN derivatives) and the bilinear mode: bilinear on level 0.
-  if (mode == FilterMode::Bilinear || nan) return finiteRgba(detail::bilinearAtLevel(tex, 0, u, v));
+  if (mode == FilterMode::Bilinear || f.nan)
+    return finiteRgba(detail::bilinearAtLevel(tex, 0, u, v));
   // Infinite footprint: the mean colour.
-  if (infinite) return finiteRgba(mean);
+  if (f.infinite) return finiteRgba(mean);
   if (mode == FilterMode::Trilinear) return finiteRgba(detail::trilinearSample(tex, u, v, fp));
   const FilterOptions options = sanitisedOptions(rawOptions);
   const WeightMap* map = customMap ? customMap : gaussianMapFor(mode, options);

@@ -31,9 +31,10 @@ struct StreamedSource {
   ~StreamedSource();
 };
 
-// sample() of a streamed texture whose footprint centre is finite: the mean colour for infinite
-// derivatives, a point footprint for NaN ones, else the module's filtered lookup, as linear RGBA.
-Rgba4 sampleStreamed(const Texture::Impl& texture, const Footprint& footprint);
+// The module's filtered lookup of a streamed texture at a finite footprint centre, as linear
+// RGBA (the mean colour should the tile be unreadable); `pointFootprint`: with zero derivatives
+// (sample() passes it for NaN ones).
+Rgba4 sampleStreamed(const Texture::Impl& texture, const Footprint& footprint, bool pointFootprint);
 
 // Texels [x0, x1) x [y0, y1) of `level` (inside it) as linear RGBA, 4 floats a texel, into out.
 void streamedRgba(const Texture::Impl& texture, int level, int x0, int x1, int y0, int y1,

@@ -3,7 +3,6 @@
 #include "tessera/texturing/texture_cache.h"
 
 #include <algorithm>
-#include <cmath>
 #include <vector>
 
 #include "image_io_module.h"
@@ -27,6 +26,20 @@ TexelType texelTypeOf(int pixelFormat) {
     default:
       return TexelType::Float;
   }
+}
+
+int modulePixelType(TexelType type) {
+  switch (type) {
+    case TexelType::Uint8:
+      return TESSERA_PIXEL_UINT8;
+    case TexelType::Uint16:
+      return TESSERA_PIXEL_UINT16;
+    case TexelType::Half:
+      return TESSERA_PIXEL_HALF;
+    case TexelType::Float:
+      break;
+  }
+  return TESSERA_PIXEL_FLOAT;
 }
 
 int moduleWrap(WrapMode mode) {
@@ -117,17 +130,9 @@ StreamedSource::~StreamedSource() {
   if (texture != nullptr) cache->handle().table->closeStreamedTexture(texture);
 }
 
-Rgba4 sampleStreamed(const Texture::Impl& texture, const Footprint& fp) {
-  const float d[4] = {fp.dudx, fp.dvdx, fp.dudy, fp.dvdy};
-  bool nan = false, infinite = false;
-  for (float x : d) nan |= std::isnan(x), infinite |= std::isinf(x);
-  if (infinite && !nan) return Rgba4::load(texture.mean);
-  const float footprint[6] = {fp.u,
-                              fp.v,
-                              nan ? 0.0f : fp.dudx,
-                              nan ? 0.0f : fp.dvdx,
-                              nan ? 0.0f : fp.dudy,
-                              nan ? 0.0f : fp.dvdy};
+Rgba4 sampleStreamed(const Texture::Impl& texture, const Footprint& fp, bool pointFootprint) {
+  float footprint[6] = {fp.u, fp.v, fp.dudx, fp.dvdx, fp.dudy, fp.dvdy};
+  if (pointFootprint) footprint[2] = footprint[3] = footprint[4] = footprint[5] = 0.0f;
   float v[4];
   const StreamedSource& source = *texture.streamed;
   const TextureCache::Handle& cache = source.cache->handle();
@@ -233,13 +238,11 @@ void writeStreamableTexture(const Texture& texture, const std::string& path, Tex
     heights.push_back(texture.level(l).height);
   }
   RowSource source{&texture, {}};
-  static constexpr int kFormats[] = {TESSERA_PIXEL_UINT8, TESSERA_PIXEL_UINT16, TESSERA_PIXEL_HALF,
-                                     TESSERA_PIXEL_FLOAT};
   TesseraImageDesc desc{};
   desc.width = texture.width();
   desc.height = texture.height();
   desc.channels = channels;
-  desc.format = kFormats[static_cast<int>(type) & 3];
+  desc.format = modulePixelType(type);
   const TesseraImageIoTable& t = table();
   if (!t.writeTiledLevels(path.c_str(), &desc, levels, widths.data(), heights.data(),
                           &RowSource::rows, &source))

@@ -113,21 +113,15 @@ std::shared_ptr<tex::TextureCache> createTextureCache(const SceneDesc& desc,
 
 namespace {
 
-// Whether the declared texture is read through the cache: an image file, not encoded, that is
-// tiled and MIP-mapped.
-bool streams(const ImageTexture& image, const tex::TextureCache* cache) {
-  return cache != nullptr && !image.encoding && tex::isStreamable(image.file);
-}
-
 // A declared image file within `budget`: decoded by its codec, streamed through the context's
-// cache, or loaded.
+// cache when the file is tiled and MIP-mapped, or loaded.
 std::shared_ptr<const tex::Texture> loadImageFile(const TextureDecl& t, const ImageTexture& i,
                                                   std::size_t budget,
                                                   const ImageLoadContext& context) {
   tex::TextureDesc desc = t.desc;
   desc.colorSpace = i.colorSpace;
-  if (streams(i, context.textureCache)) {
-    // The texture keeps the scene's cache alive.
+  if (context.textureCache && !i.encoding) {
+    // Null for a file that is not tiled and MIP-mapped. The texture keeps the cache alive.
     if (auto s = tex::openStreamedTexture(i.file, desc, context.textureCache->shared_from_this())) {
       warnIfEncoded(*s, context.sceneFile + ": " + pathForMessage(t.jsonPath));
       return s;
@@ -143,7 +137,7 @@ std::shared_ptr<const tex::Texture> loadImageFile(const TextureDecl& t, const Im
 bool declaredImageRequest(const TextureDecl& t, const tex::TextureCache* cache, ImageRequest& out) {
   const auto* image = std::get_if<ImageTexture>(&t.source);
   if (!image || image->encoding) return false;  // encoded files are decoded by their codec
-  if (streams(*image, cache)) return false;
+  if (cache && tex::isStreamable(image->file)) return false;  // read through the cache instead
   out.desc = t.desc;
   out.desc.colorSpace = image->colorSpace;
   out.file = image->file;
@@ -161,10 +155,10 @@ SceneTexture loadDeclaredTexture(const TextureDecl& t, tex::FilterOptions filter
   st.source = checker ? "checker" : std::get<ImageTexture>(t.source).file;
   if (!checker && std::get<ImageTexture>(t.source).encoding)
     st.encoding = std::get<ImageTexture>(t.source).encoding->codec;
-  // An image file is loaded as its prefetch request describes it (same file, same desc).
+  // An image file is loaded as its prefetch request describes it (same file, same desc); a
+  // streamed file was not decoded ahead, so its key finds nothing.
   ImageRequest request;
-  const std::string key =
-      declaredImageRequest(t, context.textureCache, request) ? request.key : std::string();
+  const std::string key = declaredImageRequest(t, nullptr, request) ? request.key : std::string();
   const auto load = [&](std::size_t budget) {
     return std::visit(
         Overloaded{[&](const ImageTexture& i) { return loadImageFile(t, i, budget, context); },
