@@ -18,7 +18,9 @@ add_library(tessera_renderer STATIC
   src/render/mapped_lookup.cpp
   src/render/lights.cpp
   src/render/memory_estimate.cpp
+  src/render/lambert_lanes.cpp
   src/render/path_integrator.cpp
+  src/render/path_packet.cpp
   src/render/first_hit_aovs.cpp
   src/render/pixel_rect.cpp
   src/render/render_job.cpp
@@ -53,6 +55,10 @@ add_library(tessera_renderer STATIC
   src/scene/variety.cpp
 )
 add_library(tessera::renderer ALIAS tessera_renderer)
+# The vectorised Lambert vertex: its square roots and selects vectorise only where neither errno
+# nor floating-point traps are kept (no result changes; nothing reads errno or the FP flags).
+set_source_files_properties(src/render/lambert_lanes.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-fno-trapping-math")
 target_include_directories(tessera_renderer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tessera_renderer
   PUBLIC tessera::core tessera::materials tessera::texturing tessera::geometry glm::glm

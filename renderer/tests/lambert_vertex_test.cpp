@@ -1,6 +1,8 @@
 // scatterLambert (the integrator's shortcut for vertices on constant Lambert materials) must give
 // exactly what the general scatter gives: the same random numbers drawn in the same order and
-// the same floating-point operations, so every path's result is bit-identical. The scene mixes
+// the same floating-point operations, so every path's result is bit-identical; and so must the
+// same vertices shaded side by side across a packet (render/lambert_lanes.h), with either
+// sampler (the lanes draw a vertex's numbers before its arithmetic). The scene mixes
 // everything the shortcut meets: Lambert surfaces with vertex colours, a diffuse material that
 // also emits (an area light hit through the shortcut, MIS-weighted), a black Lambert surface,
 // a point light (delta), an area light and an environment (MIS), and a glossy material whose
@@ -57,8 +59,9 @@ bool sameBits(const PathResult& a, const PathResult& b) {
          std::memcmp(&a.aovs, &b.aovs, sizeof(a.aovs)) == 0 && a.rays == b.rays;
 }
 
-// Traces every sample of the scene through both integrators and compares the paths' bits.
-void expectShortcutMatchesGeneralPath(const std::string& json) {
+// Traces every sample of the scene through the general path, scatterLambert one by one and the
+// Lambert lanes, and compares the paths' bits.
+void expectShortcutMatchesGeneralPath(const std::string& json, SamplerKind sampler) {
   test::TempDir dir;
   dir.write("floor.obj", kColouredFloorObj);
   const SceneDesc desc = parseScene(parseJsonText(json, "lambert"), "lambert", dir.path());
@@ -68,43 +71,51 @@ void expectShortcutMatchesGeneralPath(const std::string& json) {
   const Camera camera(scene.camera);
   IntegratorSettings general;
   general.maxDepth = scene.render.maxDepth;
-  IntegratorSettings shortcut = general;
+  IntegratorSettings lanes = general, oneByOne = general;
   general.lambertVertices = false;
-  ASSERT_TRUE(shortcut.lambertVertices);
+  oneByOne.lambertLanes = false;
+  ASSERT_TRUE(lanes.lambertVertices && lanes.lambertLanes);
   const PathIntegrator a(scene, embree, lights, camera, general);
-  const PathIntegrator b(scene, embree, lights, camera, shortcut);
+  const PathIntegrator b(scene, embree, lights, camera, lanes);
+  const PathIntegrator c(scene, embree, lights, camera, oneByOne);
 
   constexpr int kPacket = PathIntegrator::kPacketSize;
-  int compared = 0, differing = 0, lit = 0;
+  int compared = 0, differing = 0, differingOneByOne = 0, lit = 0;
   for (int y = 0; y < scene.camera.height; ++y) {
     for (int x = 0; x < scene.camera.width; ++x) {
       for (int first = 0; first < scene.render.spp; first += kPacket) {
         std::array<Ray, kPacket> rays;
         std::array<RayDifferential, kPacket> rds{};
-        std::array<PathSampler, kPacket> sa, sb;
+        std::array<PathSampler, kPacket> sa, sb, sc;
         for (int k = 0; k < kPacket; ++k) {
-          sa[k] = PathSampler(scene.render.seed, uint64_t(y) * scene.camera.width + x, first + k);
+          sa[k] = PathSampler(sampler, scene.render.seed, uint64_t(y) * scene.camera.width + x,
+                              first + k, scene.render.spp);
           const glm::vec2 jitter = sa[k].uniform2();
           rays[k] = camera.generateRay(glm::vec2(x, y) + jitter, sa[k].uniform2());
           sb[k] = sa[k];
+          sc[k] = sa[k];
         }
-        std::array<PathResult, kPacket> ra, rb;
+        std::array<PathResult, kPacket> ra, rb, rc;
         a.tracePacket(rays.data(), rds.data(), sa.data(), kPacket, ra.data());
         b.tracePacket(rays.data(), rds.data(), sb.data(), kPacket, rb.data());
+        c.tracePacket(rays.data(), rds.data(), sc.data(), kPacket, rc.data());
         for (int k = 0; k < kPacket; ++k) {
           ++compared;
           if (!sameBits(ra[k], rb[k])) ++differing;
+          if (!sameBits(ra[k], rc[k])) ++differingOneByOne;
           if (test::luminance(ra[k].radiance) > 0.0) ++lit;
         }
       }
     }
   }
-  EXPECT_EQ(differing, 0) << "of " << compared << " paths";
+  EXPECT_EQ(differing, 0) << "of " << compared << " paths (lanes)";
+  EXPECT_EQ(differingOneByOne, 0) << "of " << compared << " paths (one by one)";
   EXPECT_GT(lit, compared / 2);  // the comparison is about light actually transported
 }
 
 TEST(LambertVertices, ShortcutGivesTheGeneralPathsResultBitForBit) {
-  expectShortcutMatchesGeneralPath(kSceneJson);
+  expectShortcutMatchesGeneralPath(kSceneJson, SamplerKind::Independent);
+  expectShortcutMatchesGeneralPath(kSceneJson, SamplerKind::PaddedSobol);
 }
 
 // A diffuse tessellated sphere: its interpolated normals, seen near the silhouette, reflect the
@@ -115,7 +126,8 @@ TEST(LambertVertices, BentNormalsGiveTheGeneralPathsResultBitForBit) {
   const std::size_t at = json.find(glossySphere);
   ASSERT_NE(at, std::string::npos);
   json.replace(at, glossySphere.size(), R"("type": "sphere", "material": "wall")");
-  expectShortcutMatchesGeneralPath(json);
+  expectShortcutMatchesGeneralPath(json, SamplerKind::Independent);
+  expectShortcutMatchesGeneralPath(json, SamplerKind::PaddedSobol);
 }
 
 }  // namespace

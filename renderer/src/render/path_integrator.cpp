@@ -3,24 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
+#include "path_vertex.h"
+
 #include "tessera/core/isa.h"
 #include "tessera/materials/microfacet.h"
 #include "tessera/materials/normal_mapping.h"
 
 namespace tessera {
 
+using path_vertex::leaveVertex;
+using path_vertex::maxComponent;
+using path_vertex::powerHeuristic;
+using path_vertex::shadowRay;
+
 namespace {
-
-float powerHeuristic(float a, float b) {
-  const float a2 = a * a, b2 = b * b;
-  return a2 + b2 > 0.0f ? a2 / (a2 + b2) : 0.0f;
-}
-
-constexpr glm::vec3 kUp{0.0f, 0.0f, 1.0f};  // the shading normal in a shading frame
-
-float maxComponent(const glm::vec3& v) {
-  return std::max({v.x, v.y, v.z});
-}
 
 // The shading normal n bent towards a valid reflection of wo (mat::bendTowardsValidReflection)
 // on the viewer's side: the frames of transmissive materials keep the outward orientation, so
@@ -52,57 +48,6 @@ class EmbreeQuery : public mat::SceneQuery {
   const EmbreeScene& embree_;
   uint32_t& rays_;
 };
-
-// Shadow ray of a next-event sample, shortened at the light end by a relative epsilon. Towards a
-// point on an emissive surface the ray is aimed from the offset origin, which may lie nearer the
-// emitter than the hit point by more than that epsilon: measured from the hit point, the segment
-// would reach the emitter's own surface and count the light as occluded by itself. Always
-// inline: once per path vertex.
-[[gnu::always_inline]] inline Ray shadowRay(const SurfaceHit& hit, const LightSample& ls) {
-  Ray r;
-  r.origin = offsetRayOrigin(hit.position, hit.geometricNormal, ls.direction);
-  r.direction = ls.direction;
-  r.tMax = std::isinf(ls.distance) ? ls.distance : ls.distance * (1.0f - 1e-4f);
-  if (!ls.delta && !std::isinf(ls.distance)) {
-    const glm::vec3 d = hit.position + ls.distance * ls.direction - r.origin;
-    const float length = glm::length(d);
-    r.direction = d / length;
-    r.tMax = length * (1.0f - 1e-4f);
-  }
-  return r;
-}
-
-// The end of every scattering vertex: the path leaves `hit` along the unit direction wi, one
-// bounce deeper, through Russian roulette after three bounces (survival probability from the
-// throughput). Returns whether it goes on.
-inline bool leaveVertex(PathState& path, const SurfaceHit& hit, const glm::vec3& wi,
-                        PathSampler& sampler) {
-  path.previous = hit.position;
-  path.ray.origin = offsetRayOrigin(hit.position, hit.geometricNormal, wi);
-  path.ray.direction = wi;
-  path.ray.tMax = std::numeric_limits<float>::infinity();
-  ++path.depth;
-  if (path.depth > 3) {
-    const float q = std::min(0.95f, maxComponent(path.beta));
-    sampler.seek(VertexDimension::Roulette);
-    if (q <= 0.0f || sampler.uniform() >= q) return false;
-    path.beta *= 1.0f / q;
-  }
-  return maxComponent(path.beta) > 0.0f;
-}
-
-// A path's state at its camera ray, set field by field: assigning a constructed PathState goes
-// through a stack temporary whose overlapping copies stall store-to-load forwarding.
-inline void startPath(PathState& path, const Ray& ray, const RayDifferential& rd) {
-  path.ray = ray;
-  path.rd = rd;
-  path.beta = glm::vec3(1.0f);
-  path.bsdfPdf = 0.0f;
-  path.specular = true;
-  path.followRay = rd.valid;
-  path.previous = ray.origin;
-  path.depth = 0;
-}
 
 }  // namespace
 
@@ -186,98 +131,6 @@ PathResult PathIntegrator::trace(Ray ray, RayDifferential rd, PathSampler& sampl
   PathResult result;
   tracePacket(&ray, &rd, &sampler, 1, &result);
   return result;
-}
-
-TESSERA_ISA_CLONES void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds,
-                                                    PathSampler* samplers, int count,
-                                                    PathResult* results) const {
-  std::array<PathState, kPacketSize> paths;
-  std::array<int, kPacketSize> live;         // indices of the paths still going, in order
-  std::array<int, kPacketSize> vertexLanes;  // those of them at a vertex this round
-  for (int i = 0; i < count; ++i) {
-    startPath(paths[i], rays[i], rds[i]);
-    results[i] = PathResult{};
-    live[i] = i;
-  }
-  RayPacket segments, shadowRays;
-  std::array<RayHit, kPacketSize> hits;
-  std::array<SurfaceHit, kPacketSize> surfaces;
-  std::array<LightSample, kPacketSize> lightSamples;
-  std::array<bool, kPacketSize> lightFound;
-  std::array<bool, kPacketSize> found, blocked;
-  std::array<int, kPacketSize> shadowOwner;
-  std::array<glm::vec3, kPacketSize> shadowContribution;
-  // One round per path vertex: the next segment of every live path as one Embree packet, the
-  // vertices (hit reconstruction and light sample for all of them first, then each vertex
-  // shaded on its own), then the vertices' shadow rays as one packet (both packets compacted to
-  // the live paths). The camera rays of the first round are coherent (one pixel) and go with
-  // Embree's coherent flag; later rounds, and all shadow rays, leave from scattered points in
-  // scattered directions and go as incoherent packets (Embree's coherent mode is slower on
-  // them), which Embree still traces faster than single rays.
-  int liveCount = count;
-  for (bool coherent = true; liveCount > 0; coherent = false) {
-    for (int j = 0; j < liveCount; ++j) segments.set(j, paths[live[j]].ray);
-    embree_.intersectPacket(segments, liveCount, coherent, hits.data(), found.data());
-    int shadowCount = 0, next = 0;
-    // Hit reconstruction and the next-event light sample of all vertices first: independent
-    // short loop iterations, whose dependent loads and square roots the CPU overlaps across
-    // vertices; the other steps of scatter are not staged this way (their state is large and
-    // they are long). The light sample takes the vertex's first two requests (selection and
-    // point), drawn only where a choice needs them.
-    // Spot discs are not in the Embree scene: each segment is tested against them here, in a
-    // loop of its own so that scenes without any keep the staged loop below as it is.
-    if (lights_.hasSpotDisks()) {
-      for (int j = 0; j < liveCount; ++j) {
-        const float tMax = found[j] ? hits[j].t : std::numeric_limits<float>::infinity();
-        addSpotDiskEmission(paths[live[j]], tMax, results[live[j]]);
-      }
-    }
-    // The vertex's random numbers for all its paths at once (render/sampler.h).
-    int vertexCount = 0;
-    for (int j = 0; j < liveCount; ++j) {
-      if (!found[j]) continue;
-      samplers[live[j]].beginVertex(paths[live[j]].depth);
-      vertexLanes[vertexCount++] = live[j];
-    }
-    if (vertexCount > 0) {
-      const int depth = paths[vertexLanes[0]].depth;
-      PathSampler::computeAhead(
-          samplers, vertexLanes.data(), vertexCount,
-          aheadRequests_[std::min<std::size_t>(depth, aheadRequests_.size() - 1)]);
-    }
-    for (int j = 0; j < liveCount; ++j) {
-      // An escaped path has no vertex and no light sample (scatter reads neither).
-      lightFound[j] = false;
-      if (!found[j]) continue;
-      surfaces[j] = makeSurfaceHit(scene_, hits[j]);
-      lightFound[j] = lights_.sample(surfaces[j].position, samplers[live[j]], lightSamples[j]);
-    }
-    for (int j = 0; j < liveCount; ++j) {
-      const int i = live[j];
-      ++results[i].rays;
-      ShadowQuery shadow;
-      const LightSample* light = lightFound[j] ? &lightSamples[j] : nullptr;
-      const bool more =
-          found[j] && lambertMaterials_[surfaces[j].material]
-              ? scatterLambert(paths[i], surfaces[j], light, samplers[i], results[i], shadow)
-              : scatter(paths[i], found[j], surfaces[j], light, samplers[i], results[i], shadow);
-      if (shadow.test) {
-        shadowRays.set(shadowCount, shadow.ray);
-        shadowOwner[shadowCount] = i;
-        shadowContribution[shadowCount++] = shadow.contribution;
-      } else {
-        results[i].radiance += shadow.contribution;
-      }
-      if (more) live[next++] = i;
-    }
-    liveCount = next;
-    embree_.occludedPacket(shadowRays, shadowCount, /*coherent=*/false, blocked.data());
-    for (int k = 0; k < shadowCount; ++k) {
-      PathResult& r = results[shadowOwner[k]];
-      ++r.rays;
-      if (!blocked[k]) r.radiance += shadowContribution[k];
-    }
-  }
 }
 
 ShadedSurface PathIntegrator::shade(const Material& material, const SurfaceHit& hit,
@@ -411,74 +264,6 @@ void PathIntegrator::addSpotDiskEmission(const PathState& path, float tMax,
   if (!lights_.hitSpotDisk(path.ray.origin, path.ray.direction, tMax, le, lightPdf)) return;
   const float w = path.specular ? 1.0f : powerHeuristic(path.bsdfPdf, lightPdf);
   result.radiance += path.beta * le * w;
-}
-
-// scatter() specialised to a constant Lambert BSDF: the same estimator with the same random
-// numbers and the same floating-point operations, hence the same result, without what the
-// general path spends on a BSDF it has to assemble and dispatch on. A Lambert lobe depends only
-// on the z components of the local directions (their cosines with the shading normal), so only
-// those are formed, and the shading frame only to turn the sampled direction into world space.
-TESSERA_ISA_CLONES bool PathIntegrator::scatterLambert(PathState& path, const SurfaceHit& hit,
-                                                       const LightSample* light,
-                                                       PathSampler& sampler, PathResult& result,
-                                                       ShadowQuery& shadow) const {
-  const glm::vec3 wo = -path.ray.direction;
-  if (hit.emitter >= 0) addEmission(path, hit, wo, nullptr, result);
-  // Two-sided shading (never transmissive): the shading normal flipped towards the viewer.
-  const bool front = glm::dot(hit.geometricNormal, wo) >= 0.0f;
-  const glm::vec3 smooth = hit.shadingNormal * (front ? 1.0f : -1.0f);
-  glm::vec3 normal = smooth;
-  // Flat shading (the shading normal is the geometric one) never needs the bend.
-  if (settings_.bendNormals && hit.shadingNormal != hit.geometricNormal) {
-    normal = mat::bendTowardsValidReflection(
-        smooth, front ? hit.geometricNormal : -hit.geometricNormal, wo);
-  }
-  // A bent normal gives the lobe the shadowing term of the general path (Bsdf::smoothNormal), in
-  // the same local frame (built here only for a bent normal: rare, off the common path).
-  const bool shadowed = settings_.bumpShadowing && normal != smooth;
-  const glm::vec3 smoothLocal = shadowed ? Frame::fromNormal(normal).toLocal(smooth) : kUp;
-  const mat::Bsdf& bsdf = *constantBsdfs_[hit.material];
-  const glm::vec3 albedo = glm::clamp(bsdf.baseColor * hit.vertexColor, 0.0f, 1.0f);
-  if (path.depth == 0) {
-    FirstHitSurface first;
-    first.albedo = albedo;  // mat::albedoOf of shadeConstant's BSDF
-    first.normal = normal;
-    recordFirstHit(hit, first, path.ray, nullptr, result);
-  }
-  if (path.depth == settings_.maxDepth) return false;
-  const float cosWo = glm::dot(wo, normal);
-  const bool scatters = luminance(albedo) > 0.0f;
-  // Next-event estimation (directLight with f = albedo / pi and pdf = cos / pi).
-  if (light) {
-    const float cosWi = glm::dot(light->direction, normal);
-    glm::vec3 f = cosWo > 0.0f && cosWi > 0.0f ? albedo * kInvPi : glm::vec3(0.0f);
-    if (shadowed) {
-      f *=
-          mat::bumpShadowing(smoothLocal, kUp, Frame::fromNormal(normal).toLocal(light->direction));
-    }
-    if (maxComponent(f) > 0.0f) {
-      const float weight = light->delta ? 1.0f : powerHeuristic(light->pdf, cosWi * kInvPi);
-      shadow.contribution = f * light->radiance * (std::abs(cosWi) * weight / light->pdf);
-      shadow.test = settings_.shadows;
-      if (shadow.test) shadow.ray = shadowRay(hit, *light);
-    }
-  }
-  shadow.contribution *= path.beta;
-  // BSDF sampling: a cosine-lobe direction, weight f cos / pdf = albedo. One lobe: its number
-  // is skipped, keeping the random sequence of the general path.
-  if (path.depth == lastTracedDepth_) return false;
-  sampler.seek(VertexDimension::Bsdf);
-  sampler.skip();
-  const glm::vec2 u = sampler.uniform2();
-  if (cosWo <= 0.0f || !scatters) return false;
-  const glm::vec3 wiLocal = sampleCosineHemisphere(u);
-  const float pdf = wiLocal.z * kInvPi;
-  if (!(pdf > 0.0f)) return false;
-  path.beta *= shadowed ? albedo * mat::bumpShadowing(smoothLocal, kUp, wiLocal) : albedo;
-  path.specular = false;
-  path.bsdfPdf = pdf;
-  path.followRay = false;
-  return leaveVertex(path, hit, Frame::fromNormal(normal).toWorld(wiLocal), sampler);
 }
 
 }  // namespace tessera

@@ -70,14 +70,15 @@ class RayPacket {
  public:
   static constexpr int kSize = 16;
   RayPacket();
-  void set(int lane, const Ray& r) {
-    rays_.org_x[lane] = r.origin.x;
-    rays_.org_y[lane] = r.origin.y;
-    rays_.org_z[lane] = r.origin.z;
-    rays_.dir_x[lane] = r.direction.x;
-    rays_.dir_y[lane] = r.direction.y;
-    rays_.dir_z[lane] = r.direction.z;
-    rays_.tfar[lane] = r.tMax;
+  void set(int lane, const Ray& r) { set(lane, r.origin, r.direction, r.tMax); }
+  void set(int lane, const glm::vec3& origin, const glm::vec3& direction, float tMax) {
+    rays_.org_x[lane] = origin.x;
+    rays_.org_y[lane] = origin.y;
+    rays_.org_z[lane] = origin.z;
+    rays_.dir_x[lane] = direction.x;
+    rays_.dir_y[lane] = direction.y;
+    rays_.dir_z[lane] = direction.z;
+    rays_.tfar[lane] = tMax;
   }
 
  private:

@@ -94,11 +94,16 @@ struct IntegratorSettings {
   // result, with less work); false sends every vertex through the general scatter, which tests
   // use to check that the two agree.
   bool lambertVertices = true;
+  // Such vertices of a packet's round are shaded side by side, vectorised (render/lambert_lanes.h:
+  // again the same result); false keeps them one by one in scatterLambert (tests compare the two).
+  bool lambertLanes = true;
   // Shading normals bent towards a valid reflection, and the diffuse lobe's shadowing term where
   // the shading normal left the smooth one (RenderSettings::bendNormals, ::bumpShadowing).
   bool bendNormals = true;
   bool bumpShadowing = true;
 };
+
+struct LambertLanes;  // render/lambert_lanes.h (private to the renderer's sources)
 
 class PathIntegrator {
  public:
@@ -123,6 +128,27 @@ class PathIntegrator {
   // scatter() for a vertex whose material is a constant Lambert BSDF (lambertMaterials_).
   bool scatterLambert(PathState& path, const SurfaceHit& hit, const LightSample* light,
                       PathSampler& sampler, PathResult& result, ShadowQuery& shadow) const;
+  // A round of tracePacket as the Lambert lanes read it: its `count` live paths (paths[live[j]],
+  // samplers[live[j]]), all at vertex `depth`, with their hits and light samples (index j).
+  struct RoundView {
+    int depth = 0, count = 0;
+    const PathState* paths = nullptr;
+    const int* live = nullptr;
+    const bool* found = nullptr;
+    const SurfaceHit* surfaces = nullptr;
+    const LightSample* lightSamples = nullptr;
+    const bool* lightFound = nullptr;
+    PathSampler* samplers = nullptr;
+  };
+  // The round's vertices that scatterLambert would shade and that the vectorised vertex
+  // (lambert_lanes.h) covers, as lanes: laneOf[j] is path j's lane or -1. Draws their random
+  // numbers. Returns the lane count.
+  int prepareLambertLanes(const RoundView& round, LambertLanes& lanes, int8_t* laneOf) const;
+  // The rest of scatterLambert for lane k once shadeLambertLanes has run: emission, first-hit
+  // AOVs and the path's next segment (the caller takes the lane's shadow ray). Returns whether
+  // the path goes on.
+  bool finishLambertLane(PathState& path, const SurfaceHit& hit, const LambertLanes& lanes, int k,
+                         PathResult& result) const;
   // Emission of an area light the path hit, MIS-weighted against light sampling; its texture
   // read at the parallax offset point when `parallax` (may be null) has one.
   void addEmission(const PathState& path, const SurfaceHit& hit, const glm::vec3& wo,

@@ -1,0 +1,129 @@
+// shadeLambertLanes (lambert_lanes.h). The loop body is PathIntegrator::scatterLambert's
+// arithmetic written branch-free: every lane computes every step, and selects keep the steps
+// the scalar vertex would have taken. This file is built with -fno-math-errno so that its square
+// roots vectorise (a square root's result does not depend on the flag, only whether errno is
+// set for a negative input, which no caller reads).
+#include "lambert_lanes.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+
+#include "tessera/core/frame.h"
+#include "tessera/core/isa.h"
+#include "tessera/core/math.h"
+#include "tessera/core/sampling.h"
+#include "tessera/renderer/render/surface_hit.h"
+
+namespace tessera {
+
+namespace {
+
+// Conditions as lane masks (all bits set or none): one 32-bit mask type for every condition,
+// as the vectoriser needs, and selects that keep both sides unconditional (so the compiler
+// does not move a side's loads under the condition, where they could not vectorise).
+using Mask = uint32_t;
+inline Mask mask(bool b) {
+  return 0u - static_cast<uint32_t>(b);
+}
+// m ? a : b, bit for bit.
+inline float select(Mask m, float a, float b) {
+  return std::bit_cast<float>((std::bit_cast<uint32_t>(a) & m) | (std::bit_cast<uint32_t>(b) & ~m));
+}
+inline glm::vec3 select(Mask m, const glm::vec3& a, const glm::vec3& b) {
+  return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
+}
+
+// The same as path_integrator.cpp's (MIS weight; largest component: std::max({x, y, z}), i.e.
+// max_element's comparisons in the same order, without the iterator).
+inline float powerHeuristic(float a, float b) {
+  const float a2 = a * a, b2 = b * b;
+  return select(mask(a2 + b2 > 0.0f), a2 / (a2 + b2), 0.0f);
+}
+inline float maxComponent(const glm::vec3& v) {
+  return std::max(std::max(v.x, v.y), v.z);
+}
+
+}  // namespace
+
+// Blocks of kBlock lanes, the last one partly past `count` (those lanes compute values nobody
+// reads): a constant trip count per block lets the compiler load each input unconditionally and
+// prove that no two arrays overlap, and one AVX2 vector (two SSE ones) takes a whole block.
+TESSERA_ISA_CLONES void shadeLambertLanes(LambertLanes& l) {
+  constexpr int kBlock = 8;
+  static_assert(LambertLanes::kMax % kBlock == 0);
+  const Mask shadows = mask(l.shadows), scatters = mask(l.scatters), roulette = mask(l.roulette);
+  const int end = std::min(LambertLanes::kMax, (l.count + kBlock - 1) / kBlock * kBlock);
+  for (int first = 0; first < end; first += kBlock)
+    for (int k = first; k < first + kBlock; ++k) {
+      const glm::vec3 p{l.pX[k], l.pY[k], l.pZ[k]}, ng{l.ngX[k], l.ngY[k], l.ngZ[k]};
+      const glm::vec3 n{l.nX[k], l.nY[k], l.nZ[k]};
+      const glm::vec3 albedo{l.albedoR[k], l.albedoG[k], l.albedoB[k]};
+      const glm::vec3 beta{l.betaR[k], l.betaG[k], l.betaB[k]};
+      const glm::vec3 wo = -glm::vec3(l.dirX[k], l.dirY[k], l.dirZ[k]);
+      const float cosWo = glm::dot(wo, n);
+
+      // Next-event estimation: f = albedo / pi, BSDF pdf = cos / pi (scatterLambert).
+      const glm::vec3 ld{l.lX[k], l.lY[k], l.lZ[k]};
+      const float distance = l.lDistance[k], lightPdf = l.lPdf[k];
+      const Mask delta = mask(l.lightDelta[k] != 0);
+      const float cosWi = glm::dot(ld, n);
+      const Mask facing = mask(l.lightFound[k] != 0) & mask(cosWo > 0.0f) & mask(cosWi > 0.0f);
+      const glm::vec3 f = select(facing, albedo * kInvPi, glm::vec3(0.0f));
+      const Mask contributes = mask(maxComponent(f) > 0.0f);
+      const float weight = select(delta, 1.0f, powerHeuristic(lightPdf, cosWi * kInvPi));
+      const glm::vec3 radiance{l.lR[k], l.lG[k], l.lB[k]};
+      const glm::vec3 c = select(contributes, f * radiance * (std::abs(cosWi) * weight / lightPdf),
+                                 glm::vec3(0.0f)) *
+                          beta;
+      l.cR[k] = c.x;
+      l.cG[k] = c.y;
+      l.cB[k] = c.z;
+      l.shadowTest[k] = static_cast<int32_t>(contributes & shadows & 1u);
+
+      // The shadow ray (path_integrator.cpp, shadowRay): towards a point light's position or a
+      // direction; towards a point on an area light re-aimed from the offset origin.
+      const glm::vec3 so = offsetRayOrigin(p, ng, ld);
+      const Mask infinite = mask(std::isinf(distance));
+      const glm::vec3 d = p + distance * ld - so;
+      const float length = glm::length(d);
+      const Mask reaim = ~delta & ~infinite;
+      const glm::vec3 sd = select(reaim, d / length, ld);
+      l.sOX[k] = so.x;
+      l.sOY[k] = so.y;
+      l.sOZ[k] = so.z;
+      l.sDX[k] = sd.x;
+      l.sDY[k] = sd.y;
+      l.sDZ[k] = sd.z;
+      l.sTMax[k] = select(reaim, length * (1.0f - 1e-4f),
+                          select(infinite, distance, distance * (1.0f - 1e-4f)));
+
+      // BSDF sampling: a cosine-lobe direction, weight albedo; then the next segment and
+      // Russian roulette (leaveVertex).
+      const glm::vec3 wiLocal = sampleCosineHemisphere({l.u0[k], l.u1[k]});
+      const float pdf = wiLocal.z * kInvPi;
+      const Mask goes =
+          scatters & mask(cosWo > 0.0f) & mask(luminance(albedo) > 0.0f) & mask(pdf > 0.0f);
+      const glm::vec3 wi = Frame::fromNormal(n).toWorld(wiLocal);
+      const glm::vec3 scattered = beta * albedo;
+      const float q = std::min(0.95f, maxComponent(scattered));
+      const Mask survives = ~roulette | ~(mask(q <= 0.0f) | mask(l.uRoulette[k] >= q));
+      const glm::vec3 nextBeta = select(roulette, scattered * (1.0f / q), scattered);
+      l.more[k] = static_cast<int32_t>(goes & survives & mask(maxComponent(nextBeta) > 0.0f) & 1u);
+      l.newBetaR[k] = nextBeta.x;
+      l.newBetaG[k] = nextBeta.y;
+      l.newBetaB[k] = nextBeta.z;
+      l.bsdfPdf[k] = pdf;
+      const glm::vec3 o = offsetRayOrigin(p, ng, wi);
+      l.oX[k] = o.x;
+      l.oY[k] = o.y;
+      l.oZ[k] = o.z;
+      l.wiX[k] = wi.x;
+      l.wiY[k] = wi.y;
+      l.wiZ[k] = wi.z;
+    }
+}
+
+}  // namespace tessera
