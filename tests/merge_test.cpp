@@ -254,11 +254,15 @@ TEST(Resume, SigintThenResumeIsBitIdentical) {
   EXPECT_TRUE(tempFilesIn(dir.path()).empty());
 }
 
+// The part takes about three times the time limit on the CI machine (2 cores): long enough that
+// the limit stops it well before the end on a faster one.
 TEST(Resume, TimeLimitStopsAndResumesAPartialRender) {
   TempDir dir;
   const std::string whole = dir.file("whole.exr"), part = dir.file("part.exr");
-  const std::vector<std::string> args = {"render", "--spp",          "400",    "--resolution",
-                                         "64x64",  "--sample-range", "16:400", "-q"};
+  constexpr int kSpp = 800;
+  const std::vector<std::string> args = {
+      "render", "--spp",          std::to_string(kSpp),         "--resolution",
+      "96x96",  "--sample-range", "16:" + std::to_string(kSpp), "-q"};
   std::vector<std::string> first = args, second = args;
   first.insert(first.end(), {"-o", whole});
   second.insert(second.end(), {"-o", part, "--time-limit", "1"});
@@ -266,14 +270,14 @@ TEST(Resume, TimeLimitStopsAndResumesAPartialRender) {
   const CommandResult stopped = runTessera(second);
   ASSERT_EQ(stopped.exitCode, 75) << stopped.output;
   const PartialInfo info = readPartialInfo(part);
-  EXPECT_LT(info.held.end, 400);
-  EXPECT_EQ(info.requested.end, 400);
+  EXPECT_LT(info.held.end, kSpp);
+  EXPECT_EQ(info.requested.end, kSpp);
   const CommandResult resumed = runTessera({"render", "--resume", part, "-q"});
   ASSERT_EQ(resumed.exitCode, 0) << resumed.output;
   FilmSums a, b;
   const PartialInfo done = readPartialExr(part, a);
   readPartialExr(whole, b);
-  EXPECT_EQ(done.held, (SampleRange{16, 400}));
+  EXPECT_EQ(done.held, (SampleRange{16, kSpp}));
   EXPECT_TRUE(sameSums(a, b)) << "the resumed part's sums differ from the uninterrupted part's";
 }
 
