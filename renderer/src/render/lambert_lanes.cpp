@@ -1,8 +1,9 @@
 // shadeLambertLanes (lambert_lanes.h). The loop body is PathIntegrator::scatterLambert's
 // arithmetic written branch-free: every lane computes every step, and selects keep the steps
-// the scalar vertex would have taken. This file is built with -fno-math-errno so that its square
-// roots vectorise (a square root's result does not depend on the flag, only whether errno is
-// set for a negative input, which no caller reads).
+// the scalar vertex would have taken. This file is built with -fno-math-errno and
+// -fno-trapping-math (renderer/CMakeLists.txt), without which GCC vectorises neither its square
+// roots nor its selects; neither flag changes a result, only whether errno and the
+// floating-point exception flags are set, which nothing reads.
 #include "lambert_lanes.h"
 
 #include <glm/glm.hpp>
@@ -11,6 +12,7 @@
 #include <bit>
 #include <cmath>
 
+#include "path_vertex.h"
 #include "tessera/core/frame.h"
 #include "tessera/core/isa.h"
 #include "tessera/core/math.h"
@@ -18,6 +20,8 @@
 #include "tessera/renderer/render/surface_hit.h"
 
 namespace tessera {
+
+using path_vertex::maxComponent;
 
 namespace {
 
@@ -36,14 +40,22 @@ inline glm::vec3 select(Mask m, const glm::vec3& a, const glm::vec3& b) {
   return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
 }
 
-// The same as path_integrator.cpp's (MIS weight; largest component: std::max({x, y, z}), i.e.
-// max_element's comparisons in the same order, without the iterator).
+// path_vertex::powerHeuristic with its condition as a select.
 inline float powerHeuristic(float a, float b) {
   const float a2 = a * a, b2 = b * b;
   return select(mask(a2 + b2 > 0.0f), a2 / (a2 + b2), 0.0f);
 }
-inline float maxComponent(const glm::vec3& v) {
-  return std::max(std::max(v.x, v.y), v.z);
+
+using Lane = float[LambertLanes::kMax];
+// Lane k of three arrays as a vector, and back. (References to the arrays, not pointers: the
+// vectoriser then still sees which array of `l` each access is.)
+inline glm::vec3 load(const Lane& x, const Lane& y, const Lane& z, int k) {
+  return {x[k], y[k], z[k]};
+}
+inline void store(const glm::vec3& v, Lane& x, Lane& y, Lane& z, int k) {
+  x[k] = v.x;
+  y[k] = v.y;
+  z[k] = v.z;
 }
 
 }  // namespace
@@ -58,15 +70,15 @@ TESSERA_ISA_CLONES void shadeLambertLanes(LambertLanes& l) {
   const int end = std::min(LambertLanes::kMax, (l.count + kBlock - 1) / kBlock * kBlock);
   for (int first = 0; first < end; first += kBlock)
     for (int k = first; k < first + kBlock; ++k) {
-      const glm::vec3 p{l.pX[k], l.pY[k], l.pZ[k]}, ng{l.ngX[k], l.ngY[k], l.ngZ[k]};
-      const glm::vec3 n{l.nX[k], l.nY[k], l.nZ[k]};
-      const glm::vec3 albedo{l.albedoR[k], l.albedoG[k], l.albedoB[k]};
-      const glm::vec3 beta{l.betaR[k], l.betaG[k], l.betaB[k]};
-      const glm::vec3 wo = -glm::vec3(l.dirX[k], l.dirY[k], l.dirZ[k]);
+      const glm::vec3 p = load(l.pX, l.pY, l.pZ, k), ng = load(l.ngX, l.ngY, l.ngZ, k);
+      const glm::vec3 n = load(l.nX, l.nY, l.nZ, k);
+      const glm::vec3 albedo = load(l.albedoR, l.albedoG, l.albedoB, k);
+      const glm::vec3 beta = load(l.betaR, l.betaG, l.betaB, k);
+      const glm::vec3 wo = -load(l.dirX, l.dirY, l.dirZ, k);
       const float cosWo = glm::dot(wo, n);
 
       // Next-event estimation: f = albedo / pi, BSDF pdf = cos / pi (scatterLambert).
-      const glm::vec3 ld{l.lX[k], l.lY[k], l.lZ[k]};
+      const glm::vec3 ld = load(l.lX, l.lY, l.lZ, k);
       const float distance = l.lDistance[k], lightPdf = l.lPdf[k];
       const Mask delta = mask(l.lightDelta[k] != 0);
       const float cosWi = glm::dot(ld, n);
@@ -74,16 +86,14 @@ TESSERA_ISA_CLONES void shadeLambertLanes(LambertLanes& l) {
       const glm::vec3 f = select(facing, albedo * kInvPi, glm::vec3(0.0f));
       const Mask contributes = mask(maxComponent(f) > 0.0f);
       const float weight = select(delta, 1.0f, powerHeuristic(lightPdf, cosWi * kInvPi));
-      const glm::vec3 radiance{l.lR[k], l.lG[k], l.lB[k]};
+      const glm::vec3 radiance = load(l.lR, l.lG, l.lB, k);
       const glm::vec3 c = select(contributes, f * radiance * (std::abs(cosWi) * weight / lightPdf),
                                  glm::vec3(0.0f)) *
                           beta;
-      l.cR[k] = c.x;
-      l.cG[k] = c.y;
-      l.cB[k] = c.z;
+      store(c, l.cR, l.cG, l.cB, k);
       l.shadowTest[k] = static_cast<int32_t>(contributes & shadows & 1u);
 
-      // The shadow ray (path_integrator.cpp, shadowRay): towards a point light's position or a
+      // The shadow ray (path_vertex.h, shadowRay): towards a point light's position or a
       // direction; towards a point on an area light re-aimed from the offset origin.
       const glm::vec3 so = offsetRayOrigin(p, ng, ld);
       const Mask infinite = mask(std::isinf(distance));
@@ -91,12 +101,8 @@ TESSERA_ISA_CLONES void shadeLambertLanes(LambertLanes& l) {
       const float length = glm::length(d);
       const Mask reaim = ~delta & ~infinite;
       const glm::vec3 sd = select(reaim, d / length, ld);
-      l.sOX[k] = so.x;
-      l.sOY[k] = so.y;
-      l.sOZ[k] = so.z;
-      l.sDX[k] = sd.x;
-      l.sDY[k] = sd.y;
-      l.sDZ[k] = sd.z;
+      store(so, l.sOX, l.sOY, l.sOZ, k);
+      store(sd, l.sDX, l.sDY, l.sDZ, k);
       l.sTMax[k] = select(reaim, length * (1.0f - 1e-4f),
                           select(infinite, distance, distance * (1.0f - 1e-4f)));
 
@@ -112,17 +118,10 @@ TESSERA_ISA_CLONES void shadeLambertLanes(LambertLanes& l) {
       const Mask survives = ~roulette | ~(mask(q <= 0.0f) | mask(l.uRoulette[k] >= q));
       const glm::vec3 nextBeta = select(roulette, scattered * (1.0f / q), scattered);
       l.more[k] = static_cast<int32_t>(goes & survives & mask(maxComponent(nextBeta) > 0.0f) & 1u);
-      l.newBetaR[k] = nextBeta.x;
-      l.newBetaG[k] = nextBeta.y;
-      l.newBetaB[k] = nextBeta.z;
+      store(nextBeta, l.newBetaR, l.newBetaG, l.newBetaB, k);
       l.bsdfPdf[k] = pdf;
-      const glm::vec3 o = offsetRayOrigin(p, ng, wi);
-      l.oX[k] = o.x;
-      l.oY[k] = o.y;
-      l.oZ[k] = o.z;
-      l.wiX[k] = wi.x;
-      l.wiY[k] = wi.y;
-      l.wiZ[k] = wi.z;
+      store(offsetRayOrigin(p, ng, wi), l.oX, l.oY, l.oZ, k);
+      store(wi, l.wiX, l.wiY, l.wiZ, k);
     }
 }
 
