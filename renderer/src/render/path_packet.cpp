@@ -42,6 +42,45 @@ inline LambertNormal lambertNormal(const SurfaceHit& hit, const glm::vec3& wo, b
   return n;
 }
 
+// A round's next-event shadow rays as one Embree packet, each with the path it belongs to and
+// the contribution it adds if unoccluded. (The count is the caller's: a local the compiler
+// keeps in a register across the calls that shade vertices.)
+struct ShadowBatch {
+  RayPacket rays;
+  std::array<int, PathIntegrator::kPacketSize> owner;
+  std::array<glm::vec3, PathIntegrator::kPacketSize> contribution;
+
+  void set(int k, int path, const glm::vec3& origin, const glm::vec3& direction, float tMax,
+           const glm::vec3& c) {
+    rays.set(k, origin, direction, tMax);
+    owner[k] = path;
+    contribution[k] = c;
+  }
+  // Traces rays 0 .. count - 1 and adds each unoccluded contribution to its path's result.
+  void resolve(const EmbreeScene& embree, int count, PathResult* results) {
+    std::array<bool, PathIntegrator::kPacketSize> blocked;
+    embree.occludedPacket(rays, count, /*coherent=*/false, blocked.data());
+    for (int k = 0; k < count; ++k) {
+      PathResult& r = results[owner[k]];
+      ++r.rays;
+      if (!blocked[k]) r.radiance += contribution[k];
+    }
+  }
+};
+
+// The round's paths that found a surface begin their vertex there (vertexLanes: their
+// indices, in order); returns how many.
+inline int beginVertices(const PathState* paths, const int* live, int liveCount, const bool* found,
+                         PathSampler* samplers, int* vertexLanes) {
+  int vertexCount = 0;
+  for (int j = 0; j < liveCount; ++j) {
+    if (!found[j]) continue;
+    samplers[live[j]].beginVertex(paths[live[j]].depth);
+    vertexLanes[vertexCount++] = live[j];
+  }
+  return vertexCount;
+}
+
 // A path's state at its camera ray, set field by field: assigning a constructed PathState goes
 // through a stack temporary whose overlapping copies stall store-to-load forwarding.
 inline void startPath(PathState& path, const Ray& ray, const RayDifferential& rd) {
@@ -117,25 +156,46 @@ TESSERA_ISA_CLONES bool PathIntegrator::scatterLambert(PathState& path, const Su
   return leaveVertex(path, hit, Frame::fromNormal(normal).toWorld(wiLocal), sampler);
 }
 
-[[gnu::always_inline]] inline int PathIntegrator::prepareLambertLanes(const RoundView& round,
-                                                                      LambertLanes& lanes,
-                                                                      int8_t* laneOf) const {
-  const int depth = round.depth;
+// The paths of one tracePacket call and the state of their current round: path live[j] is
+// the j-th still going; per j its segment's hit, surface and light sample.
+struct PacketRound {
+  static constexpr int kSize = PathIntegrator::kPacketSize;
+  PathSampler* samplers = nullptr;
+  PathResult* results = nullptr;
+  std::array<PathState, kSize> paths;
+  std::array<int, kSize> live;
+  int liveCount = 0;
+  std::array<int, kSize> vertexLanes;  // the live paths at a vertex this round, in order
+  int vertexCount = 0;
+  RayPacket segments;
+  std::array<RayHit, kSize> hits;
+  std::array<bool, kSize> found, lightFound;
+  std::array<SurfaceHit, kSize> surfaces;
+  std::array<LightSample, kSize> lightSamples;
+  ShadowBatch shadows;
+  // Zeroed once: lanes past a round's count are computed from values nobody reads.
+  LambertLanes lambert{};
+  std::array<int8_t, kSize> laneOf;  // path j's Lambert lane, or -1
+};
+
+[[gnu::always_inline]] inline int PathIntegrator::prepareLambertLanes(PacketRound& r) const {
+  LambertLanes& lanes = r.lambert;
+  const int depth = r.paths[r.vertexLanes[0]].depth;
   lanes.shadows = settings_.shadows;
   lanes.scatters = depth != lastTracedDepth_;
   lanes.roulette = depth + 1 > 3;
   int count = 0;
-  for (int j = 0; j < round.count; ++j) {
-    laneOf[j] = -1;
-    const SurfaceHit& hit = round.surfaces[j];
-    if (!round.found[j] || !lambertMaterials_[hit.material]) continue;
-    const PathState& path = round.paths[round.live[j]];
+  for (int j = 0; j < r.liveCount; ++j) {
+    r.laneOf[j] = -1;
+    const SurfaceHit& hit = r.surfaces[j];
+    if (!r.found[j] || !lambertMaterials_[hit.material]) continue;
+    const PathState& path = r.paths[r.live[j]];
     const glm::vec3 wo = -path.ray.direction;
     const LambertNormal n = lambertNormal(hit, wo, settings_.bendNormals);
     // A bent normal with bump shadowing keeps to scatterLambert (its extra terms are not here).
     if (settings_.bumpShadowing && n.bent && n.normal != n.smooth) continue;
     const int k = count++;
-    laneOf[j] = static_cast<int8_t>(k);
+    r.laneOf[j] = static_cast<int8_t>(k);
     const glm::vec3 albedo =
         glm::clamp(constantBsdfs_[hit.material]->baseColor * hit.vertexColor, 0.0f, 1.0f);
     auto put = [k](const glm::vec3& v, float* x, float* y, float* z) {
@@ -149,8 +209,8 @@ TESSERA_ISA_CLONES bool PathIntegrator::scatterLambert(PathState& path, const Su
     put(n.normal, lanes.nX, lanes.nY, lanes.nZ);
     put(albedo, lanes.albedoR, lanes.albedoG, lanes.albedoB);
     put(path.beta, lanes.betaR, lanes.betaG, lanes.betaB);
-    const LightSample& ls = round.lightSamples[j];
-    lanes.lightFound[k] = round.lightFound[j];
+    const LightSample& ls = r.lightSamples[j];
+    lanes.lightFound[k] = r.lightFound[j];
     lanes.lightDelta[k] = ls.delta;
     put(ls.direction, lanes.lX, lanes.lY, lanes.lZ);
     put(ls.radiance, lanes.lR, lanes.lG, lanes.lB);
@@ -159,7 +219,7 @@ TESSERA_ISA_CLONES bool PathIntegrator::scatterLambert(PathState& path, const Su
     // The vertex's requests in scatterLambert's order: the BSDF lobe (skipped: one lobe) and
     // direction, then Russian roulette (drawn here even for a path that ends before it: no
     // later request of that path is made, so no number moves).
-    PathSampler& sampler = round.samplers[round.live[j]];
+    PathSampler& sampler = r.samplers[r.live[j]];
     if (lanes.scatters) {
       sampler.seek(VertexDimension::Bsdf);
       sampler.skip();
@@ -202,129 +262,119 @@ TESSERA_ISA_CLONES bool PathIntegrator::scatterLambert(PathState& path, const Su
   return true;
 }
 
+// Hit reconstruction and the next-event light sample of all the round's vertices first:
+// independent short loop iterations, whose dependent loads and square roots the CPU overlaps
+// across vertices; the other steps of scatter are not staged this way (their state is large and
+// they are long). The light sample takes the vertex's first two requests (selection and point),
+// drawn only where a choice needs them.
+[[gnu::always_inline]] inline void PathIntegrator::beginRound(PacketRound& r) const {
+  const int liveCount = r.liveCount;
+  PathSampler* const samplers = r.samplers;
+  // Spot discs are not in the Embree scene: each segment is tested against them here, in a
+  // loop of its own so that scenes without any keep the staged loop below as it is.
+  if (lights_.hasSpotDisks()) {
+    for (int j = 0; j < liveCount; ++j) {
+      const float tMax = r.found[j] ? r.hits[j].t : std::numeric_limits<float>::infinity();
+      addSpotDiskEmission(r.paths[r.live[j]], tMax, r.results[r.live[j]]);
+    }
+  }
+  // The vertex's random numbers for all its paths at once (render/sampler.h).
+  r.vertexCount = beginVertices(r.paths.data(), r.live.data(), liveCount, r.found.data(), samplers,
+                                r.vertexLanes.data());
+  if (r.vertexCount > 0) {
+    const int depth = r.paths[r.vertexLanes[0]].depth;
+    PathSampler::computeAhead(
+        samplers, r.vertexLanes.data(), r.vertexCount,
+        aheadRequests_[std::min<std::size_t>(depth, aheadRequests_.size() - 1)]);
+  }
+  for (int j = 0; j < liveCount; ++j) {
+    // An escaped path has no vertex and no light sample (scatter reads neither).
+    r.lightFound[j] = false;
+    if (!r.found[j]) continue;
+    r.surfaces[j] = makeSurfaceHit(scene_, r.hits[j]);
+    r.lightFound[j] =
+        lights_.sample(r.surfaces[j].position, samplers[r.live[j]], r.lightSamples[j]);
+  }
+}
+
+// Each vertex of the round shaded: the constant-Lambert ones side by side (render/lambert_lanes.h;
+// not at max_depth, where a vertex only adds emission and AOVs), the others one by one. Each
+// leaves its shadow ray in the round's batch (returns their count); the paths that go on stay
+// in `live`, in order.
+[[gnu::always_inline]] inline int PathIntegrator::shadeRound(PacketRound& r) const {
+  // The round's counts and arrays as locals: the calls below take references into `r`, after
+  // which members would be read again.
+  const int liveCount = r.liveCount;
+  PathSampler* const samplers = r.samplers;
+  PathResult* const results = r.results;
+  int lambertCount = 0;
+  if (settings_.lambertLanes && r.vertexCount > 0 &&
+      r.paths[r.vertexLanes[0]].depth != settings_.maxDepth) {
+    lambertCount = prepareLambertLanes(r);
+    if (lambertCount > 0) shadeLambertLanes(r.lambert);
+  }
+  const LambertLanes& lanes = r.lambert;
+  int next = 0, shadowCount = 0;
+  for (int j = 0; j < liveCount; ++j) {
+    const int i = r.live[j];
+    PathResult& result = results[i];
+    ++result.rays;
+    if (lambertCount > 0 && r.laneOf[j] >= 0) {
+      const int k = r.laneOf[j];
+      if (finishLambertLane(r.paths[i], r.surfaces[j], lanes, k, result)) r.live[next++] = i;
+      const glm::vec3 contribution{lanes.cR[k], lanes.cG[k], lanes.cB[k]};
+      if (lanes.shadowTest[k]) {
+        r.shadows.set(shadowCount++, i, {lanes.sOX[k], lanes.sOY[k], lanes.sOZ[k]},
+                      {lanes.sDX[k], lanes.sDY[k], lanes.sDZ[k]}, lanes.sTMax[k], contribution);
+      } else {
+        result.radiance += contribution;
+      }
+      continue;
+    }
+    ShadowQuery shadow;
+    const LightSample* light = r.lightFound[j] ? &r.lightSamples[j] : nullptr;
+    PathState& path = r.paths[i];
+    const SurfaceHit& hit = r.surfaces[j];
+    const bool more = r.found[j] && lambertMaterials_[hit.material]
+                          ? scatterLambert(path, hit, light, samplers[i], result, shadow)
+                          : scatter(path, r.found[j], hit, light, samplers[i], result, shadow);
+    if (shadow.test) {
+      r.shadows.set(shadowCount++, i, shadow.ray.origin, shadow.ray.direction, shadow.ray.tMax,
+                    shadow.contribution);
+    } else {
+      result.radiance += shadow.contribution;
+    }
+    if (more) r.live[next++] = i;
+  }
+  r.liveCount = next;
+  return shadowCount;
+}
+
 TESSERA_ISA_CLONES void PathIntegrator::tracePacket(const Ray* rays, const RayDifferential* rds,
                                                     PathSampler* samplers, int count,
                                                     PathResult* results) const {
-  std::array<PathState, kPacketSize> paths;
-  std::array<int, kPacketSize> live;         // indices of the paths still going, in order
-  std::array<int, kPacketSize> vertexLanes;  // those of them at a vertex this round
+  PacketRound r;
+  r.samplers = samplers;
+  r.results = results;
   for (int i = 0; i < count; ++i) {
-    startPath(paths[i], rays[i], rds[i]);
+    startPath(r.paths[i], rays[i], rds[i]);
     results[i] = PathResult{};
-    live[i] = i;
+    r.live[i] = i;
   }
-  RayPacket segments, shadowRays;
-  std::array<RayHit, kPacketSize> hits;
-  std::array<SurfaceHit, kPacketSize> surfaces;
-  std::array<LightSample, kPacketSize> lightSamples;
-  std::array<bool, kPacketSize> lightFound;
-  std::array<bool, kPacketSize> found, blocked;
-  std::array<int, kPacketSize> shadowOwner;
-  std::array<glm::vec3, kPacketSize> shadowContribution;
-  // Zeroed once: lanes past a round's count are computed from values nobody reads.
-  LambertLanes lambert{};
-  std::array<int8_t, kPacketSize> laneOf;
+  r.liveCount = count;
   // One round per path vertex: the next segment of every live path as one Embree packet, the
   // vertices (hit reconstruction and light sample for all of them first, then each vertex
-  // shaded on its own), then the vertices' shadow rays as one packet (both packets compacted to
-  // the live paths). The camera rays of the first round are coherent (one pixel) and go with
-  // Embree's coherent flag; later rounds, and all shadow rays, leave from scattered points in
-  // scattered directions and go as incoherent packets (Embree's coherent mode is slower on
-  // them), which Embree still traces faster than single rays.
-  int liveCount = count;
-  for (bool coherent = true; liveCount > 0; coherent = false) {
-    for (int j = 0; j < liveCount; ++j) segments.set(j, paths[live[j]].ray);
-    embree_.intersectPacket(segments, liveCount, coherent, hits.data(), found.data());
-    int shadowCount = 0, next = 0;
-    // Hit reconstruction and the next-event light sample of all vertices first: independent
-    // short loop iterations, whose dependent loads and square roots the CPU overlaps across
-    // vertices; the other steps of scatter are not staged this way (their state is large and
-    // they are long). The light sample takes the vertex's first two requests (selection and
-    // point), drawn only where a choice needs them.
-    // Spot discs are not in the Embree scene: each segment is tested against them here, in a
-    // loop of its own so that scenes without any keep the staged loop below as it is.
-    if (lights_.hasSpotDisks()) {
-      for (int j = 0; j < liveCount; ++j) {
-        const float tMax = found[j] ? hits[j].t : std::numeric_limits<float>::infinity();
-        addSpotDiskEmission(paths[live[j]], tMax, results[live[j]]);
-      }
-    }
-    // The vertex's random numbers for all its paths at once (render/sampler.h).
-    int vertexCount = 0;
-    for (int j = 0; j < liveCount; ++j) {
-      if (!found[j]) continue;
-      samplers[live[j]].beginVertex(paths[live[j]].depth);
-      vertexLanes[vertexCount++] = live[j];
-    }
-    if (vertexCount > 0) {
-      const int depth = paths[vertexLanes[0]].depth;
-      PathSampler::computeAhead(
-          samplers, vertexLanes.data(), vertexCount,
-          aheadRequests_[std::min<std::size_t>(depth, aheadRequests_.size() - 1)]);
-    }
-    for (int j = 0; j < liveCount; ++j) {
-      // An escaped path has no vertex and no light sample (scatter reads neither).
-      lightFound[j] = false;
-      if (!found[j]) continue;
-      surfaces[j] = makeSurfaceHit(scene_, hits[j]);
-      lightFound[j] = lights_.sample(surfaces[j].position, samplers[live[j]], lightSamples[j]);
-    }
-    // Constant-Lambert vertices side by side (render/lambert_lanes.h), except at max_depth,
-    // where a vertex only adds emission and AOVs.
-    int lambertCount = 0;
-    if (settings_.lambertLanes && vertexCount > 0 &&
-        paths[vertexLanes[0]].depth != settings_.maxDepth) {
-      const RoundView round{paths[vertexLanes[0]].depth,
-                            liveCount,
-                            paths.data(),
-                            live.data(),
-                            found.data(),
-                            surfaces.data(),
-                            lightSamples.data(),
-                            lightFound.data(),
-                            samplers};
-      lambertCount = prepareLambertLanes(round, lambert, laneOf.data());
-      if (lambertCount > 0) shadeLambertLanes(lambert);
-    }
-    for (int j = 0; j < liveCount; ++j) {
-      const int i = live[j];
-      ++results[i].rays;
-      if (lambertCount > 0 && laneOf[j] >= 0) {
-        const int k = laneOf[j];
-        if (finishLambertLane(paths[i], surfaces[j], lambert, k, results[i])) live[next++] = i;
-        const glm::vec3 contribution{lambert.cR[k], lambert.cG[k], lambert.cB[k]};
-        if (lambert.shadowTest[k]) {
-          shadowRays.set(shadowCount, {lambert.sOX[k], lambert.sOY[k], lambert.sOZ[k]},
-                         {lambert.sDX[k], lambert.sDY[k], lambert.sDZ[k]}, lambert.sTMax[k]);
-          shadowOwner[shadowCount] = i;
-          shadowContribution[shadowCount++] = contribution;
-        } else {
-          results[i].radiance += contribution;
-        }
-        continue;
-      }
-      ShadowQuery shadow;
-      const LightSample* light = lightFound[j] ? &lightSamples[j] : nullptr;
-      const bool more =
-          found[j] && lambertMaterials_[surfaces[j].material]
-              ? scatterLambert(paths[i], surfaces[j], light, samplers[i], results[i], shadow)
-              : scatter(paths[i], found[j], surfaces[j], light, samplers[i], results[i], shadow);
-      if (shadow.test) {
-        shadowRays.set(shadowCount, shadow.ray);
-        shadowOwner[shadowCount] = i;
-        shadowContribution[shadowCount++] = shadow.contribution;
-      } else {
-        results[i].radiance += shadow.contribution;
-      }
-      if (more) live[next++] = i;
-    }
-    liveCount = next;
-    embree_.occludedPacket(shadowRays, shadowCount, /*coherent=*/false, blocked.data());
-    for (int k = 0; k < shadowCount; ++k) {
-      PathResult& r = results[shadowOwner[k]];
-      ++r.rays;
-      if (!blocked[k]) r.radiance += shadowContribution[k];
-    }
+  // shaded), then the vertices' shadow rays as one packet (both packets compacted to the live
+  // paths). The camera rays of the first round are coherent (one pixel) and go with Embree's
+  // coherent flag; later rounds, and all shadow rays, leave from scattered points in scattered
+  // directions and go as incoherent packets (Embree's coherent mode is slower on them), which
+  // Embree still traces faster than single rays.
+  for (bool coherent = true; r.liveCount > 0; coherent = false) {
+    for (int j = 0; j < r.liveCount; ++j) r.segments.set(j, r.paths[r.live[j]].ray);
+    embree_.intersectPacket(r.segments, r.liveCount, coherent, r.hits.data(), r.found.data());
+    beginRound(r);
+    const int shadowCount = shadeRound(r);
+    r.shadows.resolve(embree_, shadowCount, results);
   }
 }
 

@@ -104,6 +104,7 @@ struct IntegratorSettings {
 };
 
 struct LambertLanes;  // render/lambert_lanes.h (private to the renderer's sources)
+struct PacketRound;   // path_packet.cpp: tracePacket's paths and their current round
 
 class PathIntegrator {
  public:
@@ -128,22 +129,15 @@ class PathIntegrator {
   // scatter() for a vertex whose material is a constant Lambert BSDF (lambertMaterials_).
   bool scatterLambert(PathState& path, const SurfaceHit& hit, const LightSample* light,
                       PathSampler& sampler, PathResult& result, ShadowQuery& shadow) const;
-  // A round of tracePacket as the Lambert lanes read it: its `count` live paths (paths[live[j]],
-  // samplers[live[j]]), all at vertex `depth`, with their hits and light samples (index j).
-  struct RoundView {
-    int depth = 0, count = 0;
-    const PathState* paths = nullptr;
-    const int* live = nullptr;
-    const bool* found = nullptr;
-    const SurfaceHit* surfaces = nullptr;
-    const LightSample* lightSamples = nullptr;
-    const bool* lightFound = nullptr;
-    PathSampler* samplers = nullptr;
-  };
+  // tracePacket's steps for one round of its paths (path_packet.cpp): hit reconstruction,
+  // random numbers and light samples of the round's vertices; then their shading, each vertex
+  // leaving its shadow ray in the round's batch (shadeRound returns their count).
+  void beginRound(PacketRound& round) const;
+  int shadeRound(PacketRound& round) const;
   // The round's vertices that scatterLambert would shade and that the vectorised vertex
-  // (lambert_lanes.h) covers, as lanes: laneOf[j] is path j's lane or -1. Draws their random
-  // numbers. Returns the lane count.
-  int prepareLambertLanes(const RoundView& round, LambertLanes& lanes, int8_t* laneOf) const;
+  // (lambert_lanes.h) covers, as the round's lanes (round.laneOf[j]: path j's lane or -1).
+  // Draws their random numbers. Returns the lane count.
+  int prepareLambertLanes(PacketRound& round) const;
   // The rest of scatterLambert for lane k once shadeLambertLanes has run: emission, first-hit
   // AOVs and the path's next segment (the caller takes the lane's shadow ray). Returns whether
   // the path goes on.
