@@ -46,18 +46,6 @@ inline float powerHeuristic(float a, float b) {
   return select(mask(a2 + b2 > 0.0f), a2 / (a2 + b2), 0.0f);
 }
 
-using Lane = float[LambertLanes::kMax];
-// Lane k of three arrays as a vector, and back. (References to the arrays, not pointers: the
-// vectoriser then still sees which array of `l` each access is.)
-inline glm::vec3 load(const Lane& x, const Lane& y, const Lane& z, int k) {
-  return {x[k], y[k], z[k]};
-}
-inline void store(const glm::vec3& v, Lane& x, Lane& y, Lane& z, int k) {
-  x[k] = v.x;
-  y[k] = v.y;
-  z[k] = v.z;
-}
-
 }  // namespace
 
 // Blocks of kBlock lanes, the last one partly past `count` (those lanes compute values nobody
@@ -70,15 +58,15 @@ TESSERA_ISA_CLONES void shadeLambertLanes(LambertLanes& l) {
   const int end = std::min(LambertLanes::kMax, (l.count + kBlock - 1) / kBlock * kBlock);
   for (int first = 0; first < end; first += kBlock)
     for (int k = first; k < first + kBlock; ++k) {
-      const glm::vec3 p = load(l.pX, l.pY, l.pZ, k), ng = load(l.ngX, l.ngY, l.ngZ, k);
-      const glm::vec3 n = load(l.nX, l.nY, l.nZ, k);
-      const glm::vec3 albedo = load(l.albedoR, l.albedoG, l.albedoB, k);
-      const glm::vec3 beta = load(l.betaR, l.betaG, l.betaB, k);
-      const glm::vec3 wo = -load(l.dirX, l.dirY, l.dirZ, k);
+      const glm::vec3 p = loadLane(l.pX, l.pY, l.pZ, k), ng = loadLane(l.ngX, l.ngY, l.ngZ, k);
+      const glm::vec3 n = loadLane(l.nX, l.nY, l.nZ, k);
+      const glm::vec3 albedo = loadLane(l.albedoR, l.albedoG, l.albedoB, k);
+      const glm::vec3 beta = loadLane(l.betaR, l.betaG, l.betaB, k);
+      const glm::vec3 wo = -loadLane(l.dirX, l.dirY, l.dirZ, k);
       const float cosWo = glm::dot(wo, n);
 
       // Next-event estimation: f = albedo / pi, BSDF pdf = cos / pi (scatterLambert).
-      const glm::vec3 ld = load(l.lX, l.lY, l.lZ, k);
+      const glm::vec3 ld = loadLane(l.lX, l.lY, l.lZ, k);
       const float distance = l.lDistance[k], lightPdf = l.lPdf[k];
       const Mask delta = mask(l.lightDelta[k] != 0);
       const float cosWi = glm::dot(ld, n);
@@ -86,11 +74,11 @@ TESSERA_ISA_CLONES void shadeLambertLanes(LambertLanes& l) {
       const glm::vec3 f = select(facing, albedo * kInvPi, glm::vec3(0.0f));
       const Mask contributes = mask(maxComponent(f) > 0.0f);
       const float weight = select(delta, 1.0f, powerHeuristic(lightPdf, cosWi * kInvPi));
-      const glm::vec3 radiance = load(l.lR, l.lG, l.lB, k);
+      const glm::vec3 radiance = loadLane(l.lR, l.lG, l.lB, k);
       const glm::vec3 c = select(contributes, f * radiance * (std::abs(cosWi) * weight / lightPdf),
                                  glm::vec3(0.0f)) *
                           beta;
-      store(c, l.cR, l.cG, l.cB, k);
+      storeLane(c, l.cR, l.cG, l.cB, k);
       l.shadowTest[k] = static_cast<int32_t>(contributes & shadows & 1u);
 
       // The shadow ray (path_vertex.h, shadowRay): towards a point light's position or a
@@ -101,8 +89,8 @@ TESSERA_ISA_CLONES void shadeLambertLanes(LambertLanes& l) {
       const float length = glm::length(d);
       const Mask reaim = ~delta & ~infinite;
       const glm::vec3 sd = select(reaim, d / length, ld);
-      store(so, l.sOX, l.sOY, l.sOZ, k);
-      store(sd, l.sDX, l.sDY, l.sDZ, k);
+      storeLane(so, l.sOX, l.sOY, l.sOZ, k);
+      storeLane(sd, l.sDX, l.sDY, l.sDZ, k);
       l.sTMax[k] = select(reaim, length * (1.0f - 1e-4f),
                           select(infinite, distance, distance * (1.0f - 1e-4f)));
 
@@ -118,10 +106,10 @@ TESSERA_ISA_CLONES void shadeLambertLanes(LambertLanes& l) {
       const Mask survives = ~roulette | ~(mask(q <= 0.0f) | mask(l.uRoulette[k] >= q));
       const glm::vec3 nextBeta = select(roulette, scattered * (1.0f / q), scattered);
       l.more[k] = static_cast<int32_t>(goes & survives & mask(maxComponent(nextBeta) > 0.0f) & 1u);
-      store(nextBeta, l.newBetaR, l.newBetaG, l.newBetaB, k);
+      storeLane(nextBeta, l.newBetaR, l.newBetaG, l.newBetaB, k);
       l.bsdfPdf[k] = pdf;
-      store(offsetRayOrigin(p, ng, wi), l.oX, l.oY, l.oZ, k);
-      store(wi, l.wiX, l.wiY, l.wiZ, k);
+      storeLane(offsetRayOrigin(p, ng, wi), l.oX, l.oY, l.oZ, k);
+      storeLane(wi, l.wiX, l.wiY, l.wiZ, k);
     }
 }
 

@@ -14,6 +14,8 @@
 // scalar vertex (a zero pdf ends the path; non-finite values propagate the same way).
 #pragma once
 
+#include <glm/glm.hpp>
+
 #include <cstdint>
 
 namespace tessera {
@@ -48,6 +50,18 @@ struct LambertLanes {
   float newBetaR[kMax], newBetaG[kMax], newBetaB[kMax], bsdfPdf[kMax];
   float oX[kMax], oY[kMax], oZ[kMax], wiX[kMax], wiY[kMax], wiZ[kMax];
 };
+
+// Lane k of three of the arrays above as a vector, and back. (References to the arrays, not
+// pointers: the vectoriser then still sees which array of LambertLanes each access is.)
+using LaneArray = float[LambertLanes::kMax];
+inline glm::vec3 loadLane(const LaneArray& x, const LaneArray& y, const LaneArray& z, int k) {
+  return {x[k], y[k], z[k]};
+}
+inline void storeLane(const glm::vec3& v, LaneArray& x, LaneArray& y, LaneArray& z, int k) {
+  x[k] = v.x;
+  y[k] = v.y;
+  z[k] = v.z;
+}
 
 // Lanes 0 .. count - 1 of `l`: its outputs from its inputs.
 void shadeLambertLanes(LambertLanes& l);

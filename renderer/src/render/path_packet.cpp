@@ -42,6 +42,12 @@ inline LambertNormal lambertNormal(const SurfaceHit& hit, const glm::vec3& wo, b
   return n;
 }
 
+// The albedo of a constant Lambert BSDF at a hit: its base colour times the vertex colour,
+// within [0, 1] (mat::albedoOf of shadeConstant's BSDF).
+inline glm::vec3 lambertAlbedo(const mat::Bsdf& bsdf, const SurfaceHit& hit) {
+  return glm::clamp(bsdf.baseColor * hit.vertexColor, 0.0f, 1.0f);
+}
+
 // A round's next-event shadow rays as one Embree packet, each with the path it belongs to and
 // the contribution it adds if unoccluded. (The count is the caller's: a local the compiler
 // keeps in a register across the calls that shade vertices.)
@@ -112,11 +118,10 @@ TESSERA_ISA_CLONES bool PathIntegrator::scatterLambert(PathState& path, const Su
   // the same local frame (built here only for a bent normal: rare, off the common path).
   const bool shadowed = settings_.bumpShadowing && bent && normal != smooth;
   const glm::vec3 smoothLocal = shadowed ? Frame::fromNormal(normal).toLocal(smooth) : kUp;
-  const mat::Bsdf& bsdf = *constantBsdfs_[hit.material];
-  const glm::vec3 albedo = glm::clamp(bsdf.baseColor * hit.vertexColor, 0.0f, 1.0f);
+  const glm::vec3 albedo = lambertAlbedo(*constantBsdfs_[hit.material], hit);
   if (path.depth == 0) {
     FirstHitSurface first;
-    first.albedo = albedo;  // mat::albedoOf of shadeConstant's BSDF
+    first.albedo = albedo;
     first.normal = normal;
     recordFirstHit(hit, first, path.ray, nullptr, result);
   }
@@ -196,24 +201,18 @@ struct PacketRound {
     if (settings_.bumpShadowing && n.bent && n.normal != n.smooth) continue;
     const int k = count++;
     r.laneOf[j] = static_cast<int8_t>(k);
-    const glm::vec3 albedo =
-        glm::clamp(constantBsdfs_[hit.material]->baseColor * hit.vertexColor, 0.0f, 1.0f);
-    auto put = [k](const glm::vec3& v, float* x, float* y, float* z) {
-      x[k] = v.x;
-      y[k] = v.y;
-      z[k] = v.z;
-    };
-    put(path.ray.direction, lanes.dirX, lanes.dirY, lanes.dirZ);
-    put(hit.position, lanes.pX, lanes.pY, lanes.pZ);
-    put(hit.geometricNormal, lanes.ngX, lanes.ngY, lanes.ngZ);
-    put(n.normal, lanes.nX, lanes.nY, lanes.nZ);
-    put(albedo, lanes.albedoR, lanes.albedoG, lanes.albedoB);
-    put(path.beta, lanes.betaR, lanes.betaG, lanes.betaB);
+    storeLane(path.ray.direction, lanes.dirX, lanes.dirY, lanes.dirZ, k);
+    storeLane(hit.position, lanes.pX, lanes.pY, lanes.pZ, k);
+    storeLane(hit.geometricNormal, lanes.ngX, lanes.ngY, lanes.ngZ, k);
+    storeLane(n.normal, lanes.nX, lanes.nY, lanes.nZ, k);
+    storeLane(lambertAlbedo(*constantBsdfs_[hit.material], hit), lanes.albedoR, lanes.albedoG,
+              lanes.albedoB, k);
+    storeLane(path.beta, lanes.betaR, lanes.betaG, lanes.betaB, k);
     const LightSample& ls = r.lightSamples[j];
     lanes.lightFound[k] = r.lightFound[j];
     lanes.lightDelta[k] = ls.delta;
-    put(ls.direction, lanes.lX, lanes.lY, lanes.lZ);
-    put(ls.radiance, lanes.lR, lanes.lG, lanes.lB);
+    storeLane(ls.direction, lanes.lX, lanes.lY, lanes.lZ, k);
+    storeLane(ls.radiance, lanes.lR, lanes.lG, lanes.lB, k);
     lanes.lDistance[k] = ls.distance;
     lanes.lPdf[k] = ls.pdf;
     // The vertex's requests in scatterLambert's order: the BSDF lobe (skipped: one lobe) and
@@ -245,18 +244,18 @@ struct PacketRound {
   if (hit.emitter >= 0) addEmission(path, hit, -path.ray.direction, nullptr, result);
   if (path.depth == 0) {
     FirstHitSurface first;
-    first.albedo = {lanes.albedoR[k], lanes.albedoG[k], lanes.albedoB[k]};
-    first.normal = {lanes.nX[k], lanes.nY[k], lanes.nZ[k]};
+    first.albedo = loadLane(lanes.albedoR, lanes.albedoG, lanes.albedoB, k);
+    first.normal = loadLane(lanes.nX, lanes.nY, lanes.nZ, k);
     recordFirstHit(hit, first, path.ray, nullptr, result);
   }
   if (!lanes.more[k]) return false;
-  path.beta = {lanes.newBetaR[k], lanes.newBetaG[k], lanes.newBetaB[k]};
+  path.beta = loadLane(lanes.newBetaR, lanes.newBetaG, lanes.newBetaB, k);
   path.specular = false;
   path.bsdfPdf = lanes.bsdfPdf[k];
   path.followRay = false;
   path.previous = hit.position;
-  path.ray.origin = {lanes.oX[k], lanes.oY[k], lanes.oZ[k]};
-  path.ray.direction = {lanes.wiX[k], lanes.wiY[k], lanes.wiZ[k]};
+  path.ray.origin = loadLane(lanes.oX, lanes.oY, lanes.oZ, k);
+  path.ray.direction = loadLane(lanes.wiX, lanes.wiY, lanes.wiZ, k);
   path.ray.tMax = std::numeric_limits<float>::infinity();
   ++path.depth;
   return true;
@@ -315,6 +314,15 @@ struct PacketRound {
   }
   const LambertLanes& lanes = r.lambert;
   int next = 0, shadowCount = 0;
+  // A vertex's next-event contribution: behind its shadow ray, or added now (no ray to test).
+  const auto nextEvent = [&](int i, bool test, const glm::vec3& origin, const glm::vec3& direction,
+                             float tMax, const glm::vec3& contribution) {
+    if (test) {
+      r.shadows.set(shadowCount++, i, origin, direction, tMax, contribution);
+    } else {
+      results[i].radiance += contribution;
+    }
+  };
   for (int j = 0; j < liveCount; ++j) {
     const int i = r.live[j];
     PathResult& result = results[i];
@@ -322,13 +330,9 @@ struct PacketRound {
     if (lambertCount > 0 && r.laneOf[j] >= 0) {
       const int k = r.laneOf[j];
       if (finishLambertLane(r.paths[i], r.surfaces[j], lanes, k, result)) r.live[next++] = i;
-      const glm::vec3 contribution{lanes.cR[k], lanes.cG[k], lanes.cB[k]};
-      if (lanes.shadowTest[k]) {
-        r.shadows.set(shadowCount++, i, {lanes.sOX[k], lanes.sOY[k], lanes.sOZ[k]},
-                      {lanes.sDX[k], lanes.sDY[k], lanes.sDZ[k]}, lanes.sTMax[k], contribution);
-      } else {
-        result.radiance += contribution;
-      }
+      nextEvent(i, lanes.shadowTest[k] != 0, loadLane(lanes.sOX, lanes.sOY, lanes.sOZ, k),
+                loadLane(lanes.sDX, lanes.sDY, lanes.sDZ, k), lanes.sTMax[k],
+                loadLane(lanes.cR, lanes.cG, lanes.cB, k));
       continue;
     }
     ShadowQuery shadow;
@@ -338,12 +342,8 @@ struct PacketRound {
     const bool more = r.found[j] && lambertMaterials_[hit.material]
                           ? scatterLambert(path, hit, light, samplers[i], result, shadow)
                           : scatter(path, r.found[j], hit, light, samplers[i], result, shadow);
-    if (shadow.test) {
-      r.shadows.set(shadowCount++, i, shadow.ray.origin, shadow.ray.direction, shadow.ray.tMax,
-                    shadow.contribution);
-    } else {
-      result.radiance += shadow.contribution;
-    }
+    nextEvent(i, shadow.test, shadow.ray.origin, shadow.ray.direction, shadow.ray.tMax,
+              shadow.contribution);
     if (more) r.live[next++] = i;
   }
   r.liveCount = next;
