@@ -4,39 +4,10 @@
 #include <cstdlib>
 
 #include "image_io_module.h"
+#include "pixel_formats.h"
 
 namespace tessera::tex {
 namespace {
-
-int abiFormat(PixelFormat format) {
-  switch (format) {
-    case PixelFormat::Uint8:
-      return TESSERA_PIXEL_UINT8;
-    case PixelFormat::Uint16:
-      return TESSERA_PIXEL_UINT16;
-    case PixelFormat::Half:
-      return TESSERA_PIXEL_HALF;
-    case PixelFormat::Float:
-    case PixelFormat::Other:
-      break;
-  }
-  return TESSERA_PIXEL_FLOAT;
-}
-
-PixelFormat pixelFormat(int format) {
-  switch (format) {
-    case TESSERA_PIXEL_UINT8:
-      return PixelFormat::Uint8;
-    case TESSERA_PIXEL_UINT16:
-      return PixelFormat::Uint16;
-    case TESSERA_PIXEL_HALF:
-      return PixelFormat::Half;
-    case TESSERA_PIXEL_FLOAT:
-      return PixelFormat::Float;
-    default:
-      return PixelFormat::Other;
-  }
-}
 
 // The C description of a layout; points into `layout` and the two vectors it fills.
 TesseraImageDesc describe(const ImageLayout& layout, std::vector<const char*>& names,
@@ -53,7 +24,7 @@ TesseraImageDesc describe(const ImageLayout& layout, std::vector<const char*>& n
   return {layout.width,
           layout.height,
           layout.channels,
-          abiFormat(layout.format),
+          detail::modulePixelFormat(layout.format),
           names.empty() ? nullptr : names.data(),
           attributes.data(),
           static_cast<int32_t>(attributes.size())};
@@ -106,7 +77,7 @@ ImageInfo ImageReader::info() const {
           s.height,
           s.depth,
           s.channels,
-          pixelFormat(s.format),
+          detail::pixelFormatOfModule(s.format),
           s.uniformFormat != 0,
           static_cast<std::size_t>(s.pixelBytes)};
 }
@@ -130,7 +101,8 @@ int ImageReader::intAttribute(const std::string& name, int fallback) const {
 
 bool ImageReader::readLevel(int miplevel, int channels, PixelFormat format, void* pixels,
                             std::string& error) {
-  if (handle_->table.readLevel(handle_->reader, miplevel, channels, abiFormat(format), pixels))
+  if (handle_->table.readLevel(handle_->reader, miplevel, channels,
+                               detail::modulePixelFormat(format), pixels))
     return true;
   error = detail::imageIoError(handle_->table);
   return false;

@@ -7,6 +7,7 @@
 
 #include "exr_header.h"
 #include "gif_header.h"
+#include "pixel_formats.h"
 #include "png_chunks.h"
 #include "png_reader.h"
 #include "tessera/texturing/image_io.h"
@@ -19,31 +20,7 @@ namespace {
 // The stored type of a file's texels: its own for 8/16-bit, half and float data whose channels
 // (the first four) all share it, float for everything else (OpenImageIO converts).
 TexelType storedType(const ImageInfo& info) {
-  if (!info.uniformFormat) return TexelType::Float;
-  switch (info.format) {
-    case PixelFormat::Uint8:
-      return TexelType::Uint8;
-    case PixelFormat::Uint16:
-      return TexelType::Uint16;
-    case PixelFormat::Half:
-      return TexelType::Half;
-    default:
-      return TexelType::Float;
-  }
-}
-
-PixelFormat pixelFormat(TexelType type) {
-  switch (type) {
-    case TexelType::Uint8:
-      return PixelFormat::Uint8;
-    case TexelType::Uint16:
-      return PixelFormat::Uint16;
-    case TexelType::Half:
-      return PixelFormat::Half;
-    case TexelType::Float:
-      break;
-  }
-  return PixelFormat::Float;
+  return info.uniformFormat ? detail::texelTypeOf(info.format) : TexelType::Float;
 }
 
 // Reads MIP level `miplevel` of subimage 0 (its first `channels` channels) as `type`.
@@ -55,7 +32,7 @@ MipLevel readLevel(ImageReader& in, const ImageInfo& info, int miplevel, int cha
   detail::resizeLevel(level, static_cast<std::size_t>(info.width) * info.height * channels *
                                  static_cast<std::size_t>(texelTypeBytes(type)));
   std::string error;
-  if (!in.readLevel(miplevel, channels, pixelFormat(type), level.data.data(), error))
+  if (!in.readLevel(miplevel, channels, detail::pixelFormatOf(type), level.data.data(), error))
     throw TextureError(path + ": cannot read MIP level " + std::to_string(miplevel) + ": " + error);
   return level;
 }

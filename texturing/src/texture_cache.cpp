@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "image_io_module.h"
+#include "pixel_formats.h"
 #include "rgba_accumulator.h"
 #include "streamed_texture.h"
 #include "tessera/texturing/color_space.h"
@@ -14,33 +15,6 @@ namespace tessera::tex {
 namespace {
 
 constexpr std::size_t kMinCacheBytes = std::size_t{1} << 20;
-
-TexelType texelTypeOf(int pixelFormat) {
-  switch (pixelFormat) {
-    case TESSERA_PIXEL_UINT8:
-      return TexelType::Uint8;
-    case TESSERA_PIXEL_UINT16:
-      return TexelType::Uint16;
-    case TESSERA_PIXEL_HALF:
-      return TexelType::Half;
-    default:
-      return TexelType::Float;
-  }
-}
-
-int modulePixelType(TexelType type) {
-  switch (type) {
-    case TexelType::Uint8:
-      return TESSERA_PIXEL_UINT8;
-    case TexelType::Uint16:
-      return TESSERA_PIXEL_UINT16;
-    case TexelType::Half:
-      return TESSERA_PIXEL_HALF;
-    case TexelType::Float:
-      break;
-  }
-  return TESSERA_PIXEL_FLOAT;
-}
 
 int moduleWrap(WrapMode mode) {
   switch (mode) {
@@ -179,7 +153,7 @@ std::shared_ptr<const Texture> openStreamedTexture(const std::string& path, cons
   auto impl = std::make_unique<Texture::Impl>();
   impl->width = info.width;
   impl->height = info.height;
-  impl->layout.type = texelTypeOf(info.format);
+  impl->layout.type = detail::texelTypeOf(detail::pixelFormatOfModule(info.format));
   impl->layout.channels = std::min(info.channels, 4);
   impl->desc = desc;
   impl->desc.maxBytes = 0;
@@ -242,7 +216,7 @@ void writeStreamableTexture(const Texture& texture, const std::string& path, Tex
   desc.width = texture.width();
   desc.height = texture.height();
   desc.channels = channels;
-  desc.format = modulePixelType(type);
+  desc.format = detail::modulePixelFormat(detail::pixelFormatOf(type));
   const TesseraImageIoTable& t = table();
   if (!t.writeTiledLevels(path.c_str(), &desc, levels, widths.data(), heights.data(),
                           &RowSource::rows, &source))
